@@ -36,6 +36,19 @@ struct DriveTrain {
   double reduction_ratio = 0;      ///< planetary reducer, motor turns per output turn (39)
   double belt_ratio = 0;           ///< synchronous belt, output turns per wheel turn (1)
   double push_rod_force_n = 0;     ///< maximum force of one push rod
+  double motor_torque_constant_nm_per_a = 0;  ///< at the motor rotor (assumption, see robot file)
+  double motor_current_limit_a = 0;           ///< controller current limit (assumption)
+  double gearbox_efficiency = 0;              ///< planetary reducer efficiency, 0..1 (assumption)
+};
+
+/// Wheel-stair contact (assumption: the paper gives no friction data).
+struct ContactParams {
+  double friction_coefficient = 0; ///< Coulomb coefficient mu, one value for every contact
+};
+
+/// Where the robot's mass sits (assumption: the paper gives no centre of mass).
+struct MassDistribution {
+  double cog_height_above_hub_line_mm = 0;  ///< body centre of mass above the line through the hubs
 };
 
 /// SWhegPro3 wheel-module linkage constants (paper, "Wheel Module Control").
@@ -70,6 +83,8 @@ struct Robot {
   std::string sha256;              ///< hash of the robot file's bytes (provenance)
   RobotSpecs specs;
   DriveTrain drive;
+  ContactParams contact;
+  MassDistribution mass;
   std::optional<Pro3Linkage> pro3;     ///< SWhegPro3 wheel linkage
   std::optional<ProTransform> pro;     ///< SWhegPro rim transformation
 };

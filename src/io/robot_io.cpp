@@ -65,12 +65,30 @@ RobotSpecs parse_specs(const JsonNode& n) {
 }
 
 DriveTrain parse_drive(const JsonNode& n) {
-  n.only_keys({"reduction_ratio", "belt_ratio", "push_rod_force_n"});
+  n.only_keys({"reduction_ratio", "belt_ratio", "push_rod_force_n", "motor_torque_constant_nm_per_a",
+               "motor_current_limit_a", "gearbox_efficiency"});
   DriveTrain d;
   d.reduction_ratio = n.at("reduction_ratio").number_in(1e-3, 1e4);
   d.belt_ratio = n.at("belt_ratio").number_in(1e-3, 1e3);
   d.push_rod_force_n = n.at("push_rod_force_n").number_in(1e-3, 1e6);
+  d.motor_torque_constant_nm_per_a = n.at("motor_torque_constant_nm_per_a").number_in(1e-6, 100.0);
+  d.motor_current_limit_a = n.at("motor_current_limit_a").number_in(1e-3, 1e4);
+  d.gearbox_efficiency = n.at("gearbox_efficiency").number_in(0.01, 1.0);
   return d;
+}
+
+ContactParams parse_contact(const JsonNode& n) {
+  n.only_keys({"friction_coefficient"});
+  ContactParams c;
+  c.friction_coefficient = n.at("friction_coefficient").number_in(0.01, 10.0);
+  return c;
+}
+
+MassDistribution parse_mass(const JsonNode& n) {
+  n.only_keys({"cog_height_above_hub_line_mm"});
+  MassDistribution m;
+  m.cog_height_above_hub_line_mm = n.at("cog_height_above_hub_line_mm").number_in(-kMaxLength_mm, kMaxLength_mm);
+  return m;
 }
 
 Pro3Linkage parse_pro3(const JsonNode& n) {
@@ -127,8 +145,8 @@ std::vector<std::string> builtin_robot_names() { return {"swhegpro", "swhegpro3"
 
 Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   JsonNode root(doc, file);
-  root.only_keys({"schema", "name", "description", "specifications", "drive_train",
-                  "wheel_linkage", "rim_transform"});
+  root.only_keys({"schema", "name", "description", "specifications", "drive_train", "contact",
+                  "mass_distribution", "wheel_linkage", "rim_transform"});
   root.at("schema").string_of({"wheelleg.robot/1"});
   Robot r;
   r.name = root.at("name").string();
@@ -136,6 +154,8 @@ Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   if (root.has("description")) root.at("description").string();
   r.specs = parse_specs(root.at("specifications"));
   r.drive = parse_drive(root.at("drive_train"));
+  r.contact = parse_contact(root.at("contact"));
+  r.mass = parse_mass(root.at("mass_distribution"));
   if (root.has("wheel_linkage")) r.pro3 = parse_pro3(root.at("wheel_linkage"));
   if (root.has("rim_transform")) r.pro = parse_pro(root.at("rim_transform"));
   return r;
@@ -193,7 +213,12 @@ nlohmann::json robot_to_json(const Robot& r) {
       {"power_bank_count", s.power_bank_count}};
   j["drive_train"] = {{"reduction_ratio", r.drive.reduction_ratio},
                       {"belt_ratio", r.drive.belt_ratio},
-                      {"push_rod_force_n", r.drive.push_rod_force_n}};
+                      {"push_rod_force_n", r.drive.push_rod_force_n},
+                      {"motor_torque_constant_nm_per_a", r.drive.motor_torque_constant_nm_per_a},
+                      {"motor_current_limit_a", r.drive.motor_current_limit_a},
+                      {"gearbox_efficiency", r.drive.gearbox_efficiency}};
+  j["contact"] = {{"friction_coefficient", r.contact.friction_coefficient}};
+  j["mass_distribution"] = {{"cog_height_above_hub_line_mm", r.mass.cog_height_above_hub_line_mm}};
   if (r.pro3) {
     const auto& k = *r.pro3;
     j["wheel_linkage"] = {{"theta0_deg", rad_to_deg(k.theta0_rad)},
