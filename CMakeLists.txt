@@ -74,9 +74,16 @@ add_library(wheelleg
   src/models/smoothness.cpp
   src/models/leg_clock.cpp
   src/models/pro3_wheel.cpp
+  src/models/stair_geometry.cpp
+  src/models/climb/contact.cpp
+  src/models/climb/motion.cpp
+  src/models/climb/events.cpp
+  src/models/climb/steady.cpp
   src/models/stair_climb.cpp
   src/solvers/wheelbase.cpp
   src/solvers/max_step.cpp
+  src/solvers/climb_plan.cpp
+  src/solvers/climb_table.cpp
   src/studies/pro3_climb_studies.cpp
   src/models/planar_geometry.cpp
   src/models/pro_rim.cpp
@@ -128,6 +135,7 @@ add_executable(wheelleg_cli
   src/cli/cmd_climb.cpp
   src/cli/cmd_rod_length.cpp
   src/cli/cmd_rod_table.cpp
+  src/cli/cmd_plan.cpp
   src/cli/cmd_rim_angle.cpp
   src/cli/cmd_rim.cpp
 )

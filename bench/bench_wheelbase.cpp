@@ -12,16 +12,17 @@ using namespace wheelleg;
 Pro3Wheel opened_wheel(const Robot& robot) { return make_pro3_wheel(*robot.pro3, robot.pro3->stroke_max_mm); }
 StairProfile default_stair() {
   StairProfile st;
-  st.steps = kDefaultClimbSteps;
+  st.steps = kClimbStepCap;
   return st;
 }
+ClimbOptions default_options(const Robot& robot) { return pro3_climb_options(robot, 300, 160); }
 
 // Everything `wheelleg wheelbase --tread 300 --riser 160` computes.
 void BM_WheelbaseDefaultStudy(benchmark::State& state) {
   const Robot robot = io::load_robot("swhegpro3");
   for (auto _ : state) {
     const Pro3Wheel wheel = opened_wheel(robot);
-    const ClimbResult climb = simulate_climb(wheel, default_stair());
+    const ClimbResult climb = simulate_climb(wheel, default_stair(), default_options(robot));
     const PeriodicTrajectory t(climb);
     const WheelbaseStudy s = solve_wheelbase(t, wheel);
     benchmark::DoNotOptimize(s.optimum.wheelbase_mm);
@@ -33,7 +34,7 @@ BENCHMARK(BM_WheelbaseDefaultStudy)->Unit(benchmark::kMillisecond);
 void BM_WheelbaseSweepAndRefine(benchmark::State& state) {
   const Robot robot = io::load_robot("swhegpro3");
   const Pro3Wheel wheel = opened_wheel(robot);
-  const ClimbResult climb = simulate_climb(wheel, default_stair());  // t refers to it
+  const ClimbResult climb = simulate_climb(wheel, default_stair(), default_options(robot));  // t refers to it
   const PeriodicTrajectory t(climb);
   for (auto _ : state) {
     const WheelbaseStudy s = solve_wheelbase(t, wheel);

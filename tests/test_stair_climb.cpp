@@ -17,13 +17,19 @@ const Pro3Linkage& linkage() {
   static const Robot r = io::load_robot("swhegpro3");
   return *r.pro3;
 }
-ClimbResult climb(double L, double H, int steps = 48, double ext = -1) {
+// The rigid (paper's no-slip) model with the settings these tests were written for.
+ClimbOptions rigid_options() {
+  ClimbOptions o;
+  o.steady_tol_mm = 1e-6;
+  return o;
+}
+ClimbResult climb_rigid(double L, double H, int steps = 48, double ext = -1) {
   const Pro3Wheel w = make_pro3_wheel(linkage(), ext < 0 ? linkage().stroke_max_mm : ext);
   StairProfile st;
   st.tread_mm = L;
   st.riser_mm = H;
   st.steps = steps;
-  return simulate_climb(w, st);
+  return simulate_climb(w, st, rigid_options());
 }
 
 // Deepest penetration of the wheel into the stair solid at one pose, mm (<= 0: none).
@@ -45,7 +51,7 @@ double penetration_mm(const ClimbResult& c, const ClimbSample& s) {
 }  // namespace
 
 TEST(StairClimb, TypicalStairIsClimbedAndSettles) {
-  const ClimbResult c = climb(300, 160);
+  const ClimbResult c = climb_rigid(300, 160);
   ASSERT_EQ(c.status, "ok") << c.reason;
   EXPECT_TRUE(c.steady);
   EXPECT_GT(c.samples.size(), 1000u);
@@ -57,7 +63,7 @@ TEST(StairClimb, NoPenetrationAtEveryOutputStep) {
   struct Case { double L, H, ext; };
   for (const Case& k : {Case{300, 160, -1}, Case{260, 165, -1}, Case{340, 165, -1},
                         Case{300, 120, -1}, Case{200, 200, 30}, Case{1000, 50, 10}}) {
-    const ClimbResult c = climb(k.L, k.H, 12, k.ext);
+    const ClimbResult c = climb_rigid(k.L, k.H, 12, k.ext);
     ASSERT_FALSE(c.samples.empty());
     double worst = -1e300, off_wheel = 0, off_stair = 0;
     for (const auto& s : c.samples) {
@@ -79,7 +85,7 @@ TEST(StairClimb, NoPenetrationAtEveryOutputStep) {
 }
 
 TEST(StairClimb, ContactsLieExactlyOnTheStair) {
-  const ClimbResult c = climb(300, 160, 16);
+  const ClimbResult c = climb_rigid(300, 160, 16);
   for (const auto& p : c.phases) {
     if (p.contact.rolling) {
       // The rolling arc's centre is r2 above its tread.
@@ -97,7 +103,7 @@ TEST(StairClimb, ContactsLieExactlyOnTheStair) {
 }
 
 TEST(StairClimb, PeriodicAdvancePerThirdOfARevolution) {
-  const ClimbResult c = climb(300, 160);
+  const ClimbResult c = climb_rigid(300, 160);
   ASSERT_TRUE(c.steady);
   const double third = 2 * kPi / 3;
   ASSERT_GE(c.steady_phi_end_rad - c.steady_phi_start_rad, 2 * third);
@@ -118,18 +124,18 @@ TEST(StairClimb, PeriodicAdvancePerThirdOfARevolution) {
 
 TEST(StairClimb, TooLowAndTooLongStairsCannotBeClimbedFullyOpened) {
   // C1 (300 x 120): the paper needs a shorter rod for C-type stairs.
-  const ClimbResult c1 = climb(300, 120, 16);
+  const ClimbResult c1 = climb_rigid(300, 120, 16);
   EXPECT_EQ(c1.status, "cannot_climb");
   EXPECT_NE(c1.reason.find("riser face"), std::string::npos) << c1.reason;
   EXPECT_TRUE(c1.riser_hit);
   // A riser far above what any spoke reaches.
-  const ClimbResult tall = climb(300, 450, 4);
+  const ClimbResult tall = climb_rigid(300, 450, 4);
   EXPECT_EQ(tall.status, "cannot_climb");
   EXPECT_FALSE(tall.reason.empty());
 }
 
 TEST(StairClimb, Deterministic) {
-  const ClimbResult a = climb(300, 160, 12), b = climb(300, 160, 12);
+  const ClimbResult a = climb_rigid(300, 160, 12), b = climb_rigid(300, 160, 12);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     EXPECT_EQ(a.samples[i].hub.x, b.samples[i].hub.x);
@@ -157,7 +163,7 @@ TEST(StairClimb, ClosedFormPivotEventsMatchTheRootSearch) {
     st.tread_mm = L;
     st.riser_mm = H;
     st.steps = 14;
-    ClimbOptions closed, search;
+    ClimbOptions closed = rigid_options(), search = rigid_options();
     search.closed_form_pivots = false;
     const ClimbResult a = simulate_climb(w, st, closed), b = simulate_climb(w, st, search);
     EXPECT_EQ(a.status, b.status);
@@ -175,14 +181,14 @@ TEST(StairClimb, MirroredHandJamsOnTheTypicalStair) {
   const Pro3Wheel w = make_pro3_wheel(linkage(), linkage().stroke_max_mm, /*mirrored=*/true);
   StairProfile st;
   st.steps = 12;
-  const ClimbResult c = simulate_climb(w, st);
+  const ClimbResult c = simulate_climb(w, st, rigid_options());
   EXPECT_EQ(c.status, "cannot_climb");
   EXPECT_NE(c.reason.find("riser face"), std::string::npos) << c.reason;
 }
 
 TEST(StairClimb, PartlyOpenedWheelDriftsWithoutSteadyState) {
   // At x = 10 mm the stride per 120 deg differs from the tread: no periodic cycle.
-  const ClimbResult c = climb(300, 160, 48, 10);
+  const ClimbResult c = climb_rigid(300, 160, 48, 10);
   EXPECT_EQ(c.status, "ok");
   EXPECT_FALSE(c.steady);
   EXPECT_GT(c.drift_mm, 0.1);
@@ -201,19 +207,19 @@ TEST(StairClimb, RodOptimumCrossCheckOnThePaperStairs) {
     }
     return 0.5 * (lo + hi);
   };
-  auto climb = [](double tread, double riser, double x) {
+  auto climb_x = [](double tread, double riser, double x) {
     StairProfile st;
     st.tread_mm = tread;
     st.riser_mm = riser;
     st.steps = 12;
-    return simulate_climb(make_pro3_wheel(linkage(), x), st);
+    return simulate_climb(make_pro3_wheel(linkage(), x), st, rigid_options());
   };
-  EXPECT_EQ(climb(260, 165, linkage().stroke_max_mm).status, "ok");
+  EXPECT_EQ(climb_x(260, 165, linkage().stroke_max_mm).status, "ok");
   for (auto [tread, riser] : {std::pair{300.0, 120.0}, std::pair{300.0, 80.0}}) {
     const double x = x_star(tread, riser);
     EXPECT_GT(x, 30.0);
     EXPECT_LT(x, 45.0);
-    const ClimbResult c = climb(tread, riser, x);
+    const ClimbResult c = climb_x(tread, riser, x);
     EXPECT_EQ(c.status, "cannot_climb") << tread << "x" << riser;
     EXPECT_NE(c.reason.find("riser face"), std::string::npos) << c.reason;
   }

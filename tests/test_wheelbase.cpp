@@ -21,8 +21,8 @@ struct Fixture {
     StairProfile st;
     st.tread_mm = 300;
     st.riser_mm = 160;
-    st.steps = kDefaultClimbSteps;
-    climb = simulate_climb(wheel, st);
+    st.steps = kClimbStepCap;
+    climb = simulate_climb(wheel, st, pro3_climb_options(r, st.tread_mm, st.riser_mm));
   }
 };
 const Fixture& fx() {

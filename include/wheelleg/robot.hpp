@@ -4,6 +4,8 @@
 /// io/robot_io.hpp. Lengths in mm, angles in radians, masses in kg, forces in N.
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace wheelleg {
 
@@ -61,6 +63,13 @@ struct Pro3Linkage {
   double stroke_min_mm = 0;        ///< push-rod extension range (assumption, see robot file)
   double stroke_max_mm = 0;
   int spoke_count = 0;             ///< spokes per wheel (three-impeller: 3)
+  /// Reading of the spoke geometry in use (robot file: wheel_linkage/spoke_reading, one of
+  /// wheel_linkage/spoke_readings): the working surface is the chain's arc offset outwards by
+  /// this much (0: the arc itself). docs/paper-notes.md §15.
+  std::string spoke_reading = "centre_line";
+  double spoke_offset_mm = 0;
+  /// Every reading the robot file names, with its offset.
+  std::vector<std::pair<std::string, double>> spoke_readings;
 };
 
 /// SWhegPro half-rim transformation triangle (paper, "Transformation Control").

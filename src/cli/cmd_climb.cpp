@@ -15,37 +15,44 @@ namespace wheelleg::cli {
 namespace {
 struct ClimbOptionsCli {
   std::string robot;
+  std::string spoke_reading;
   double tread_mm = 0, riser_mm = 0;
   std::optional<double> extension_mm, wheelbase_mm;
-  int steps = kDefaultClimbSteps;
+  std::optional<int> steps;
+  std::string contact = "friction";
+  std::optional<double> friction;
   std::string csv;
   bool json = false;
 };
 
 void run_climb(const ClimbOptionsCli& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const Pro3Wheel wheel = pro3_wheel_for(robot, o.extension_mm);
   if (o.wheelbase_mm && *o.wheelbase_mm < wheelbase_lower_bound_mm(wheel) - 1e-9)
     throw InputError("--wheelbase: " + io::format_number(*o.wheelbase_mm) +
                      " mm is below two maximum wheel radii (" +
                      io::format_number(wheelbase_lower_bound_mm(wheel)) + " mm)");
+  const ContactModel model = parse_contact_model("--contact", o.contact);
   StairProfile st;
   st.tread_mm = o.tread_mm;
   st.riser_mm = o.riser_mm;
-  st.steps = o.steps;
-  const ClimbResult c = simulate_climb(wheel, st);
-  io::write_file_atomic(o.csv, climb_csv(c, o.wheelbase_mm));
+  st.steps = o.steps.value_or(kClimbStepCap);
+  const ClimbOptions copt = pro3_climb_options(robot, o.tread_mm, o.riser_mm, model, o.friction, !o.steps);
+  const ClimbResult c = simulate_climb(wheel, st, copt);
+  if (!o.csv.empty()) io::write_file_atomic(o.csv, climb_csv(c, o.wheelbase_mm));
   nlohmann::json j = climb_summary_json(c);
   j["robot"] = robot.name;
-  j["csv"] = o.csv;
+  if (!o.csv.empty()) j["csv"] = o.csv;
   if (o.wheelbase_mm) j["wheelbase_mm"] = *o.wheelbase_mm;
   if (o.json) {
     print_json(j);
     return;
   }
-  std::cout << c.status;
+  std::cout << c.verdict();
   if (c.status != "ok") std::cout << ": " << c.reason;
-  std::cout << "; " << c.samples.size() << " rows written to " << o.csv << "\n";
+  if (!o.csv.empty()) std::cout << "; " << c.samples.size() << " rows written to " << o.csv;
+  std::cout << "\n";
 }
 }  // namespace
 
@@ -56,9 +63,12 @@ void setup_climb(CLI::App& app) {
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
   sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kPositiveFinite);
-  sub->add_option("--steps", opt->steps, "Stair steps")->check(CLI::Range(1, 1000))->capture_default_str();
+  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing (default: until the climb is steady, at most 150 steps)")->check(CLI::Range(1, 1000));
+  sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("--csv", opt->csv, "Trajectory CSV file (written atomically)")->required();
+  add_spoke_reading_option(*sub, opt->spoke_reading);
+  sub->add_option("--csv", opt->csv, "Also write the trajectory CSV to this file (atomically)");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_climb(*opt); });
 }

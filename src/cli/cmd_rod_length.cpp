@@ -1,11 +1,15 @@
-// wheelleg rod-length --tread MM --riser MM [--robot R] [--json]
+// wheelleg rod-length --tread MM --riser MM [--objective t-aim|clearance|pitch]
+//                     [--contact rigid|friction] [--friction MU] [--robot R] [--json]
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "common.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
+#include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
 
 namespace wheelleg::cli {
@@ -15,35 +19,66 @@ struct RodLengthOptions {
   double tread_mm = 0;
   double riser_mm = 0;
   std::string robot;
+  std::string objective = "t-aim";
+  std::string contact = "friction";
+  std::optional<double> friction;
   bool json = false;
 };
 
 void run_rod_length(const RodLengthOptions& o) {
+  const RodObjective objective = parse_rod_objective("--objective", o.objective);
+  const ContactModel model = parse_contact_model("--contact", o.contact);
   const Robot robot = load_robot_option(o.robot);
   const Pro3Interval iv = robot_pro3_interval(robot, "--robot");
   const RodLengthResult r = solve_rod_length(*robot.pro3, iv, o.tread_mm, o.riser_mm);
+  const ExtensionChoice ch = choose_extension(robot, o.tread_mm, o.riser_mm, objective, model, o.friction);
+  using io::format_number;
   if (o.json) {
-    print_json(rod_length_to_json(r));
+    nlohmann::json j = objective == RodObjective::TAim ? rod_length_to_json(r) : nlohmann::json::object();
+    if (objective != RodObjective::TAim) {
+      j = extension_choice_json(ch);
+      j["tread_mm"] = o.tread_mm;
+      j["riser_mm"] = o.riser_mm;
+      j["valid_extension_mm"] = {iv.lo_mm, iv.hi_mm};
+      j["t_aim"] = {{"extension_mm", r.extension_mm}, {"status", to_string(r.status)}};
+    } else {
+      j["objective"] = "t-aim";
+      j["pitch"] = pitch_metrics_json(ch.pitch);
+    }
+    j["climb"] = climb_verdict_json(ch.climb);
+    j["contact_model"] = to_string(model);
+    print_json(j);
     return;
   }
-  using io::format_number;
-  std::cout << "stair " << format_number(r.tread_mm) << " x " << format_number(r.riser_mm) << " mm: T_Aim "
-            << format_number(r.target_span_mm) << " mm, extension " << format_number(r.extension_mm, 9)
-            << " mm (rod " << format_number(r.rod_length_mm, 9) << " mm), status " << to_string(r.status)
-            << ", residual " << format_number(r.residual_mm, 3) << " mm\n"
-            << "  dx/dtread " << format_number(r.d_extension_d_tread) << ", dx/driser "
-            << format_number(r.d_extension_d_riser) << " mm/mm; valid extension [" << format_number(iv.lo_mm)
-            << ", " << format_number(iv.hi_mm) << "] mm; " << r.solver.algorithm << ": "
-            << r.solver.iterations << " iterations, " << (r.solver.converged ? "converged" : "NOT converged")
-            << "\n";
+  std::cout << "stair " << format_number(o.tread_mm) << " x " << format_number(o.riser_mm) << " mm, objective "
+            << to_string(objective) << ": extension " << format_number(ch.extension_mm, 9) << " mm, status "
+            << ch.status << "; climb " << ch.climb.status;
+  if (!ch.climb.reason.empty()) std::cout << " (" << ch.climb.reason << ")";
+  std::cout << ", riser contacts " << ch.climb.riser_contacts << ", slip " << format_number(ch.climb.slip_mm, 3)
+            << " mm, least riser clearance " << format_number(ch.climb.least_clearance_mm, 3) << " mm\n";
+  if (objective == RodObjective::TAim)
+    std::cout << "  T_Aim " << format_number(r.target_span_mm) << " mm, rod " << format_number(r.rod_length_mm, 9)
+              << " mm, residual " << format_number(r.residual_mm, 3) << " mm; dx/dtread "
+              << format_number(r.d_extension_d_tread) << ", dx/driser " << format_number(r.d_extension_d_riser)
+              << " mm/mm; valid extension [" << format_number(iv.lo_mm) << ", " << format_number(iv.hi_mm) << "] mm; ";
+  else
+    std::cout << "  ";
+  std::cout << ch.solver.algorithm << ": " << ch.solver.evaluations << " evaluations, "
+            << (ch.solver.converged ? "converged" : "NOT converged") << "\n";
 }
 }  // namespace
 
 void setup_rod_length(CLI::App& app) {
   auto opt = std::make_shared<RodLengthOptions>();
-  auto* sub = app.add_subcommand("rod-length", "SWhegPro3 optimal push-rod extension x with T(x) = T_Aim for one stair");
+  auto* sub = app.add_subcommand("rod-length", "SWhegPro3 push-rod extension for one stair, and whether the wheel climbs there");
   sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L_s), mm")->required()->check(kLengthMm);
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H_s), mm")->required()->check(kLengthMm);
+  sub->add_option("--objective", opt->objective,
+                  "t-aim (the paper's T(x) = T_Aim), clearance (largest least spoke-riser clearance among the "
+                  "extensions that climb) or pitch (smallest body-pitch RMSE over a steady cycle)")
+      ->capture_default_str();
+  sub->add_option("--contact", opt->contact, "Contact model of the climb check: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_rod_length(*opt); });

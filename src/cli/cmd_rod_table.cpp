@@ -12,7 +12,12 @@
 #include "common.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/table_writer.hpp"
+#include "wheelleg/solvers/climb_table.hpp"
 #include "wheelleg/solvers/rod_table.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include <algorithm>
+#include <optional>
+#include <thread>
 #include "wheelleg/version.hpp"
 
 namespace wheelleg::cli {
@@ -24,6 +29,9 @@ struct RodTableOptions {
   std::string format = "csv";
   std::string robot;
   std::string output;
+  bool no_climb = false;
+  std::string contact = "friction";
+  std::optional<double> friction;
 };
 
 RodTableAxis to_axis(const std::string& flag, const std::string& text) {
@@ -41,13 +49,31 @@ void run_rod_table(const RodTableOptions& o) {
   const Robot robot = load_robot_option(o.robot);
   const SpanInverse inv(*robot.pro3, robot_pro3_interval(robot, "--robot"));
 
+  const ContactModel model = parse_contact_model("--contact", o.contact);
   const BilinearError err = rod_table_bilinear_error(inv, spec);
-  const io::TableMeta meta = rod_table_meta(spec, inv, err, kVersion, robot, command_line());
-  const auto columns = rod_table_columns(spec);
+  io::TableMeta meta = rod_table_meta(spec, inv, err, kVersion, robot, command_line());
+  std::optional<ClimbTable> climb;
+  if (!o.no_climb) {
+    climb = build_climb_table(robot, inv, spec, model, o.friction, std::max(1u, std::thread::hardware_concurrency()));
+    meta.facts.push_back({"climb_contact_model", to_string(model)});
+    meta.facts.push_back({"climb_full_climbs", climb->climbs});
+    meta.facts.push_back({"climb_lattice_stride", kClimbTableStride});
+    meta.facts.push_back({"verdict_check_cells", climb->check_cells});
+    meta.facts.push_back({"verdict_check_mismatches", climb->check_mismatches});
+    meta.facts.push_back({"clearance_check_max_error_mm", climb->clearance_check_max_error_mm});
+    meta.facts.push_back({"climb_ok_cells", climb->counts[0]});
+    meta.facts.push_back({"climb_no_steady_state_cells", climb->counts[1]});
+    meta.facts.push_back({"climb_cannot_climb_cells", climb->counts[2]});
+    meta.usage += "\nclimb_status is the climb verdict of the wheel at extension_mm (friction contact model unless\n"
+                  "stated); least_clearance_mm the least spoke-riser clearance of that climb (0 with riser contacts).\n"
+                  "Both are exact for climbed cells and taken from the surrounding lattice block elsewhere\n"
+                  "(verdict_check_* and clearance_check_max_error_mm state the check by full climbs).";
+  }
+  const auto columns = rod_table_columns(spec, climb.has_value());
 
   io::write_table_output(
       o.output, format, meta, columns,
-      [&](io::TableWriter& w) { write_rod_table_rows(inv, spec, w); }, std::cout, std::cerr);
+      [&](io::TableWriter& w) { write_rod_table_rows(inv, spec, w, climb ? &*climb : nullptr); }, std::cout, std::cerr);
 }
 }  // namespace
 
@@ -59,6 +85,9 @@ void setup_rod_table(CLI::App& app) {
   sub->add_option("--format", opt->format, "csv, json, c-header or ros2-yaml")->capture_default_str();
   add_robot_option(*sub, opt->robot, "swhegpro3");
   sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");
+  sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs)");
+  sub->add_option("--contact", opt->contact, "Contact model of the climb verdicts: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
   sub->callback([opt]() { run_rod_table(*opt); });
 }
 

@@ -20,7 +20,9 @@ struct WheelbaseOptions {
   double tread_mm = 0, riser_mm = 0;
   std::optional<double> extension_mm, min_mm, max_mm;
   std::optional<double> step_mm;  // default: 1 mm, finer when the range is short
-  int steps = kDefaultClimbSteps;
+  std::optional<int> steps;
+  std::string contact = "friction";
+  std::optional<double> friction;
   bool json = false;
   std::string csv;
 };
@@ -59,6 +61,8 @@ void run_wheelbase(const WheelbaseOptions& o) {
   req.max_mm = hi;
   req.step_mm = step;
   req.steps = o.steps;
+  req.contact = parse_contact_model("--contact", o.contact);
+  req.friction = o.friction;
   WheelbaseStudy study;
   nlohmann::json j = wheelbase_report(robot, req, &study);
   const bool ok = j.at("status") == "ok";
@@ -90,7 +94,9 @@ void setup_wheelbase(CLI::App& app) {
   sub->add_option("--min", opt->min_mm, "Smallest wheelbase, mm (default: two maximum wheel radii)")->check(kPositiveFinite);
   sub->add_option("--max", opt->max_mm, "Largest wheelbase, mm (default: min + sqrt(L^2 + H^2))")->check(kPositiveFinite);
   sub->add_option("--step", opt->step_mm, "Sweep step, mm (default: 1, finer when the range holds fewer than 50 points)")->check(kPositiveFinite);
-  sub->add_option("--steps", opt->steps, "Stair steps simulated")->check(CLI::Range(1, 1000))->capture_default_str();
+  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps (default: until the climb is steady, at most 150)")->check(CLI::Range(1, 1000));
+  sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);
   sub->add_option("--csv", opt->csv, "Write the sweep as CSV to FILE (atomically)");

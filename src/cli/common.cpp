@@ -91,4 +91,24 @@ GridRange parse_grid_range(const std::string& flag, const std::string& text) {
   return r;
 }
 
+void apply_spoke_reading(Robot& robot, const std::string& reading) {
+  if (reading.empty()) return;
+  if (!robot.pro3) throw InputError("--spoke-reading: robot \"" + robot.name + "\" has no SWhegPro3 wheel");
+  std::string known;
+  for (const auto& [name, off] : robot.pro3->spoke_readings) {
+    if (name == reading) {
+      robot.pro3->spoke_reading = name;
+      robot.pro3->spoke_offset_mm = off;
+      return;
+    }
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  throw InputError("--spoke-reading: \"" + reading + "\" is not a reading of robot \"" + robot.name + "\" (" + known + ")");
+}
+
+CLI::Option* add_spoke_reading_option(CLI::App& sub, std::string& target) {
+  return sub.add_option("--spoke-reading", target,
+                        "Spoke reading from the robot file's wheel_linkage/spoke_readings (default: the file's spoke_reading)");
+}
+
 }  // namespace wheelleg::cli

@@ -25,6 +25,11 @@ CLI::Option* add_json_flag(CLI::App& sub, bool& target);
 
 /// Loads the robot named by --robot (errors name the flag).
 Robot load_robot_option(const std::string& value);
+/// Switches a SWhegPro3 robot to another spoke reading named in its robot file
+/// (`--spoke-reading`); "" keeps the file's. InputError naming the flag for an unknown name.
+void apply_spoke_reading(Robot& robot, const std::string& reading);
+/// Adds `--spoke-reading NAME`.
+CLI::Option* add_spoke_reading_option(CLI::App& sub, std::string& target);
 
 /// Prints exactly one JSON object followed by a newline on stdout.
 void print_json(const nlohmann::json& j);
@@ -54,6 +59,7 @@ void setup_wheelbase(CLI::App& app);
 void setup_climb(CLI::App& app);
 void setup_rod_length(CLI::App& app);
 void setup_rod_table(CLI::App& app);
+void setup_plan(CLI::App& app);
 void setup_rim_angle(CLI::App& app);
 void setup_rim(CLI::App& app);
 

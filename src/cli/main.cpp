@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   cli::setup_climb(app);
   cli::setup_rod_length(app);
   cli::setup_rod_table(app);
+  cli::setup_plan(app);
   cli::setup_rim_angle(app);
   cli::setup_rim(app);
 

@@ -94,7 +94,7 @@ MassDistribution parse_mass(const JsonNode& n) {
 Pro3Linkage parse_pro3(const JsonNode& n) {
   n.only_keys({"theta0_deg", "theta1_deg", "theta2_deg", "theta3_deg", "theta4_deg", "r1_mm",
                "r2_mm", "l_mm", "L1_mm", "L2_mm", "L3_mm", "L_arc_mm", "rod_base_length_mm",
-               "stroke_min_mm", "stroke_max_mm", "spoke_count"});
+               "stroke_min_mm", "stroke_max_mm", "spoke_count", "spoke_reading", "spoke_readings"});
   Pro3Linkage k;
   k.theta0_rad = angle_rad(n, "theta0_deg");
   k.theta1_rad = angle_rad(n, "theta1_deg");
@@ -114,6 +114,23 @@ Pro3Linkage parse_pro3(const JsonNode& n) {
   if (k.stroke_max_mm <= k.stroke_min_mm)
     n.at("stroke_max_mm").fail_expected("a value above stroke_min_mm");
   k.spoke_count = n.at("spoke_count").integer_in(2, 12);
+  if (n.has("spoke_readings")) {
+    const JsonNode rs = n.at("spoke_readings");
+    rs.require_object();
+    for (const auto& name : rs.keys()) {
+      const JsonNode r = rs.at(name);
+      r.only_keys({"spoke_offset_mm", "description"});
+      if (r.has("description")) r.at("description").string();
+      k.spoke_readings.emplace_back(name, r.at("spoke_offset_mm").number_in(0.0, 100.0));
+    }
+  }
+  if (n.has("spoke_reading")) {
+    k.spoke_reading = n.at("spoke_reading").string();
+    bool found = false;
+    for (const auto& [name, off] : k.spoke_readings)
+      if (name == k.spoke_reading) found = true, k.spoke_offset_mm = off;
+    if (!found) n.at("spoke_reading").fail_expected("a reading named in spoke_readings");
+  }
   return k;
 }
 

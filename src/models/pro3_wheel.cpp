@@ -26,11 +26,13 @@ double arc_max_radius(const planar::Arc& a) {
   return best;
 }
 
-Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored) {
+Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, double offset_mm = 0) {
   Pro3Wheel w;
   w.L0_mm = L0;
   w.alpha6_rad = alpha6;
-  w.r2_mm = k.r2_mm;
+  // The working surface: the chain's arc (radius r2), or its outer edge r2 + offset about the
+  // same centre (spoke reading, docs/paper-notes.md §15). Its sweep is the chain arc's.
+  w.r2_mm = k.r2_mm + offset_mm;
   // Section "Wheel Module Control": L_Arc is the arc length of one spoke of radius r2.
   w.arc_sweep_rad = k.L_arc_mm / k.r2_mm;
   const double sigma = mirrored ? -1.0 : 1.0;
@@ -38,7 +40,7 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored) {
     const double phi = 2.0 * kPi / 3.0 * i;
     Pro3Spoke s;
     s.arc.centre = L0 * planar::unit(phi);
-    s.arc.radius_mm = k.r2_mm;
+    s.arc.radius_mm = w.r2_mm;
     // The direction from C_k back to the hub is phi + pi; the root is alpha6 away from it.
     const double root_angle = phi + kPi + sigma * alpha6;
     const double tip_angle = root_angle + sigma * w.arc_sweep_rad;
@@ -54,6 +56,7 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored) {
   for (const auto& s : w.spokes) w.max_radius_mm = std::fmax(w.max_radius_mm, arc_max_radius(s.arc));
   w.tip_radius_mm = planar::norm(w.spokes[0].tip);
   w.L5_mm = planar::norm(w.spokes[0].root);
+  w.spoke_offset_mm = offset_mm;
   return w;
 }
 }  // namespace
@@ -78,8 +81,9 @@ Pro3Wheel make_pro3_wheel(const Pro3Linkage& k, double extension_mm, bool mirror
     throw std::invalid_argument("extension " + std::to_string(extension_mm) +
                                 " mm is at the linkage's singular end (L5 = " +
                                 std::to_string(st.L5_mm) + " mm < 1 mm)");
-  Pro3Wheel w = build(k, st.L0_mm, st.alpha6_rad, mirrored);
+  Pro3Wheel w = build(k, st.L0_mm, st.alpha6_rad, mirrored, k.spoke_offset_mm);
   w.extension_mm = extension_mm;
+  if (k.spoke_offset_mm > 0) w.L5_mm = st.L5_mm;  // the chain's L5; the root lies further out
   return w;
 }
 

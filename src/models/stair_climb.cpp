@@ -1,527 +1,47 @@
-// Rolling-without-slip climb of the SWhegPro3 wheel (paper, "Wheelbase Identification":
-// "We assume there is no slippage between the spokes and the stairs"). See stair_climb.hpp.
+// One SWhegPro3 wheel climbing a stair (paper, "Wheelbase Identification"; docs/paper-notes.md
+// §10 and §15). The driver: phases, transitions between contacts, output samples, steady
+// state and the spoke-riser clearance. Contact geometry and forces live in climb/contact,
+// the event search in climb/events, the steady-state analysis in climb/steady.
 #include "wheelleg/models/stair_climb.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelleg/models/climb/events.hpp"
+#include "wheelleg/models/climb/steady.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
 
 using planar::Vec2;
+using namespace climb;
 
-std::string to_string(WheelPart p) {
-  switch (p) {
-    case WheelPart::Tip: return "tip";
-    case WheelPart::Root: return "root";
-    case WheelPart::Hub: return "hub";
-    case WheelPart::Arc: return "arc";
-    case WheelPart::Link: return "link";
-  }
-  return "?";
+std::string to_string(ContactModel m) { return m == ContactModel::Rigid ? "rigid" : "friction"; }
+
+std::string ClimbResult::verdict() const {
+  if (status != "ok") return "cannot_climb";
+  return steady ? "ok" : "no_steady_state";
 }
-std::string to_string(StairPart p) {
-  switch (p) {
-    case StairPart::Ground: return "ground";
-    case StairPart::Tread: return "tread";
-    case StairPart::Landing: return "landing";
-    case StairPart::Riser: return "riser";
-    case StairPart::Nosing: return "nosing";
-  }
-  return "?";
-}
-std::string ContactInfo::kind() const { return to_string(wheel_part) + "_on_" + to_string(stair_part); }
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGapEps = 1e-9;     // mm: touching pairs count as free up to this overlap
-constexpr double kWindowRad = 0.5;   // root search window
-constexpr double kLeafRad = 1e-4;    // branch-and-bound leaf width
-constexpr double kRootTolRad = 1e-13;
+std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 
-struct StairSeg {
-  planar::Segment seg;
-  Vec2 n;        // unit normal pointing into free space
-  Vec2 e;        // unit direction a -> b
-  double len = 0;
-  StairPart part = StairPart::Ground;
-  int step = 0;
-};
-struct StairCorner {
-  Vec2 p;
-  int step = 0;
-  int tread = -1;  // index of the segment that starts at this corner (the tread above)
-  int riser = -1;  // index of the segment that ends at this corner (the riser below)
-};
-struct StairGeom {
-  std::vector<StairSeg> segs;
-  std::vector<StairCorner> corners;
-};
-
-StairGeom build_stair(const StairProfile& s) {
-  StairGeom g;
-  auto add = [&](Vec2 a, Vec2 b, Vec2 n, StairPart part, int step) {
-    StairSeg q;
-    q.seg = {a, b};
-    q.n = n;
-    q.len = planar::norm(b - a);
-    q.e = (1.0 / q.len) * (b - a);
-    q.part = part;
-    q.step = step;
-    g.segs.push_back(q);
-    return static_cast<int>(g.segs.size()) - 1;
-  };
-  const double L = s.tread_mm, H = s.riser_mm;
-  add({-s.approach_mm, 0}, {0, 0}, {0, 1}, StairPart::Ground, 0);
-  for (int k = 1; k <= s.steps; ++k) {
-    const double x = (k - 1) * L;
-    const int r = add({x, (k - 1) * H}, {x, k * H}, {-1, 0}, StairPart::Riser, k);
-    const bool top = k == s.steps;
-    const int t = add({x, k * H}, {top ? x + s.landing_mm : k * L, k * H}, {0, 1},
-                      top ? StairPart::Landing : StairPart::Tread, k);
-    g.corners.push_back(StairCorner{{x, k * H}, k, t, r});
-  }
-  return g;
-}
-
-// Wheel features in the body frame.
-struct Vertex {
-  Vec2 b;
-  WheelPart part;
-  int spoke;
-};
-struct BodyWheel {
-  std::vector<Vertex> vertices;
-  std::vector<planar::Arc> arcs;     // spoke k
-  std::vector<Vec2> link_end;        // link k: hub -> root
-  double r_max = 0;
-};
-
-BodyWheel body_of(const Pro3Wheel& w) {
-  BodyWheel b;
-  b.vertices.push_back({{0, 0}, WheelPart::Hub, 0});
-  for (int k = 0; k < 3; ++k) {
-    const auto& s = w.spokes[static_cast<std::size_t>(k)];
-    b.vertices.push_back({s.tip, WheelPart::Tip, k});
-    b.vertices.push_back({s.root, WheelPart::Root, k});
-    b.arcs.push_back(s.arc);
-    b.link_end.push_back(s.root);
-  }
-  b.r_max = w.max_radius_mm;
-  return b;
-}
-
-struct Pose {
-  Vec2 hub;
-  double theta = 0;
-  Vec2 ic;  // instantaneous centre of rotation (world)
-};
-
-Pose pose_at(const ClimbPhase& ph, double r2, double d) {
-  Pose p;
-  p.theta = ph.theta_start_rad - d;
-  if (!ph.contact.rolling) {
-    p.hub = ph.pivot + planar::rotate(ph.hub_start - ph.pivot, -d);
-    p.ic = ph.pivot;
-  } else {
-    const Vec2 c = ph.roll_centre_start + (r2 * d) * ph.roll_dir;
-    p.hub = c - planar::rotate(ph.arc_centre_body, p.theta);
-    p.ic = c - r2 * planar::perp(ph.roll_dir);
-  }
-  return p;
-}
-
-Vec2 to_world(const Pose& p, Vec2 b) { return p.hub + planar::rotate(b, p.theta); }
-Vec2 to_body(const Pose& p, Vec2 w) { return planar::rotate(w - p.hub, -p.theta); }
-
-// Bisection for a sign change of f on [lo, hi] (f(lo) > 0 >= f(hi)).
-double bisect(const std::function<double(double)>& f, double lo, double hi) {
-  while (hi - lo > kRootTolRad) {
-    const double m = 0.5 * (lo + hi);
-    if (f(m) > 0) lo = m; else hi = m;
-  }
-  return hi;
-}
-
-// First d in [a, b] where f (positive = free) crosses to <= 0 at a point accepted by
-// `valid`. f must be V-Lipschitz in d. Branch-and-bound: an interval whose end values
-// satisfy |f(lo)| + |f(hi)| > V (hi - lo) holds no root. Leaves of width kLeafRad are
-// resolved by bisection on a sign change, or on a quadratic dip below zero.
-struct RootSearch {
-  const std::function<double(double)>& f;
-  const std::function<bool(double)>& valid;
-  double V;
-  double found = kInf;
-
-  bool leaf(double lo, double hi, double flo, double fhi) {
-    if (flo > 0 && fhi <= 0) {
-      const double r = bisect(f, lo, hi);
-      if (valid(r)) { found = r; return true; }
-      return false;
-    }
-    if (flo > 0 && fhi > 0) {
-      const double m = 0.5 * (lo + hi), fm = f(m);
-      if (fm <= 0) {
-        const double r = bisect(f, lo, m);
-        if (valid(r)) { found = r; return true; }
-        return false;
-      }
-      // Quadratic through the three values; its minimum, if inside and below zero.
-      const double h = 0.5 * (hi - lo);
-      const double a2 = (flo - 2 * fm + fhi) / (2 * h * h), a1 = (fhi - flo) / (2 * h);
-      if (a2 > 0) {
-        const double t = -a1 / (2 * a2);
-        if (std::fabs(t) < h && f(m + t) <= 0) {
-          const double r = bisect(f, lo, m + t);
-          if (valid(r)) { found = r; return true; }
-        }
-      }
-    }
-    return false;
-  }
-  bool run(double lo, double hi, double flo, double fhi) {
-    if (std::fabs(flo) + std::fabs(fhi) > V * (hi - lo) * (1 + 1e-9) + 1e-12) return false;
-    if (hi - lo <= kLeafRad) return leaf(lo, hi, flo, fhi);
-    const double m = 0.5 * (lo + hi), fm = f(m);
-    if (run(lo, m, flo, fm)) return true;
-    return run(m, hi, fm, fhi);
-  }
-};
-
-// `g` is the raw gap (positive = free). Pairs touching at `a` (|g| tiny, e.g. the contact
-// just left) get their shift widened so that only a further approach counts.
-double first_root(const std::function<double(double)>& g, const std::function<bool(double)>& valid,
-                  double a, double b, double V) {
-  const double ga = g(a);
-  const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
-  const std::function<double(double)> f = [&](double d) { return g(d) + shift; };
-  RootSearch s{f, valid, V};
-  s.run(a, b, f(a), f(b));
-  return s.found;
-}
-
-enum class EvKind { VertexSeg, ArcSeg, CornerArc, CornerLink, ArcEnd, SegEnd, Tangent };
-struct Event {
-  double d = kInf;
-  EvKind kind = EvKind::VertexSeg;
-  int a = -1;   // vertex / arc / link index
-  int b = -1;   // segment / corner index
-  int side = 1; // for corner contacts: +1 corner outside circle / left of link, -1 otherwise
-};
-
-struct Sim {
-  const Pro3Wheel& wheel;
-  StairProfile stair;
-  StairGeom geom;
-  BodyWheel body;
-  double r2;
-  // Current contact: which pair is in contact (to exclude it from the search).
-  EvKind cur_kind = EvKind::VertexSeg;
-  int cur_a = -1, cur_b = -1, cur_side = 1;
-  bool closed_form_pivots = true;
-
-  Sim(const Pro3Wheel& w, const StairProfile& s)
-      : wheel(w), stair(s), geom(build_stair(s)), body(body_of(w)), r2(w.r2_mm) {}
-
-  // Gap functions (positive = free), at pose p.
-  double gap_vertex_seg(const Pose& p, int v, int s) const {
-    const auto& q = geom.segs[static_cast<std::size_t>(s)];
-    return planar::dot(q.n, to_world(p, body.vertices[static_cast<std::size_t>(v)].b) - q.seg.a);
-  }
-  bool in_seg(const StairSeg& q, Vec2 w) const {
-    const double t = planar::dot(q.e, w - q.seg.a);
-    return t >= -1e-7 && t <= q.len + 1e-7;
-  }
-  double gap_arc_seg(const Pose& p, int k, int s) const {
-    const auto& q = geom.segs[static_cast<std::size_t>(s)];
-    const Vec2 c = to_world(p, body.arcs[static_cast<std::size_t>(k)].centre);
-    return planar::dot(q.n, c - q.seg.a) - r2;
-  }
-  bool arc_seg_valid(const Pose& p, int k, int s) const {
-    const auto& q = geom.segs[static_cast<std::size_t>(s)];
-    const auto& arc = body.arcs[static_cast<std::size_t>(k)];
-    const Vec2 c = to_world(p, arc.centre);
-    if (!in_seg(q, c - r2 * q.n)) return false;
-    const Vec2 dir = planar::rotate(-1.0 * q.n, -p.theta);
-    return arc.contains_angle(std::atan2(dir.y, dir.x), 1e-9);
-  }
-  double gap_corner_arc(const Pose& p, int c, int k) const {
-    const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-    return planar::norm(kb - body.arcs[static_cast<std::size_t>(k)].centre) - r2;
-  }
-  bool corner_arc_valid(const Pose& p, int c, int k) const {
-    const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-    const auto& arc = body.arcs[static_cast<std::size_t>(k)];
-    const Vec2 d = kb - arc.centre;
-    return arc.contains_angle(std::atan2(d.y, d.x), 1e-9);
-  }
-  double gap_corner_link(const Pose& p, int c, int k) const {
-    const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-    const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
-    return planar::cross(e, kb) / planar::norm(e);
-  }
-  bool corner_link_valid(const Pose& p, int c, int k) const {
-    const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-    const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
-    const double l = planar::norm(e);
-    const double t = planar::dot(e, kb) / l;
-    return t >= -1e-7 && t <= l + 1e-7;
-  }
-
-  // Signed gap of a contact pair of kind `kind` (positive = free).
-  double pair_gap(const Pose& p, EvKind kind, int a, int b, int side) const {
-    switch (kind) {
-      case EvKind::VertexSeg: return gap_vertex_seg(p, a, b);
-      case EvKind::ArcSeg:
-      case EvKind::Tangent: return gap_arc_seg(p, a, b);
-      case EvKind::CornerArc: return side * gap_corner_arc(p, b, a);
-      case EvKind::CornerLink: return side * gap_corner_link(p, b, a);
-      default: return 1.0;
-    }
-  }
-
-  bool is_current(EvKind kind, int a, int b) const {
-    auto same_kind = [](EvKind x, EvKind y) {
-      auto norm_kind = [](EvKind k) { return k == EvKind::Tangent ? EvKind::ArcSeg : k; };
-      return norm_kind(x) == norm_kind(y);
-    };
-    return same_kind(kind, cur_kind) && a == cur_a && b == cur_b;
-  }
-
-  // Pivot phases in closed form. Every point turns clockwise about the pivot P on a circle:
-  // W(d) = P + rho (cos(psi0 - d), sin(psi0 - d)). Each contact condition is then
-  // A cos(x) = B or A sin(x) = B in the rotation d (paper's no-slip assumption, section
-  // "Wheelbase Identification"); the first valid crossing in (0, limit] is kept.
-  template <typename Consider>
-  void closed_form_pivot_events(const ClimbPhase& ph, const Pose& p0, double limit,
-                                Consider&& consider) const {
-    const Vec2 P = ph.pivot;
-    const double two_pi = 2 * kPi;
-    auto norm_d = [&](double d) {
-      d = planar::wrap_2pi(d);
-      return d > two_pi - 1e-12 ? 0.0 : d;
-    };
-    const double reach = 2.0 * body.r_max + 1.0;
-    // Decreasing crossing of g(d) = k0 + rho cos(psi0 - d - nu): the solution with
-    // sin(psi0 - d - nu) < 0, i.e. psi0 - d - nu = -acos(c).
-    auto line_crossing = [&](Vec2 w0, Vec2 n, Vec2 a, double offset) -> double {
-      const Vec2 v = w0 - P;
-      const double rho = planar::norm(v);
-      if (rho < 1e-12) return kInf;
-      const double c = (offset - planar::dot(n, P - a)) / rho;
-      if (c < -1 || c > 1) return kInf;
-      const double psi0 = std::atan2(v.y, v.x), nu = std::atan2(n.y, n.x);
-      const double d = norm_d(psi0 - nu + std::acos(c));
-      // A pair touching now and separating has its decreasing root a full turn away.
-      if (d < 1e-12 && planar::dot(n, w0 - a) - offset > -kGapEps &&
-          std::sin(psi0 - nu) >= 0) return kInf;
-      return d;
-    };
-    for (int sgi = 0; sgi < static_cast<int>(geom.segs.size()); ++sgi) {
-      const auto& q = geom.segs[static_cast<std::size_t>(sgi)];
-      if (planar::distance(P, q.seg) > reach) continue;
-      for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
-        if (is_current(EvKind::VertexSeg, v, sgi)) continue;
-        const double d = line_crossing(to_world(p0, body.vertices[static_cast<std::size_t>(v)].b), q.n, q.seg.a, 0.0);
-        if (d <= limit && in_seg(q, to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(v)].b)))
-          consider({d, EvKind::VertexSeg, v, sgi, 1});
-      }
-      for (int k = 0; k < 3; ++k) {
-        if (cur_kind == EvKind::CornerArc && k == cur_a) {
-          const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
-          if (sgi == c.tread || sgi == c.riser) continue;  // touchdown handled above
-        }
-        if (cur_kind == EvKind::VertexSeg && sgi == cur_b) {
-          const auto& vv = body.vertices[static_cast<std::size_t>(cur_a)];
-          if (vv.spoke == k && vv.part != WheelPart::Hub) continue;
-        }
-        const double d = line_crossing(to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre), q.n, q.seg.a, r2);
-        if (d <= limit && arc_seg_valid(pose_at(ph, r2, d), k, sgi)) consider({d, EvKind::ArcSeg, k, sgi, 1});
-      }
-    }
-    for (int ci = 0; ci < static_cast<int>(geom.corners.size()); ++ci) {
-      const Vec2 K = geom.corners[static_cast<std::size_t>(ci)].p;
-      if (planar::norm(K - P) > reach) continue;
-      const Vec2 D = P - K;
-      const double delta = planar::norm(D), beta = std::atan2(D.y, D.x);
-      for (int k = 0; k < 3; ++k) {
-        // Corner on the arc's circle: |C(d) - K| = r2 with C(d) on a circle about P:
-        // delta rho cos(theta - beta) = (r2^2 - delta^2 - rho^2) / 2, theta = psi_c - d.
-        if (!is_current(EvKind::CornerArc, k, ci) && delta > 1e-12) {
-          const Vec2 v = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre) - P;
-          const double rho = planar::norm(v), psic = std::atan2(v.y, v.x);
-          if (rho > 1e-12) {
-            const double c = (r2 * r2 - delta * delta - rho * rho) / (2 * delta * rho);
-            if (c >= -1 && c <= 1) {
-              const double g0 = gap_corner_arc(p0, ci, k);
-              for (double sgn : {1.0, -1.0}) {
-                double d = norm_d(psic - (beta + sgn * std::acos(c)));
-                if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;  // the touch we start from
-                if (d <= limit && corner_arc_valid(pose_at(ph, r2, d), ci, k)) {
-                  consider({d, EvKind::CornerArc, k, ci, g0 >= 0 ? 1 : -1});
-                }
-              }
-            }
-          }
-        }
-        // Corner on the link's line (body frame): the corner turns counter-clockwise about
-        // the pivot's body point p: cross(e, p + R(d) w) = 0.
-        if (!is_current(EvKind::CornerLink, k, ci)) {
-          const Vec2 e0 = body.link_end[static_cast<std::size_t>(k)];
-          const Vec2 e = (1.0 / planar::norm(e0)) * e0;
-          const Vec2 pb = to_body(p0, P), w = to_body(p0, K) - pb;
-          const double wl = planar::norm(w);
-          if (wl > 1e-12) {
-            const double sv = -planar::cross(e, pb) / wl;
-            if (sv >= -1 && sv <= 1) {
-              const double om = std::atan2(w.y, w.x), ep = std::atan2(e.y, e.x);
-              const double g0 = gap_corner_link(p0, ci, k);
-              const double a0 = std::asin(sv);
-              for (double x : {a0, kPi - a0}) {
-                double d = norm_d(x - om + ep);
-                if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;
-                if (d <= limit && corner_link_valid(pose_at(ph, r2, d), ci, k))
-                  consider({d, EvKind::CornerLink, k, ci, g0 >= 0 ? 1 : -1});
-              }
-            }
-          }
-        }
-      }
-    }
-  }
-
-  // Earliest event of phase `ph` in (0, d_limit]; returns Event with d = inf if none.
-  Event next_event(const ClimbPhase& ph, double d_limit) const {
-    Event best;
-    auto consider = [&](Event e) {
-      if (e.d < best.d - 1e-12) best = e;
-    };
-    const double V = 3.0 * body.r_max + 2.0;
-    const Pose p0 = pose_at(ph, r2, 0.0);
-
-    // Closed-form events of the current contact.
-    if (ph.contact.rolling) {
-      // The contact runs counter-clockwise along the arc at 1 rad per rad of rotation.
-      const auto& arc = body.arcs[static_cast<std::size_t>(cur_a)];
-      const auto& q = geom.segs[static_cast<std::size_t>(cur_b)];
-      const Vec2 dir = planar::rotate(-1.0 * q.n, -p0.theta);
-      double off = arc.offset_of(std::atan2(dir.y, dir.x));
-      if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
-      consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
-      const Vec2 c0 = to_world(p0, arc.centre);
-      const double t = planar::dot(q.e, c0 - r2 * q.n - q.seg.a);
-      consider({std::max(0.0, (q.len - t) / r2), EvKind::SegEnd, cur_a, cur_b, 1});
-    } else {
-      // Pivot: an arc through the pivot becomes tangent to a segment through the pivot when
-      // the direction (arc centre - pivot), which turns clockwise at 1 rad/rad, is the
-      // segment's normal.
-      auto tangency = [&](int k, int s) {
-        const Vec2 c = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre);
-        const Vec2 v = c - ph.pivot;
-        const Vec2 n = geom.segs[static_cast<std::size_t>(s)].n;
-        double d = planar::wrap_2pi(std::atan2(v.y, v.x) - std::atan2(n.y, n.x));
-        if (d > 2 * kPi - 1e-10) d = 0;
-        // Only when the arc continues counter-clockwise from the pivot point (it will then
-        // roll forward): the pivot is not the arc's counter-clockwise end.
-        const auto& arc = body.arcs[static_cast<std::size_t>(k)];
-        const Vec2 pb = to_body(p0, ph.pivot) - arc.centre;
-        const double off = arc.offset_of(std::atan2(pb.y, pb.x));
-        const bool at_ccw_end = std::fabs(off - arc.sweep_rad) < 1e-9;
-        if (!at_ccw_end) consider({d, EvKind::Tangent, k, s, 1});
-      };
-      if (cur_kind == EvKind::CornerArc) {
-        const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
-        tangency(cur_a, c.tread);
-        tangency(cur_a, c.riser);
-      } else if (cur_kind == EvKind::VertexSeg) {
-        const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
-        if (v.part == WheelPart::Tip || v.part == WheelPart::Root) tangency(v.spoke, cur_b);
-      }
-    }
-    const double limit = std::min(d_limit, best.d);
-
-    if (!ph.contact.rolling && closed_form_pivots) {
-      closed_form_pivot_events(ph, p0, limit, consider);
-      return best;
-    }
-
-    // Root-isolated events, window by window.
-    for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
-      const double w1 = std::min(limit, w0 + kWindowRad);
-      const Pose pw = pose_at(ph, r2, w0);
-      const double reach = 1.5 * body.r_max + 1.0;
-      auto run = [&](EvKind kind, int a, int b, int side) {
-        if (is_current(kind, a, b)) return;
-        std::function<double(double)> f;
-        std::function<bool(double)> valid;
-        if (kind == EvKind::VertexSeg) {
-          f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, r2, d), a, b) ; };
-          valid = [&, a, b](double d) {
-            return in_seg(geom.segs[static_cast<std::size_t>(b)],
-                          to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(a)].b));
-          };
-        } else if (kind == EvKind::ArcSeg) {
-          f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, r2, d), a, b) ; };
-          valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, r2, d), a, b); };
-        } else if (kind == EvKind::CornerArc) {
-          f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, r2, d), b, a) ; };
-          valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, r2, d), b, a); };
-        } else {
-          f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, r2, d), b, a) ; };
-          valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, r2, d), b, a); };
-        }
-        const double d = first_root(f, valid, w0, w1, V);
-        if (d < kInf) consider({d, kind, a, b, side});
-      };
-      for (int s = 0; s < static_cast<int>(geom.segs.size()); ++s) {
-        const auto& q = geom.segs[static_cast<std::size_t>(s)];
-        if (planar::distance(pw.hub, q.seg) > reach) continue;
-        for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
-          // The rolling arc's own ends meet its line only at the closed-form ArcEnd event.
-          if (ph.contact.rolling && s == cur_b && body.vertices[static_cast<std::size_t>(v)].spoke == cur_a &&
-              body.vertices[static_cast<std::size_t>(v)].part != WheelPart::Hub)
-            continue;
-          run(EvKind::VertexSeg, v, s, 1);
-        }
-        for (int k = 0; k < 3; ++k) {
-          // Tangency of the pivoting arc to the pivot's own segments is closed-form above.
-          if (!ph.contact.rolling && cur_kind == EvKind::CornerArc && k == cur_a) {
-            const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
-            if (s == c.tread || s == c.riser) continue;
-          }
-          if (!ph.contact.rolling && cur_kind == EvKind::VertexSeg && s == cur_b) {
-            const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
-            if (v.spoke == k && v.part != WheelPart::Hub) continue;
-          }
-          run(EvKind::ArcSeg, k, s, 1);
-        }
-      }
-      for (int c = 0; c < static_cast<int>(geom.corners.size()); ++c) {
-        const Vec2 cp = geom.corners[static_cast<std::size_t>(c)].p;
-        if (planar::norm(cp - pw.hub) > reach) continue;
-        // Which side of the corner a feature starts on; a zero gap is resolved by a step ahead.
-        auto side_of = [&](auto gap) {
-          const double g0 = gap(pw);
-          if (g0 > 1e-9) return 1;
-          if (g0 < -1e-9) return -1;
-          return gap(pose_at(ph, r2, w0 + 1e-6)) >= 0 ? 1 : -1;
-        };
-        for (int k = 0; k < 3; ++k) {
-          run(EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }));
-          run(EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }));
-        }
-      }
-      if (best.d <= w1) break;
-    }
-    return best;
-  }
-};
+// Sampling steps of the bracketed searches (events.hpp, first_crossing): force limits along a
+// pivot or roll, a double slide, a drop. Roots are then bisected to the tolerances below.
+constexpr double kForceStepRad = 0.01;
+constexpr double kSlideStepRad = 0.002;
+constexpr double kDropStepMm = 0.25;
+constexpr double kAngleTolRad = 1e-11;
+constexpr double kDropTolMm = 1e-10;
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -533,13 +53,812 @@ std::string fmt(double v) {
   return s;
 }
 
-}  // namespace
-
-double stair_height_mm(const StairProfile& s, double x) {
-  if (x < 0) return 0;
-  const double k = std::floor(x / s.tread_mm) + 1;
-  return std::min(k, static_cast<double>(s.steps)) * s.riser_mm;
+ContactInfo info_of(const Scene& sc, const ContactPair& p, bool rolling) {
+  return {sc.wheel_part(p), sc.spoke(p), sc.stair_part(p), sc.stair_step(p), rolling};
 }
+
+bool on_riser(const Scene& sc, const ContactPair& p) {
+  return (p.kind == PairKind::VertexLine || p.kind == PairKind::CircleLine) &&
+         sc.stair.segs[ix(p.stair)].part == StairPart::Riser;
+}
+
+WheelPose wp(const PhasePose& p) { return {p.hub, p.theta_rad}; }
+
+// Side of a corner pair from the stair's own geometry: the solid at a nosing lies forward and
+// down, along s = (1, -1) / sqrt 2. The pair's side is +1 when the solid lies outside the arc's
+// circle (left of the link), i.e. where the corner was before it touched. Robust where the
+// gap itself is zero.
+int corner_side(const Scene& sc, const WheelPose& p, const ContactPair& q) {
+  const Vec2 K = sc.stair.corners[ix(q.stair)].p;
+  const Vec2 s{1.0, -1.0};
+  if (q.kind == PairKind::CornerCircle)
+    return planar::dot(K - climb::to_world(p, sc.wheel.arcs[ix(q.wheel)].centre), s) >= 0 ? 1 : -1;
+  return planar::cross(planar::rotate(sc.wheel.link_end[ix(q.wheel)], p.theta_rad), s) >= 0 ? 1 : -1;
+}
+int side_at(const Scene& sc, const WheelPose& p, ContactPair q) {
+  const double g = sc.gap(p, q);  // with side +1
+  if (std::fabs(g) > 1e-6) return g >= 0 ? 1 : -1;
+  return corner_side(sc, p, q);
+}
+
+// The climb in progress.
+struct Climber {
+  const Pro3Wheel& wheel;
+  const ClimbOptions& opt;
+  StairProfile st;
+  Scene scene;
+  EventSearch search;
+  double r2;
+  bool friction;
+  ClimbResult& res;
+  std::vector<ContactPair> current;  // pairs in force: 1 (pivot, roll, drop) or 2 (double slide)
+
+  Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, ClimbResult& r)
+      : wheel(w), opt(o), st(s), scene{wheel_features(w), build_stair(s)}, search(scene, o.closed_form_pivots),
+        r2(w.r2_mm), friction(o.contact == ContactModel::Friction), res(r) {}
+
+  void stop(const std::string& jam, const std::string& why, Vec2 hub, int step) {
+    res.status = "cannot_climb";
+    res.jam = jam;
+    res.reason = why;
+    res.where_x_mm = hub.x;
+    res.where_step = step;
+  }
+
+  // ---------------------------------------------------------------- phase construction
+
+  // A single-contact phase on pair `q` at pose `pe` (pivot about it, or roll when an arc is
+  // tangent to a face). Returns false when `q` cannot be a single contact here.
+  ClimbPhase single_phase(const PhasePose& pe, double phi, const ContactPair& q) const {
+    ClimbPhase nx;
+    nx.phi_start_rad = phi;
+    nx.hub_start = pe.hub;
+    nx.theta_start_rad = pe.theta_rad;
+    nx.pair = q;
+    if (q.kind == PairKind::CircleLine) {
+      const auto& seg = scene.stair.segs[ix(q.stair)];
+      const Vec2 c = climb::to_world(wp(pe), scene.wheel.arcs[ix(q.wheel)].centre);
+      nx.motion = MotionKind::Roll;
+      nx.contact = info_of(scene, q, true);
+      nx.roll_dir = {seg.n.y, -seg.n.x};
+      // Snap the centre onto the line's offset (removes the root tolerance).
+      nx.roll_centre_start = c - (planar::dot(seg.n, c - seg.seg.a) - r2) * seg.n;
+      nx.arc_centre_body = scene.wheel.arcs[ix(q.wheel)].centre;
+    } else {
+      nx.motion = MotionKind::Pivot;
+      nx.contact = info_of(scene, q, false);
+      nx.pivot = q.kind == PairKind::VertexLine ? climb::to_world(wp(pe), scene.wheel.vertices[ix(q.wheel)].b)
+                                                : scene.stair.corners[ix(q.stair)].p;
+    }
+    return nx;
+  }
+
+  // The vertex at the counter-clockwise end of arc k.
+  int arc_end_vertex(int k) const {
+    const Vec2 endb = scene.wheel.arcs[ix(k)].end_point();
+    int vi = -1;
+    for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v)
+      if (planar::norm(scene.wheel.vertices[ix(v)].b - endb) < 1e-9) vi = v;
+    return vi;
+  }
+
+  // Friction check of a single sticking contact at a pose.
+  ModeCheck stick_check(const PhasePose& p, const ContactPair& q) const {
+    return check_stick(p.hub, scene.frame(wp(p), q), opt.loads);
+  }
+
+  // Hub velocity and slip speeds of a double slide at a pose; false when degenerate.
+  bool slide_kinematics(const PhasePose& p, const ContactPair& a, const ContactPair& b, Vec2& v, double& sa,
+                        double& sb) const {
+    const auto fa = scene.frame(wp(p), a), fb = scene.frame(wp(p), b);
+    if (!double_slide_velocity(p.hub, fa, fb, v)) return false;
+    sa = planar::dot(fa.tangent, point_velocity(p.hub, v, fa.point));
+    sb = planar::dot(fb.tangent, point_velocity(p.hub, v, fb.point));
+    return true;
+  }
+
+  ModeCheck slide_check(const PhasePose& p, const ContactPair& a, double sa, const ContactPair& b, double sb) const {
+    return check_slide(p.hub, scene.frame(wp(p), a), sa, scene.frame(wp(p), b), sb, opt.loads);
+  }
+
+  // A pair not part of the new motion must come free: its gap a little later must not close.
+  bool separates(const ClimbPhase& nx, const ContactPair& o) const {
+    const PhasePose p = pose_at(nx, r2, 1e-6);  // 1e-6 rad of turn, or 1e-6 mm of drop
+    return search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9;
+  }
+
+  std::optional<ClimbPhase> double_phase(const PhasePose& pe, double phi, const ContactPair& a,
+                                         const ContactPair& b, std::string& why) const {
+    ClimbPhase nx;
+    nx.phi_start_rad = phi;
+    nx.hub_start = pe.hub;
+    nx.theta_start_rad = pe.theta_rad;
+    nx.motion = MotionKind::DoubleSlide;
+    nx.pair = a;
+    nx.pair2 = b;
+    nx.contact = info_of(scene, a, false);
+    nx.contact2 = info_of(scene, b, false);
+    nx.constraints = {slide_constraint(scene, a), slide_constraint(scene, b)};
+    nx.branch = branch_of(nx.constraints, pe.theta_rad, pe.hub);
+    // The closed-form hub must be the pose we are at.
+    Vec2 h;
+    if (!solve_slide_hub(nx.constraints, pe.theta_rad, nx.branch, h) || planar::norm(h - pe.hub) > 1e-6) {
+      why = "the two contact equations have no common solution here";
+      return std::nullopt;
+    }
+    Vec2 v;
+    double sa = 0, sb = 0;
+    if (!slide_kinematics(pe, a, b, v, sa, sb)) {
+      why = "the two contacts cannot both be kept (parallel normals)";
+      return std::nullopt;
+    }
+    // At a slip reversal one slip speed is zero: its direction is the one just ahead.
+    if (std::fabs(sa) < 1e-9 || std::fabs(sb) < 1e-9) {
+      const PhasePose ahead = pose_at(nx, r2, 1e-6);
+      double sa1 = 0, sb1 = 0;
+      if (!slide_kinematics(ahead, a, b, v, sa1, sb1)) sa1 = sb1 = 0;
+      if (std::fabs(sa) < 1e-9) sa = sa1;
+      if (std::fabs(sb) < 1e-9) sb = sb1;
+    }
+    if (std::fabs(sa) < 1e-12 || std::fabs(sb) < 1e-12) {
+      why = "one contact would have to stick while the other slides";
+      return std::nullopt;
+    }
+    const ModeCheck m = slide_check(pe, a, sa, b, sb);
+    if (!m.admissible) {
+      why = m.torque_ok ? "sliding on both needs a negative normal force" : "sliding on both needs more torque than the motor has";
+      return std::nullopt;
+    }
+    nx.slip_sign = {sa > 0 ? 1.0 : -1.0, sb > 0 ? 1.0 : -1.0};
+    return nx;
+  }
+
+  ClimbPhase drop_phase(const PhasePose& pe, double phi, const ContactPair& q) const {
+    ClimbPhase nx;
+    nx.phi_start_rad = nx.phi_end_rad = phi;
+    nx.hub_start = pe.hub;
+    nx.theta_start_rad = pe.theta_rad;
+    nx.motion = MotionKind::Drop;
+    nx.pair = q;
+    nx.contact = info_of(scene, q, false);
+    nx.drop_dir = {0, -1};
+    return nx;
+  }
+
+  // A drop down the riser face of pair `q`, if it is one and every other contact comes free.
+  std::optional<ClimbPhase> try_drop(const PhasePose& pe, double phi, const ContactPair& q,
+                                     const std::vector<ContactPair>& others) const {
+    if (!on_riser(scene, q)) return std::nullopt;
+    const ClimbPhase nx = drop_phase(pe, phi, q);
+    for (const auto& o : others)
+      if (!(o == q) && !separates(nx, o)) return std::nullopt;
+    return nx;
+  }
+
+  // ---------------------------------------------------------------- events of a phase
+
+  struct Ending {
+    enum Kind { None, Contact, Slip, Torque, Lift, SlipReverse, FeatureEnd, Singular } kind = None;
+    double d = kInf;
+    Event ev;          // Contact: the event (pair or ArcEnd / SegEnd / Tangent)
+    int which = -1;    // Lift / SlipReverse / FeatureEnd: index into `current`
+  };
+
+  // Force limits along a pivot or roll (friction model): the stick margin and the torque
+  // margin, bracketed; the phase statistics from the same samples.
+  Ending single_force_ending(ClimbPhase& ph, double limit) const {
+    Ending e;
+    const ContactPair q = current.front();
+    auto margins = [&](double d, bool record) {
+      const PhasePose p = pose_at(ph, r2, d);
+      const ModeCheck m = stick_check(p, q);
+      if (record && m.admissible) {
+        ph.max_friction_ratio = std::max(ph.max_friction_ratio, m.friction_ratio);
+        ph.max_torque_nmm = std::max(ph.max_torque_nmm, m.torque_nmm);
+        ph.max_push_n = std::max(ph.max_push_n, m.push_n);
+      }
+      return std::pair<double, double>{m.force_margin_n, m.torque_margin_nmm};
+    };
+    const int n = std::max(1, static_cast<int>(std::ceil(limit / kForceStepRad)));
+    double prev = 0;
+    auto [f0, t0] = margins(0.0, true);
+    (void)f0;
+    (void)t0;
+    for (int i = 1; i <= n; ++i) {
+      const double d = std::min(limit, limit * static_cast<double>(i) / n);
+      const auto [f, t] = margins(d, true);
+      const bool slip = !(f >= 0), torque = !(t >= 0);
+      if (slip || torque) {
+        auto root = [&](bool force) {
+          double lo = prev, hi = d;
+          while (hi - lo > kAngleTolRad) {
+            const double m = 0.5 * (lo + hi);
+            const auto mm = margins(m, false);
+            ((force ? mm.first : mm.second) >= 0 ? lo : hi) = m;
+          }
+          return hi;
+        };
+        const double ds = slip ? root(true) : kInf, dt = torque ? root(false) : kInf;
+        e.kind = ds <= dt ? Ending::Slip : Ending::Torque;
+        e.d = std::min(ds, dt);
+        return e;
+      }
+      prev = d;
+    }
+    return e;
+  }
+
+  // A double slide: sampled over d, every function that can end it is watched.
+  Ending slide_ending(ClimbPhase& ph) const {
+    Ending e;
+    const ContactPair a = current[0], b = current[1];
+    const double limit = kPi;
+    const double sa0 = ph.slip_sign[0], sb0 = ph.slip_sign[1];
+    // Candidate new contacts: every pair near the wheel, with its starting gap.
+    struct Watch {
+      ContactPair p;
+      double shift;
+    };
+    std::vector<Watch> watch;
+    const PhasePose p0 = pose_at(ph, r2, 0.0);
+    const double reach = 2.0 * scene.wheel.r_max + 1.0;
+    auto add = [&](ContactPair p) {
+      if (p == a || p == b) return;
+      const double g = scene.gap(wp(p0), p);
+      const double shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
+      watch.push_back({p, shift});
+    };
+    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
+      if (planar::distance(p0.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
+      for (int vtx = 0; vtx < static_cast<int>(scene.wheel.vertices.size()); ++vtx) add({PairKind::VertexLine, vtx, s, 1});
+      for (int k = 0; k < 3; ++k) add({PairKind::CircleLine, k, s, 1});
+    }
+    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
+      if (planar::norm(scene.stair.corners[ix(c)].p - p0.hub) > reach) continue;
+      for (int k = 0; k < 3; ++k) {
+        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
+          ContactPair q{kind, k, c, 1};
+          q.side = side_at(scene, wp(p0), q);
+          add(q);
+        }
+      }
+    }
+    // One evaluation of everything at d: returns false where the hub has no solution.
+    struct State {
+      bool solved = false;
+      double sa = 0, sb = 0, force = 0, torque = 0;
+      bool va = true, vb = true;
+      std::vector<double> gaps;
+    };
+    auto eval = [&](double d, bool record) {
+      State s;
+      const PhasePose p = pose_at(ph, r2, d);
+      Vec2 h;
+      s.solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, h);
+      if (!s.solved) return s;
+      Vec2 v;
+      if (!slide_kinematics(p, a, b, v, s.sa, s.sb)) {
+        s.solved = false;
+        return s;
+      }
+      const ModeCheck m = slide_check(p, a, sa0, b, sb0);
+      s.force = m.force_margin_n;
+      s.torque = m.torque_margin_nmm;
+      if (record && m.admissible) {
+        ph.max_friction_ratio = std::max(ph.max_friction_ratio, 1.0);
+        ph.max_torque_nmm = std::max(ph.max_torque_nmm, m.torque_nmm);
+        ph.max_push_n = std::max(ph.max_push_n, m.push_n);
+      }
+      s.va = scene.valid(wp(p), a);
+      s.vb = scene.valid(wp(p), b);
+      s.gaps.reserve(watch.size());
+      for (const auto& w : watch) s.gaps.push_back(scene.gap(wp(p), w.p) + w.shift);
+      return s;
+    };
+    State prev = eval(0.0, true);
+    double dprev = 0;
+    for (double d = kSlideStepRad;; d += kSlideStepRad) {
+      d = std::min(d, limit);
+      const State cur = eval(d, true);
+      // Which watched quantity ends the phase first in (dprev, d]?
+      auto bisect = [&](const std::function<double(double)>& f) {
+        double lo = dprev, hi = d;
+        while (hi - lo > kAngleTolRad) {
+          const double m = 0.5 * (lo + hi);
+          (f(m) > 0 ? lo : hi) = m;
+        }
+        return hi;
+      };
+      double best = kInf;
+      auto take = [&](Ending::Kind k, double at, int which, Event ev = {}) {
+        if (at < best) {
+          best = at;
+          e.kind = k;
+          e.d = at;
+          e.which = which;
+          e.ev = ev;
+        }
+      };
+      if (!cur.solved) {
+        take(Ending::Singular, bisect([&](double m) { return eval(m, false).solved ? 1.0 : -1.0; }), -1);
+      } else {
+        if (cur.sa * sa0 <= 0)
+          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sa * sa0; }), 0);
+        if (cur.sb * sb0 <= 0)
+          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sb * sb0; }), 1);
+        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return eval(m, false).force; }), -1);
+        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return eval(m, false).torque; }), -1);
+        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).va ? 1.0 : -1.0; }), 0);
+        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).vb ? 1.0 : -1.0; }), 1);
+        for (std::size_t j = 0; j < watch.size(); ++j) {
+          if (prev.solved && j < prev.gaps.size() && prev.gaps[j] > 0 && cur.gaps[j] <= 0) {
+            const double at = bisect([&](double m) { return eval(m, false).gaps[j]; });
+            const PhasePose pr = pose_at(ph, r2, at);
+            if (!scene.valid(wp(pr), watch[j].p)) continue;
+            Event ev;
+            ev.d = at;
+            ev.kind = kind_of(watch[j].p.kind);
+            ev.a = watch[j].p.wheel;
+            ev.b = watch[j].p.stair;
+            ev.side = watch[j].p.side;
+            take(Ending::Contact, at, -1, ev);
+          }
+        }
+      }
+      if (best < kInf) return e;
+      if (d >= limit) break;
+      // Slip distance (trapezoid) over the step.
+      ph.slip_mm += 0.5 * (std::fabs(prev.sa) + std::fabs(cur.sa) + std::fabs(prev.sb) + std::fabs(cur.sb)) *
+                    (d - dprev);
+      prev = cur;
+      dprev = d;
+    }
+    e.d = limit;
+    return e;
+  }
+
+  // A drop straight down along a riser face: the first other pair to touch.
+  Ending drop_ending(ClimbPhase& ph) const {
+    Ending e;
+    const ContactPair q = current.front();
+    const double limit = 2.0 * scene.wheel.r_max + st.riser_mm + 1.0;
+    const PhasePose p0 = pose_at(ph, r2, 0.0);
+    struct Watch {
+      ContactPair p;
+      double shift;
+    };
+    std::vector<Watch> watch;
+    const double reach = 2.0 * scene.wheel.r_max + st.riser_mm + 1.0;
+    auto add = [&](ContactPair p) {
+      if (p == q) return;
+      const double g = scene.gap(wp(p0), p);
+      const double shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
+      watch.push_back({p, shift});
+    };
+    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
+      if (planar::distance(p0.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
+      for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v) add({PairKind::VertexLine, v, s, 1});
+      for (int k = 0; k < 3; ++k) add({PairKind::CircleLine, k, s, 1});
+    }
+    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
+      if (planar::norm(scene.stair.corners[ix(c)].p - p0.hub) > reach) continue;
+      for (int k = 0; k < 3; ++k)
+        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
+          ContactPair p{kind, k, c, 1};
+          p.side = side_at(scene, wp(p0), p);
+          add(p);
+        }
+    }
+    double best = kInf;
+    for (const auto& w : watch) {
+      auto f = [&](double s) { return scene.gap(wp(pose_at(ph, r2, s)), w.p) + w.shift; };
+      const double at = first_crossing(f, 0.0, std::min(best, limit), kDropStepMm, kDropTolMm);
+      if (at < best && scene.valid(wp(pose_at(ph, r2, at)), w.p)) {
+        best = at;
+        e.kind = Ending::Contact;
+        e.d = at;
+        e.ev = Event{at, kind_of(w.p.kind), w.p.wheel, w.p.stair, w.p.side};
+      }
+    }
+    return e;
+  }
+
+  // ---------------------------------------------------------------- transitions (friction)
+
+  // Every pair touching the wheel at pose `pe` (|gap| <= 1e-6 mm, on both features). Corner
+  // pairs take their side from `before`, a pose just before the event.
+  std::vector<ContactPair> touching(const PhasePose& pe, const PhasePose& before) const {
+    std::vector<ContactPair> out;
+    const double reach = 2.0 * scene.wheel.r_max + 1.0;
+    auto consider = [&](ContactPair p) {
+      if (std::fabs(scene.gap(wp(pe), p)) <= 1e-6 && scene.valid(wp(pe), p)) out.push_back(p);
+    };
+    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
+      if (planar::distance(pe.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
+      for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v) consider({PairKind::VertexLine, v, s, 1});
+      for (int k = 0; k < 3; ++k) consider({PairKind::CircleLine, k, s, 1});
+    }
+    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
+      if (planar::norm(scene.stair.corners[ix(c)].p - pe.hub) > reach) continue;
+      for (int k = 0; k < 3; ++k)
+        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
+          ContactPair p{kind, k, c, 1};
+          p.side = side_at(scene, wp(before), p);
+          consider(p);
+        }
+    }
+    return out;
+  }
+
+  // The next motion when the contact set changes at pose `pe` (friction model). Candidates,
+  // in order: one touching pair alone (sticking; the others come free), two touching pairs
+  // sliding together (the others come free), a drop down a riser face. `preferred` (the
+  // contact just made) is tried first in each group; `exclude` is the motion just left.
+  std::optional<ClimbPhase> choose(const PhasePose& pe, const PhasePose& before, double phi,
+                                   std::vector<ContactPair> extra, const std::optional<ContactPair>& preferred,
+                                   const std::function<bool(const ClimbPhase&)>& exclude, std::string& why) {
+    std::vector<ContactPair> T = touching(pe, before);
+    auto add = [&](const ContactPair& p) {
+      if (std::find(T.begin(), T.end(), p) == T.end()) T.push_back(p);
+    };
+    for (const auto& p : extra) add(p);
+    if (preferred) {
+      add(*preferred);
+      std::stable_partition(T.begin(), T.end(), [&](const ContactPair& p) { return p == *preferred; });
+    }
+    std::string why_single, why_double;
+    auto all_free = [&](const ClimbPhase& nx, std::initializer_list<const ContactPair*> keep) {
+      for (const auto& o : T) {
+        bool kept = false;
+        for (const ContactPair* k : keep) kept = kept || o == *k;
+        if (!kept && !separates(nx, o)) return false;
+      }
+      return true;
+    };
+    for (const auto& q : T) {
+      const ClimbPhase nx = single_phase(pe, phi, q);
+      if (exclude(nx)) continue;
+      if (!all_free(nx, {&q})) {
+        if (std::getenv("WHEELLEG_CLIMB_TRACE")) std::fprintf(stderr, "  single %s: another penetrates\n", scene.kind(q).c_str());
+        if (why_single.empty()) why_single = scene.kind(q) + " cannot take over alone without another contact penetrating";
+        continue;
+      }
+      const ModeCheck m = stick_check(pe, q);
+      if (m.admissible) return nx;
+      if (why_single.empty() || (preferred && q == *preferred))
+        why_single = !m.torque_ok ? scene.kind(q) + " alone needs " + fmt(m.torque_nmm / 1000.0) +
+                                        " N m of drive torque, above the motor's " +
+                                        fmt(opt.loads.torque_limit_nmm / 1000.0) + " N m"
+                                  : scene.kind(q) + " alone needs friction ratio " + fmt(m.needed_ratio) + " (mu " +
+                                        fmt(opt.loads.mu) + ")";
+    }
+    for (std::size_t i = 0; i < T.size(); ++i)
+      for (std::size_t j = i + 1; j < T.size(); ++j) {
+        std::string w;
+        auto nx = double_phase(pe, phi, T[i], T[j], w);
+        if (!nx) {
+          if (std::getenv("WHEELLEG_CLIMB_TRACE"))
+            std::fprintf(stderr, "  double %s+%s: %s\n", scene.kind(T[i]).c_str(), scene.kind(T[j]).c_str(), w.c_str());
+          if (why_double.empty()) why_double = "sliding on " + scene.kind(T[i]) + " and " + scene.kind(T[j]) + ": " + w;
+          continue;
+        }
+        if (exclude(*nx)) continue;
+        if (all_free(*nx, {&T[i], &T[j]})) return nx;
+        if (std::getenv("WHEELLEG_CLIMB_TRACE")) {
+          for (const auto& o : T)
+            if (!(o == T[i]) && !(o == T[j]) && !separates(*nx, o))
+              std::fprintf(stderr, "  double %s+%s: %s penetrates\n", scene.kind(T[i]).c_str(), scene.kind(T[j]).c_str(), scene.kind(o).c_str());
+        }
+        if (why_double.empty()) why_double = "sliding on " + scene.kind(T[i]) + " and " + scene.kind(T[j]) + " makes a third contact penetrate";
+      }
+    for (const auto& q : T) {
+      if (!on_riser(scene, q)) continue;
+      const ClimbPhase nx = drop_phase(pe, phi, q);
+      if (exclude(nx)) continue;
+      if (all_free(nx, {&q})) return nx;
+    }
+    why = why_single + (why_double.empty() ? "" : "; " + why_double);
+    return std::nullopt;
+  }
+
+  // ---------------------------------------------------------------- the run
+
+  void run() {
+    const double L = st.tread_mm;
+    const double rmax = wheel.max_radius_mm;
+    ClimbPhase ph;
+    ph.phi_start_rad = 0;
+    ph.theta_start_rad = opt.initial_angle_rad;
+    // Start: hub above the approach, the wheel resting on its lowest point.
+    {
+      const double hx = -st.approach_mm + rmax + 1.0;
+      const WheelPose p{{hx, 0}, opt.initial_angle_rad};
+      double low = kInf;
+      int low_v = -1, low_arc = -1;
+      for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v) {
+        const double y = climb::to_world(p, scene.wheel.vertices[ix(v)].b).y;
+        if (y < low - 1e-12) { low = y; low_v = v; low_arc = -1; }
+      }
+      for (int k = 0; k < 3; ++k) {
+        const auto& arc = scene.wheel.arcs[ix(k)];
+        const Vec2 dir = planar::rotate({0, -1}, -p.theta_rad);
+        if (arc.contains_angle(std::atan2(dir.y, dir.x))) {
+          const double y = climb::to_world(p, arc.centre).y - r2;
+          if (y < low - 1e-12) { low = y; low_arc = k; low_v = -1; }
+        }
+      }
+      ph.hub_start = {hx, -low};
+      const WheelPose p1{ph.hub_start, opt.initial_angle_rad};
+      if (low_arc >= 0) {
+        ph.motion = MotionKind::Roll;
+        ph.pair = {PairKind::CircleLine, low_arc, 0, 1};
+        ph.contact = {WheelPart::Arc, low_arc, StairPart::Ground, 0, true};
+        ph.roll_dir = {1, 0};
+        ph.arc_centre_body = scene.wheel.arcs[ix(low_arc)].centre;
+        ph.roll_centre_start = climb::to_world(p1, ph.arc_centre_body);
+        search.set_current(EvKind::ArcSeg, low_arc, 0, 1);
+      } else {
+        const auto& v = scene.wheel.vertices[ix(low_v)];
+        ph.motion = MotionKind::Pivot;
+        ph.pair = {PairKind::VertexLine, low_v, 0, 1};
+        ph.contact = {v.part, v.spoke, StairPart::Ground, 0, false};
+        ph.pivot = climb::to_world(p1, v.b);
+        search.set_current(EvKind::VertexSeg, low_v, 0, 1);
+      }
+      current = {ph.pair};
+    }
+
+    const double x_finish = (st.steps - 1) * L + 2 * rmax;
+    // "No progress" cap on the rotation. A revolution carries the hub roughly three tip chords
+    // (about 5 rmax) forward, so one revolution per rmax of path is a wide margin that still
+    // scales with long treads; plus the per-step allowance.
+    const double path_mm = st.approach_mm + st.steps * std::hypot(L, st.riser_mm) + 2 * rmax;
+    const double phi_cap = 2 * kPi * (st.steps + 3) + 2 * kPi * path_mm / rmax;
+    double next_steady_check = 4 * kPi / 3;
+    auto hub_now = [&](double phi) { return res.hub_at(phi); };
+    for (int guard = 0;; ++guard) {
+      if (guard > (friction ? 400 : 200) * (st.steps + 2)) {
+        stop("no_progress", "no progress: too many contact changes", ph.hub_start, ph.contact.step);
+        break;
+      }
+      // ---- how this phase ends
+      Ending end;
+      if (ph.motion == MotionKind::Pivot || ph.motion == MotionKind::Roll) {
+        const double d_limit = ph.motion == MotionKind::Roll ? 2 * kPi : kPi;
+        const Event ev = search.next_event(ph, d_limit);
+        if (ev.d < kInf) {
+          end.kind = Ending::Contact;
+          end.d = ev.d;
+          end.ev = ev;
+        }
+        if (friction) {
+          const Ending fe = single_force_ending(ph, std::min(end.d, d_limit));
+          if (fe.kind != Ending::None && fe.d < end.d) end = fe;
+        }
+        if (end.kind == Ending::None) {
+          ph.phi_end_rad = ph.phi_start_rad + d_limit;
+          res.phases.push_back(ph);
+          stop("no_support",
+               "the wheel turns half a revolution about its " + ph.contact.kind() +
+                   " contact without finding another support",
+               ph.hub_start, ph.contact.step);
+          break;
+        }
+      } else if (ph.motion == MotionKind::DoubleSlide) {
+        end = slide_ending(ph);
+      } else {
+        end = drop_ending(ph);
+        if (end.kind == Ending::None) {
+          res.phases.push_back(ph);
+          stop("no_support", "the wheel drops down the riser face of step " + std::to_string(ph.contact.step) +
+                                 " and finds no support", ph.hub_start, ph.contact.step);
+          break;
+        }
+      }
+      static const char* const kEnded[] = {"limit", "contact", "slip", "torque", "lift", "slip_reversal",
+                                           "feature_end", "singular"};
+      ph.ended_by = kEnded[end.kind];
+      if (ph.motion == MotionKind::Drop) {
+        ph.drop_mm = end.d;
+        ph.phi_end_rad = ph.phi_start_rad;
+        ph.slip_mm = end.d;
+      } else {
+        ph.phi_end_rad = ph.phi_start_rad + end.d;
+      }
+      res.phases.push_back(ph);
+      const PhasePose pe = pose_at(ph, r2, end.d);
+      if (pe.hub.x >= x_finish) break;
+      if (ph.phi_end_rad > phi_cap) {
+        stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
+                                " deg without reaching the landing", pe.hub, ph.contact.step);
+        break;
+      }
+      res.steps_simulated = std::max(res.steps_simulated, static_cast<int>(std::floor(pe.hub.x / L)) + 1);
+      if (opt.until_steady && ph.phi_end_rad >= next_steady_check) {
+        next_steady_check = ph.phi_end_rad + kPi / 3;
+        if (repeats_over_two_cycles(hub_now, ph.phi_end_rad, opt.output_step_rad, L, st.riser_mm,
+                                    opt.steady_tol_mm) &&
+            pe.hub.x > 2 * L)
+          break;
+      }
+      // ---- what comes next
+      if (!(friction ? next_friction(ph, pe, end) : next_rigid(ph, pe, end))) break;
+    }
+  }
+
+  // The paper's rule (rigid contacts): the next contact takes over; a riser face jams.
+  bool next_rigid(ClimbPhase& ph, const PhasePose& pe, const Ending& end) {
+    const Event& ev = end.ev;
+    const double H = st.riser_mm;
+    ClimbPhase nx;
+    nx.phi_start_rad = ph.phi_end_rad;
+    nx.hub_start = pe.hub;
+    nx.theta_start_rad = pe.theta_rad;
+    auto seg_of = [&](int s) -> const StairSeg& { return scene.stair.segs[ix(s)]; };
+    auto riser_stop = [&](const std::string& what, int s, Vec2 at) {
+      const auto& q = seg_of(s);
+      res.riser_hit = true;
+      res.riser_clearance_step = q.step;
+      stop("riser_face",
+           what + " hits the riser face of step " + std::to_string(q.step) + " at " + fmt(at.y - q.seg.a.y) +
+               " mm above its foot (riser " + fmt(H) + " mm): the wheel jams",
+           pe.hub, q.step);
+    };
+    EvKind nkind = ev.kind;
+    int na = ev.a, nb = ev.b, nside = ev.side;
+    if (ev.kind == EvKind::VertexSeg) {
+      const auto& v = scene.wheel.vertices[ix(ev.a)];
+      const Vec2 w = climb::to_world(wp(pe), v.b);
+      if (seg_of(ev.b).part == StairPart::Riser) {
+        riser_stop("spoke " + std::to_string(v.spoke) + "'s " + to_string(v.part), ev.b, w);
+        return false;
+      }
+      nx.motion = MotionKind::Pivot;
+      nx.contact = {v.part, v.spoke, seg_of(ev.b).part, seg_of(ev.b).step, false};
+      nx.pivot = w;
+    } else if (ev.kind == EvKind::ArcSeg || ev.kind == EvKind::Tangent) {
+      const auto& q = seg_of(ev.b);
+      const Vec2 c = climb::to_world(wp(pe), scene.wheel.arcs[ix(ev.a)].centre);
+      if (q.part == StairPart::Riser) {
+        riser_stop("the arc of spoke " + std::to_string(ev.a), ev.b, c - r2 * q.n);
+        return false;
+      }
+      nx.motion = MotionKind::Roll;
+      nx.contact = {WheelPart::Arc, ev.a, q.part, q.step, true};
+      nx.roll_dir = {q.n.y, -q.n.x};
+      // Snap the centre onto the line's offset (removes the root tolerance).
+      nx.roll_centre_start = c - (planar::dot(q.n, c - q.seg.a) - r2) * q.n;
+      nx.arc_centre_body = scene.wheel.arcs[ix(ev.a)].centre;
+      nkind = EvKind::ArcSeg;
+    } else if (ev.kind == EvKind::CornerArc || ev.kind == EvKind::CornerLink) {
+      const auto& c = scene.stair.corners[ix(ev.b)];
+      nx.motion = MotionKind::Pivot;
+      nx.contact = {ev.kind == EvKind::CornerArc ? WheelPart::Arc : WheelPart::Link, ev.a, StairPart::Nosing, c.step, false};
+      nx.pivot = c.p;
+    } else if (ev.kind == EvKind::ArcEnd) {
+      // The rolling contact reached the arc's counter-clockwise end: pivot on that vertex.
+      const int vi = arc_end_vertex(ev.a);
+      const auto& v = scene.wheel.vertices[ix(vi)];
+      nx.motion = MotionKind::Pivot;
+      nx.contact = {v.part, v.spoke, seg_of(ev.b).part, seg_of(ev.b).step, false};
+      nx.pivot = climb::to_world(wp(pe), v.b);
+      nkind = EvKind::VertexSeg;
+      na = vi;
+    } else {  // SegEnd: rolled off the end of a segment
+      stop("rolled_off", "the wheel rolled off the end of the " + to_string(seg_of(ev.b).part), pe.hub,
+           seg_of(ev.b).step);
+      return false;
+    }
+    // The old contact must come free under the new motion, else the wheel is wedged.
+    const double old_gap = search.pair_gap(pose_at(nx, r2, 1e-6), search.cur_kind, search.cur_a, search.cur_b, search.cur_side);
+    const bool old_is_roll = ph.contact.rolling;
+    if (!old_is_roll && old_gap < -1e-9) {
+      stop("wedged", "the wheel is wedged between its " + ph.contact.kind() + " and " + nx.contact.kind() +
+                         " contacts (step " + std::to_string(nx.contact.step) + ")",
+           pe.hub, nx.contact.step);
+      return false;
+    }
+    if (old_is_roll && old_gap < -1e-9 && ev.kind != EvKind::ArcEnd) {
+      stop("wedged", "the wheel is wedged between its rolling " + ph.contact.kind() + " and " + nx.contact.kind() +
+                         " contacts (step " + std::to_string(nx.contact.step) + ")",
+           pe.hub, nx.contact.step);
+      return false;
+    }
+    search.set_current(nkind, na, nb, nside);
+    nx.pair = pair_of(Event{0, nkind, na, nb, nside});
+    current = {nx.pair};
+    ph = nx;
+    return true;
+  }
+
+  void enter(ClimbPhase& ph, const ClimbPhase& nx) {
+    if (nx.motion == MotionKind::DoubleSlide) {
+      current = {nx.pair, nx.pair2};
+      ++res.slide_phases;
+    } else {
+      current = {nx.pair};
+      if (nx.motion == MotionKind::Drop) ++res.drop_phases;
+      search.set_current(kind_of(nx.pair.kind), nx.pair.wheel, nx.pair.stair, nx.pair.side);
+    }
+    ph = nx;
+  }
+
+  // The friction model's transitions.
+  bool next_friction(ClimbPhase& ph, const PhasePose& pe, const Ending& end) {
+    const double phi = ph.phi_end_rad;
+    const bool drop = ph.motion == MotionKind::Drop;
+    const PhasePose before = pose_at(ph, r2, std::max(0.0, end.d - (drop ? 1e-4 : 1e-6)));
+    std::string why;
+    auto step_of = [&](const ContactPair& p) { return scene.stair_step(p); };
+    auto same_motion = [&](const ClimbPhase& nx) {
+      if (nx.motion != ph.motion) return false;
+      if (nx.motion == MotionKind::DoubleSlide)
+        return ((nx.pair == ph.pair && nx.pair2 == ph.pair2) || (nx.pair == ph.pair2 && nx.pair2 == ph.pair)) &&
+               end.kind != Ending::SlipReverse && end.kind != Ending::Contact;
+      return nx.pair == ph.pair && end.kind != Ending::Contact;
+    };
+    std::optional<ContactPair> preferred;
+    std::vector<ContactPair> extra = current;
+    switch (end.kind) {
+      case Ending::Contact: {
+        const Event& ev = end.ev;
+        if (ev.kind == EvKind::SegEnd) {
+          const auto& q = scene.stair.segs[ix(ev.b)];
+          stop("rolled_off", "the wheel rolled off the end of the " + to_string(q.part), pe.hub, q.step);
+          return false;
+        }
+        if (ev.kind == EvKind::ArcEnd) {
+          // The rolling contact reached the arc's end: the end vertex on the same face.
+          preferred = ContactPair{PairKind::VertexLine, arc_end_vertex(ev.a), ev.b, 1};
+          extra = {*preferred};
+        } else {
+          preferred = pair_of(ev);
+          if (on_riser(scene, *preferred)) ++res.riser_contacts;
+        }
+        break;
+      }
+      case Ending::Torque: {
+        stop("torque",
+             "the drive torque needed on the " + scene.kind(current.front()) + " contact (step " +
+                 std::to_string(step_of(current.front())) + ") reaches the motor limit of " +
+                 fmt(opt.loads.torque_limit_nmm / 1000.0) + " N m",
+             pe.hub, step_of(current.front()));
+        return false;
+      }
+      case Ending::None:
+        stop("no_progress", "the wheel spins on its " + scene.kind(current[0]) + " and " + scene.kind(current[1]) +
+                                " contacts without progress", pe.hub, step_of(current[1]));
+        return false;
+      case Ending::FeatureEnd:
+        // A sliding arc contact reached an end of the arc: that vertex slides on in its place.
+        if (current[ix(end.which)].kind == PairKind::CircleLine) {
+          const ContactPair s = current[ix(end.which)];
+          for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v)
+            if (scene.wheel.vertices[ix(v)].spoke == s.wheel && scene.wheel.vertices[ix(v)].part != WheelPart::Hub)
+              extra.push_back({PairKind::VertexLine, v, s.stair, 1});
+        }
+        break;
+      default:
+        break;
+    }
+    const std::optional<ClimbPhase> nx = choose(pe, before, phi, extra, preferred, same_motion, why);
+    if (!nx) {
+      const ContactPair at = preferred ? *preferred : current.back();
+      static const char* const kWhat[] = {"", "a new contact", "friction running out", "the torque limit",
+                                          "a contact lifting off", "a contact reversing its slip",
+                                          "a sliding contact running off its end", "the contacts locking"};
+      stop(end.kind == Ending::Slip ? "slip" : (on_riser(scene, at) ? "riser_face" : "wedged"),
+           std::string("no admissible motion after ") + kWhat[end.kind] + " (" + scene.kind(at) + ", step " +
+               std::to_string(step_of(at)) + "): " + why,
+           pe.hub, step_of(at));
+      return false;
+    }
+    enter(ph, *nx);
+    return true;
+  }
+};
+
+}  // namespace
 
 WorldWheel wheel_in_world(const Pro3Wheel& wheel, Vec2 hub, double theta) {
   WorldWheel w;
@@ -558,6 +877,7 @@ Vec2 ClimbResult::hub_at(double phi) const {
   auto it = std::upper_bound(phases.begin(), phases.end(), phi,
                              [](double v, const ClimbPhase& p) { return v < p.phi_start_rad; });
   const ClimbPhase& ph = it == phases.begin() ? phases.front() : *(it - 1);
+  if (ph.motion == MotionKind::Drop) return pose_at(ph, wheel.r2_mm, ph.drop_mm).hub;
   return pose_at(ph, wheel.r2_mm, phi - ph.phi_start_rad).hub;
 }
 
@@ -567,182 +887,47 @@ double ClimbResult::theta_at(double phi) const {
 }
 
 // Paper, section "Wheelbase Identification": "We assume there is no slippage between the
-// spokes and the stairs" - the wheel turns about its current contact point; the stair is the
-// paper's parallel stair of tread L_s and riser H_s (section "Work Scenario Definition").
-ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
-                           const ClimbOptions& opt) {
+// spokes and the stairs" (ContactModel::Rigid); ContactModel::Friction keeps that rule while
+// Coulomb friction can carry it (docs/paper-notes.md §15). The stair is the paper's parallel
+// stair of tread L_s and riser H_s (section "Work Scenario Definition").
+ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in, const ClimbOptions& opt) {
   auto bad = [](double v) { return !std::isfinite(v) || v <= 0; };
   if (bad(stair_in.tread_mm) || bad(stair_in.riser_mm) || stair_in.steps < 1 ||
       !std::isfinite(stair_in.approach_mm) || !std::isfinite(stair_in.landing_mm) ||
       stair_in.approach_mm < 0 || stair_in.landing_mm < 0 || bad(opt.output_step_rad))
     throw std::invalid_argument("simulate_climb: stair sizes must be finite and positive");
+  if (opt.contact == ContactModel::Friction && (opt.loads.cases.empty() || !(opt.loads.mu > 0)))
+    throw std::invalid_argument("simulate_climb: the friction model needs mu > 0 and load cases");
   ClimbResult res;
   res.wheel = wheel;
+  res.contact_model = opt.contact;
+  res.loads = opt.loads;
   StairProfile st = stair_in;
   const double rmax = wheel.max_radius_mm;
   if (st.approach_mm == 0) st.approach_mm = 2 * rmax + 50;
   if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * rmax;
   res.stair = st;
-  Sim sim(wheel, st);
-  sim.closed_form_pivots = opt.closed_form_pivots;
   const double L = st.tread_mm, H = st.riser_mm;
   const double r2 = wheel.r2_mm;
 
-  // Start: hub above the approach, the wheel resting on its lowest point.
-  ClimbPhase ph;
-  ph.phi_start_rad = 0;
-  ph.theta_start_rad = opt.initial_angle_rad;
-  {
-    const double hx = -st.approach_mm + rmax + 1.0;
-    Pose p{{hx, 0}, opt.initial_angle_rad, {}};
-    double low = kInf;
-    int low_v = -1, low_arc = -1;
-    for (int v = 0; v < static_cast<int>(sim.body.vertices.size()); ++v) {
-      const double y = to_world(p, sim.body.vertices[static_cast<std::size_t>(v)].b).y;
-      if (y < low - 1e-12) { low = y; low_v = v; low_arc = -1; }
-    }
-    for (int k = 0; k < 3; ++k) {
-      const auto& arc = sim.body.arcs[static_cast<std::size_t>(k)];
-      const Vec2 dir = planar::rotate({0, -1}, -p.theta);
-      if (arc.contains_angle(std::atan2(dir.y, dir.x))) {
-        const double y = to_world(p, arc.centre).y - r2;
-        if (y < low - 1e-12) { low = y; low_arc = k; low_v = -1; }
-      }
-    }
-    ph.hub_start = {hx, -low};
-    p.hub = ph.hub_start;
-    if (low_arc >= 0) {
-      ph.contact = {WheelPart::Arc, low_arc, StairPart::Ground, 0, true};
-      ph.roll_dir = {1, 0};
-      ph.arc_centre_body = sim.body.arcs[static_cast<std::size_t>(low_arc)].centre;
-      ph.roll_centre_start = to_world(p, ph.arc_centre_body);
-      sim.cur_kind = EvKind::ArcSeg;
-      sim.cur_a = low_arc;
-    } else {
-      const auto& v = sim.body.vertices[static_cast<std::size_t>(low_v)];
-      ph.contact = {v.part, v.spoke, StairPart::Ground, 0, false};
-      ph.pivot = to_world(p, v.b);
-      sim.cur_kind = EvKind::VertexSeg;
-      sim.cur_a = low_v;
-    }
-    sim.cur_b = 0;
+  Climber climber(wheel, opt, st, res);
+  climber.run();
+  if (std::getenv("WHEELLEG_CLIMB_TRACE")) {
+    for (const auto& p : res.phases)
+      std::fprintf(stderr, "phase %-12s %s%s%s phi %.4f..%.4f hub (%.3f, %.3f) drop %.3f slip %.3f ratio %.3f ended by %s\n",
+                   to_string(p.motion).c_str(), climber.scene.kind(p.pair).c_str(),
+                   p.motion == MotionKind::DoubleSlide ? " + " : "",
+                   p.motion == MotionKind::DoubleSlide ? climber.scene.kind(p.pair2).c_str() : "",
+                   rad_to_deg(p.phi_start_rad), rad_to_deg(p.phi_end_rad), p.hub_start.x, p.hub_start.y, p.drop_mm,
+                   p.slip_mm, p.max_friction_ratio, p.ended_by.c_str());
   }
 
-  const double x_finish = (st.steps - 1) * L + 2 * rmax;
-  int jam_riser_step = 0;  // step whose riser face a spoke hit (0 = none)
-  // "No progress" cap on the rotation. A revolution carries the hub roughly three tip chords
-  // (about 5 rmax) forward, so one revolution per rmax of path is a wide margin that still
-  // scales with long treads; plus the per-step allowance.
-  const double path_mm = st.approach_mm + st.steps * std::hypot(L, st.riser_mm) + 2 * rmax;
-  const double phi_cap = 2 * kPi * (st.steps + 3) + 2 * kPi * path_mm / rmax;
-  auto stop = [&](const std::string& why, double x) {
-    res.status = "cannot_climb";
-    res.reason = why;
-    res.where_x_mm = x;
-  };
-  for (int guard = 0;; ++guard) {
-    if (guard > 200 * (st.steps + 2)) { stop("no progress: too many contact changes", ph.hub_start.x); break; }
-    const double d_limit = ph.contact.rolling ? 2 * kPi : kPi;
-    const Event ev = sim.next_event(ph, d_limit);
-    if (!(ev.d < kInf)) {
-      ph.phi_end_rad = ph.phi_start_rad + d_limit;
-      res.phases.push_back(ph);
-      stop("the wheel turns half a revolution about its " + ph.contact.kind() +
-               " contact without finding another support",
-           ph.hub_start.x);
-      break;
-    }
-    ph.phi_end_rad = ph.phi_start_rad + ev.d;
-    res.phases.push_back(ph);
-    const Pose pe = pose_at(ph, r2, ev.d);
-    if (pe.hub.x >= x_finish) break;
-    if (ph.phi_end_rad > phi_cap) {
-      stop("no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
-               " deg without reaching the landing",
-           pe.hub.x);
-      break;
-    }
-    // Build the next phase.
-    ClimbPhase nx;
-    nx.phi_start_rad = ph.phi_end_rad;
-    nx.hub_start = pe.hub;
-    nx.theta_start_rad = pe.theta;
-    auto seg_of = [&](int s) -> const StairSeg& { return sim.geom.segs[static_cast<std::size_t>(s)]; };
-    auto riser_stop = [&](const std::string& what, int s, Vec2 at) {
-      const auto& q = seg_of(s);
-      jam_riser_step = q.step;
-      stop(what + " hits the riser face of step " + std::to_string(q.step) + " at " +
-               fmt(at.y - q.seg.a.y) + " mm above its foot (riser " + fmt(H) +
-               " mm): the wheel jams",
-           pe.hub.x);
-    };
-    EvKind nkind = ev.kind;
-    int na = ev.a, nb = ev.b, nside = ev.side;
-    if (ev.kind == EvKind::VertexSeg) {
-      const auto& v = sim.body.vertices[static_cast<std::size_t>(ev.a)];
-      const Vec2 w = to_world(pe, v.b);
-      if (seg_of(ev.b).part == StairPart::Riser) {
-        riser_stop("spoke " + std::to_string(v.spoke) + "'s " + to_string(v.part), ev.b, w);
-        break;
-      }
-      nx.contact = {v.part, v.spoke, seg_of(ev.b).part, seg_of(ev.b).step, false};
-      nx.pivot = w;
-    } else if (ev.kind == EvKind::ArcSeg || ev.kind == EvKind::Tangent) {
-      const auto& q = seg_of(ev.b);
-      const Vec2 c = to_world(pe, sim.body.arcs[static_cast<std::size_t>(ev.a)].centre);
-      if (q.part == StairPart::Riser) {
-        riser_stop("the arc of spoke " + std::to_string(ev.a), ev.b, c - r2 * q.n);
-        break;
-      }
-      nx.contact = {WheelPart::Arc, ev.a, q.part, q.step, true};
-      nx.roll_dir = {q.n.y, -q.n.x};
-      // Snap the centre onto the line's offset (removes the root tolerance).
-      nx.roll_centre_start = c - (planar::dot(q.n, c - q.seg.a) - r2) * q.n;
-      nx.arc_centre_body = sim.body.arcs[static_cast<std::size_t>(ev.a)].centre;
-      nkind = EvKind::ArcSeg;
-    } else if (ev.kind == EvKind::CornerArc || ev.kind == EvKind::CornerLink) {
-      const auto& c = sim.geom.corners[static_cast<std::size_t>(ev.b)];
-      nx.contact = {ev.kind == EvKind::CornerArc ? WheelPart::Arc : WheelPart::Link, ev.a,
-                    StairPart::Nosing, c.step, false};
-      nx.pivot = c.p;
-    } else if (ev.kind == EvKind::ArcEnd) {
-      // The rolling contact reached the arc's counter-clockwise end: pivot on that vertex.
-      const auto& arc = sim.body.arcs[static_cast<std::size_t>(ev.a)];
-      const Vec2 endb = arc.end_point();
-      int vi = -1;
-      for (int v = 0; v < static_cast<int>(sim.body.vertices.size()); ++v)
-        if (planar::norm(sim.body.vertices[static_cast<std::size_t>(v)].b - endb) < 1e-9) vi = v;
-      const auto& v = sim.body.vertices[static_cast<std::size_t>(vi)];
-      nx.contact = {v.part, v.spoke, seg_of(ev.b).part, seg_of(ev.b).step, false};
-      nx.pivot = to_world(pe, v.b);
-      nkind = EvKind::VertexSeg;
-      na = vi;
-    } else {  // SegEnd: rolled off the end of a segment
-      stop("the wheel rolled off the end of the " + to_string(seg_of(ev.b).part), pe.hub.x);
-      break;
-    }
-    // The old contact must come free under the new motion, else the wheel is wedged.
-    {
-      const double old_gap = sim.pair_gap(pose_at(nx, r2, 1e-6), sim.cur_kind, sim.cur_a, sim.cur_b, sim.cur_side);
-      const bool old_is_roll = ph.contact.rolling;
-      if (!old_is_roll && old_gap < -1e-9) {
-        stop("the wheel is wedged between its " + ph.contact.kind() + " and " +
-                 nx.contact.kind() + " contacts (step " + std::to_string(nx.contact.step) + ")",
-             pe.hub.x);
-        break;
-      }
-      if (old_is_roll && old_gap < -1e-9 && ev.kind != EvKind::ArcEnd) {
-        stop("the wheel is wedged between its rolling " + ph.contact.kind() + " and " +
-                 nx.contact.kind() + " contacts (step " + std::to_string(nx.contact.step) + ")",
-             pe.hub.x);
-        break;
-      }
-    }
-    sim.cur_kind = nkind;
-    sim.cur_a = na;
-    sim.cur_b = nb;
-    sim.cur_side = nside;
-    ph = nx;
+  // Contact statistics.
+  for (const auto& p : res.phases) {
+    res.slip_mm += p.slip_mm;
+    res.max_friction_ratio = std::max(res.max_friction_ratio, p.max_friction_ratio);
+    res.max_torque_nm = std::max(res.max_torque_nm, p.max_torque_nmm / 1000.0);
+    res.max_push_n = std::max(res.max_push_n, p.max_push_n);
   }
 
   // Uniform output samples.
@@ -754,56 +939,39 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     const double phi = opt.output_step_rad * static_cast<double>(i);
     while (pi + 1 < res.phases.size() && res.phases[pi + 1].phi_start_rad <= phi) ++pi;
     const ClimbPhase& p = res.phases[pi];
-    const Pose ps = pose_at(p, r2, phi - p.phi_start_rad);
+    const PhasePose ps = pose_at(p, r2, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
     ClimbSample s;
     s.phi_rad = phi;
     s.hub = ps.hub;
-    s.theta_rad = ps.theta;
+    s.theta_rad = ps.theta_rad;
     s.info = p.contact;
-    s.contact = p.contact.rolling ? ps.ic : p.pivot;
+    s.motion = p.motion;
+    if (p.motion == MotionKind::Pivot) s.contact = p.pivot;
+    else if (p.motion == MotionKind::Roll) s.contact = ps.ic;
+    else s.contact = climber.scene.frame(wp(ps), p.pair).point;
     res.samples.push_back(s);
   }
 
   // Steady state: hub(phi + 120 deg) - hub(phi) = (L, H), on the stair (not the landing).
   {
-    const double third = 2 * kPi / 3;
-    const std::size_t shift = static_cast<std::size_t>(std::llround(third / opt.output_step_rad));
-    const bool exact_shift = std::fabs(static_cast<double>(shift) * opt.output_step_rad - third) < 1e-9;
-    std::size_t run_start = 0, best_start = 0, best_len = 0;
-    double worst = 0, best_worst = 0;
-    bool in_run = false;
+    std::vector<SteadySample> ss;
+    ss.reserve(res.samples.size());
+    for (const auto& s : res.samples) ss.push_back({s.phi_rad, s.hub, s.contact, s.info.stair_part});
     const double x_last = (st.steps - 1) * L;  // top nosing
-    for (std::size_t i = 0; i + shift < res.samples.size(); ++i) {
-      const Vec2 a = res.samples[i].hub;
-      const Vec2 b = exact_shift ? res.samples[i + shift].hub : res.hub_at(res.samples[i].phi_rad + third);
-      const double r = planar::norm(b - a - Vec2{L, H});
-      // Both ends and the contact must lie on the stair proper, not on the approach/landing.
-      const bool on_stair = res.samples[i].contact.x > 0 && res.samples[i + shift].contact.x < x_last &&
-                            res.samples[i + shift].info.stair_part != StairPart::Landing &&
-                            res.samples[i].info.stair_part != StairPart::Ground;
-      if (on_stair) res.drift_mm = r;
-      if (r <= opt.steady_tol_mm && on_stair) {
-        if (!in_run) { in_run = true; run_start = i; worst = 0; }
-        worst = std::max(worst, r);
-        const std::size_t len = i - run_start + 1;
-        if (len > best_len) { best_len = len; best_start = run_start; best_worst = worst; }
-      } else {
-        in_run = false;
-      }
-    }
-    if (best_len > shift) {
-      res.steady = true;
-      res.steady_phi_start_rad = res.samples[best_start].phi_rad;
-      res.steady_phi_end_rad = res.samples[best_start + best_len - 1].phi_rad + third;
-      res.steady_residual_mm = best_worst;
-      res.steady_from_step = static_cast<int>(std::floor(res.samples[best_start].hub.x / L)) + 1;
-    }
+    const SteadyState sst = analyse_steady_state(ss, opt.output_step_rad, L, H, x_last, opt.steady_tol_mm,
+                                                 [&res](double phi) { return res.hub_at(phi); });
+    res.drift_mm = sst.drift_mm;
+    res.steady = sst.steady;
+    res.steady_phi_start_rad = sst.phi_start_rad;
+    res.steady_phi_end_rad = sst.phi_end_rad;
+    res.steady_residual_mm = sst.residual_mm;
+    res.steady_from_step = sst.from_step;
   }
 
   // Spoke-riser check (paper, section "Parameters of the Wheels": the geometric demands
-  // "ensure that the spokes will not collide with the vertical surface of the stairs"): the least horizontal gap between each riser face (its open height
-  // band, below the nosing) and the wheel parts within that band, leaving out the part
-  // resting on that riser's nosing.
+  // "ensure that the spokes will not collide with the vertical surface of the stairs"): the
+  // least horizontal gap between each riser face (its open height band, below the nosing) and
+  // the wheel parts within that band, leaving out the part resting on that riser's nosing.
   {
     double best = kInf;
     int best_step = 0;
@@ -811,7 +979,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     for (const auto& s : res.samples) {
       while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
       const WorldWheel ww = wheel_in_world(wheel, s.hub, s.theta_rad);
-      for (const auto& q : sim.geom.segs) {
+      for (const auto& q : climber.scene.stair.segs) {
         if (q.part != StairPart::Riser) continue;
         const double xr = q.seg.a.x;
         if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
@@ -820,21 +988,21 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
           // Parts resting on this riser's nosing now or from the next contact event on.
           bool resting_arc = false, resting_link = false;
           for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < res.phases.size(); ++pj) {
-            const ContactInfo& ci = res.phases[pj].contact;
-            if (ci.stair_part == StairPart::Nosing && ci.step == q.step && ci.spoke == k) {
-              resting_arc = resting_arc || ci.wheel_part == WheelPart::Arc;
-              resting_link = resting_link || ci.wheel_part == WheelPart::Link;
+            for (const ContactInfo* ci : {&res.phases[pj].contact, &res.phases[pj].contact2}) {
+              if (ci == &res.phases[pj].contact2 && res.phases[pj].motion != MotionKind::DoubleSlide) continue;
+              if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == k) {
+                resting_arc = resting_arc || ci->wheel_part == WheelPart::Arc;
+                resting_link = resting_link || ci->wheel_part == WheelPart::Link;
+              }
             }
           }
           double mx = 0;
-          if (!resting_arc &&
-              planar::max_x_in_band(ww.arcs[static_cast<std::size_t>(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
+          if (!resting_arc && planar::max_x_in_band(ww.arcs[ix(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
               xr - mx < best) {
             best = xr - mx;
             best_step = q.step;
           }
-          if (!resting_link &&
-              planar::max_x_in_band(ww.links[static_cast<std::size_t>(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
+          if (!resting_link && planar::max_x_in_band(ww.links[ix(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
               xr - mx < best) {
             best = xr - mx;
             best_step = q.step;
@@ -842,9 +1010,10 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
         }
       }
     }
-    res.riser_hit = jam_riser_step > 0 || best <= 1e-9;
+    const bool touched = res.riser_hit || res.riser_contacts > 0;
+    res.riser_hit = touched || best <= 1e-9;
     res.riser_clearance_mm = res.riser_hit ? 0.0 : (best < kInf ? best : 0.0);
-    res.riser_clearance_step = jam_riser_step > 0 ? jam_riser_step : best_step;
+    if (res.riser_clearance_step == 0) res.riser_clearance_step = best_step;
   }
   return res;
 }

@@ -6,6 +6,7 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
+#include "wheelleg/solvers/climb_table.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -107,9 +108,9 @@ BilinearError rod_table_bilinear_error(const SpanInverse& inv, const RodTableSpe
   return err;
 }
 
-std::vector<io::TableColumn> rod_table_columns() {
+std::vector<io::TableColumn> rod_table_columns(bool climb) {
   using T = io::TableColumn::Type;
-  return {
+  std::vector<io::TableColumn> cols{
       {"tread_mm", T::Real, 3, {}},
       {"riser_mm", T::Real, 3, {}},
       {"slope_deg", T::Real, 4, {}},
@@ -117,10 +118,15 @@ std::vector<io::TableColumn> rod_table_columns() {
       {"extension_mm", T::Real, 6, {}},
       {"status", T::Label, 0, {"ok", "beyond_max_extension", "below_min_extension"}},
   };
+  if (climb) {
+    cols.push_back({"climb_status", T::Label, 0, {"ok", "no_steady_state", "cannot_climb"}});
+    cols.push_back({"least_clearance_mm", T::Real, 3, {}});
+  }
+  return cols;
 }
 
-std::vector<io::TableColumn> rod_table_columns(const RodTableSpec& spec) {
-  auto cols = rod_table_columns();
+std::vector<io::TableColumn> rod_table_columns(const RodTableSpec& spec, bool climb) {
+  auto cols = rod_table_columns(climb);
   cols[kColTread].decimals = axis_decimals(spec.tread);
   cols[kColRiser].decimals = axis_decimals(spec.riser);
   return cols;
@@ -163,9 +169,10 @@ io::TableMeta rod_table_meta(const RodTableSpec& spec, const SpanInverse& inv, c
   return m;
 }
 
-RodTableCounts write_rod_table_rows(const SpanInverse& inv, const RodTableSpec& spec, io::TableWriter& writer) {
+RodTableCounts write_rod_table_rows(const SpanInverse& inv, const RodTableSpec& spec, io::TableWriter& writer,
+                                    const ClimbTable* climb) {
   RodTableCounts counts;
-  std::vector<io::TableCell> cells(6);
+  std::vector<io::TableCell> cells(climb ? 8 : 6);
   RodStatus st;
   for (std::size_t i = 0; i < spec.tread.count; ++i) {
     const double t = spec.tread.at(i);
@@ -178,6 +185,11 @@ RodTableCounts write_rod_table_rows(const SpanInverse& inv, const RodTableSpec& 
       cells[kColType].label = rod_table_type_label(classify_stair(s));
       cells[kColExt].number = inv.extension_for_stair(t, h, st);
       cells[kColStatus].label = status_index(st);
+      if (climb) {
+        const ClimbCell& c = climb->cells[i * spec.riser.count + j];
+        cells[kColStatus + 1].label = c.code;
+        cells[kColStatus + 2].number = c.clearance_mm;
+      }
       writer.row(cells);
       ++counts.rows;
       (st == RodStatus::Ok ? counts.ok : st == RodStatus::BeyondMaxExtension ? counts.beyond_max : counts.below_min)++;

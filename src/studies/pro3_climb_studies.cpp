@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/solvers/max_step.hpp"
 #include "wheelleg/units.hpp"
@@ -67,6 +68,24 @@ Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
   }
 }
 
+ClimbOptions pro3_climb_options(const Robot& robot, double tread_mm, double riser_mm, ContactModel model,
+                                std::optional<double> mu, bool until_steady) {
+  ClimbOptions o;
+  o.contact = model;
+  o.until_steady = until_steady;
+  if (mu && !(*mu > 0 && *mu <= 10))
+    throw InputError("--friction: expected a friction coefficient in (0, 10], got " + io::format_number(*mu));
+  const double slope = std::atan2(riser_mm, tread_mm);
+  o.loads = climb::pro3_wheel_loads(robot, slope, robot.specs.hip_to_hip_mm, mu.value_or(0.0));
+  return o;
+}
+
+ContactModel parse_contact_model(const std::string& flag, const std::string& text) {
+  if (text == "rigid") return ContactModel::Rigid;
+  if (text == "friction") return ContactModel::Friction;
+  throw InputError(flag + ": expected rigid or friction, got \"" + text + "\"");
+}
+
 nlohmann::json climb_summary_json(const ClimbResult& c) {
   nlohmann::json j = {{"status", c.status},
                       {"tread_mm", c.stair.tread_mm},
@@ -84,9 +103,25 @@ nlohmann::json climb_summary_json(const ClimbResult& c) {
                       {"spoke_riser", {{"hit", c.riser_hit},
                                        {"least_clearance_mm", c.riser_clearance_mm},
                                        {"at_step", c.riser_clearance_step}}}};
+  j["verdict"] = c.verdict();
+  j["contact_model"] = to_string(c.contact_model);
+  j["steady_tolerance_mm"] = kSteadyTolerance_mm;
+  j["steps_simulated"] = c.steps_simulated;
+  if (c.contact_model == ContactModel::Friction)
+    j["contacts"] = {{"friction_coefficient", c.loads.mu},
+                     {"torque_limit_nm", c.loads.torque_limit_nmm / 1000.0},
+                     {"riser_contacts", c.riser_contacts},
+                     {"slip_mm", c.slip_mm},
+                     {"max_friction_ratio", c.max_friction_ratio},
+                     {"max_torque_nm", c.max_torque_nm},
+                     {"max_push_n", c.max_push_n},
+                     {"double_slides", c.slide_phases},
+                     {"drops", c.drop_phases}};
   if (c.status != "ok") {
     j["reason"] = c.reason;
+    j["jam"] = c.jam;
     j["where_x_mm"] = c.where_x_mm;
+    j["where_step"] = c.where_step;
   }
   j["drift_mm"] = c.drift_mm;
   if (c.steady) {
@@ -103,8 +138,9 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
   StairProfile st;
   st.tread_mm = req.tread_mm;
   st.riser_mm = req.riser_mm;
-  st.steps = req.steps;
-  ClimbResult climb = simulate_climb(wheel, st);
+  st.steps = req.steps.value_or(kClimbStepCap);
+  ClimbResult climb = simulate_climb(
+      wheel, st, pro3_climb_options(robot, req.tread_mm, req.riser_mm, req.contact, req.friction, !req.steps));
   nlohmann::json j = {{"robot", robot.name},
                       {"tread_mm", req.tread_mm},
                       {"riser_mm", req.riser_mm},
@@ -156,6 +192,8 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
 std::string climb_csv(const ClimbResult& c, std::optional<double> wheelbase_mm) {
   std::ostringstream os;
   os << "wheel_angle_deg,hub_x_mm,hub_y_mm,contact_x_mm,contact_y_mm,contact_kind,contact_spoke,contact_step";
+  const bool friction = c.contact_model == ContactModel::Friction;
+  if (friction) os << ",motion";
   std::vector<std::optional<BodySample>> rear;
   if (wheelbase_mm) {
     os << ",rear_wheel_angle_deg,rear_hub_x_mm,rear_hub_y_mm,body_pitch_deg,phase_difference_deg,cost_J_deg";
@@ -167,6 +205,7 @@ std::string climb_csv(const ClimbResult& c, std::optional<double> wheelbase_mm) 
     os << num(rad_to_deg(s.phi_rad)) << ',' << num(s.hub.x) << ',' << num(s.hub.y) << ','
        << num(s.contact.x) << ',' << num(s.contact.y) << ',' << s.info.kind() << ','
        << s.info.spoke << ',' << s.info.step;
+    if (friction) os << ',' << to_string(s.motion);
     if (wheelbase_mm) {
       if (rear[i]) {
         const auto& b = *rear[i];
@@ -286,8 +325,9 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
       StairProfile st;
       st.tread_mm = e.at("tread_mm").positive();
       st.riser_mm = e.at("riser_mm").positive();
-      st.steps = req.steps;
-      const ClimbResult c = simulate_climb(wheel, st);
+      st.steps = req.steps.value_or(kClimbStepCap);
+      const ClimbResult c =
+          simulate_climb(wheel, st, pro3_climb_options(robot, st.tread_mm, st.riser_mm, req.contact, req.friction, !req.steps));
       nlohmann::json cj = climb_summary_json(c);
       cj["id"] = e.at("id").string();
       checks.push_back(cj);
@@ -328,6 +368,26 @@ StudyOutput run_pro3_max_step_study(const io::JsonNode& p, const StudyContext& c
       "blames friction and rear-wheel torque, not geometry, for failing higher)",
       "the robot climbs a 200 mm step", {{"max_riser_mm", r.max_riser_mm}, {"paper_step_mm", paper_mm}},
       r.status == "ok" && r.max_riser_mm >= paper_mm, "mm", ref.at("source").get<std::string>()));
+  // With friction and the motor's torque limit (docs/paper-notes.md §15): the paper's
+  // explanation of its limit. It built the step from 2 cm foam pads and climbed 20 cm, not
+  // 22 cm, so its limit lies in [200, 220) mm.
+  MaxStepOptions of = o;
+  of.contact = ContactModel::Friction;
+  of.robot = &robot;
+  const MaxStepResult rf = max_single_step(wheel, of);
+  out.result["friction"] = {{"status", rf.status},
+                            {"max_riser_mm", rf.max_riser_mm},
+                            {"first_failing_riser_mm", rf.first_failing_riser_mm},
+                            {"limiting_reason", rf.limiting_reason},
+                            {"climbs_simulated", rf.climbs_simulated}};
+  out.claims.push_back(qualitative_claim(
+      "maxstep.swhegpro3.friction_torque",
+      "with friction and the motor's torque limit the highest single step lies in [200, 220) mm "
+      "(the paper stacked 2 cm foam pads: 20 cm climbed, 22 cm not)",
+      "the robot climbs a 200 mm step and no higher, for lack of friction and rear-wheel torque",
+      {{"max_riser_mm", rf.max_riser_mm}, {"limiting_reason", rf.limiting_reason}},
+      rf.status == "ok" && rf.max_riser_mm >= paper_mm && rf.max_riser_mm < paper_mm + 20.0, "mm",
+      ref.at("source").get<std::string>()));
   return out;
 }
 

@@ -28,6 +28,42 @@ nlohmann::json rod_length_to_json(const RodLengthResult& r) {
             {"termination", r.solver.termination}}}};
 }
 
+nlohmann::json climb_verdict_json(const ClimbVerdict& v) {
+  nlohmann::json j = {{"status", v.status},
+                      {"riser_contacts", v.riser_contacts},
+                      {"slip_mm", v.slip_mm},
+                      {"least_clearance_mm", v.least_clearance_mm},
+                      {"max_friction_ratio", v.max_friction_ratio},
+                      {"max_torque_nm", v.max_torque_nm}};
+  if (!v.reason.empty()) j["reason"] = v.reason;
+  return j;
+}
+
+nlohmann::json pitch_metrics_json(const PitchMetrics& p) {
+  nlohmann::json j = {{"available", p.available}, {"wheelbase_mm", p.wheelbase_mm}};
+  if (p.available) {
+    j["pitch_rmse_deg"] = p.pitch_rmse_deg;
+    j["delta_J_deg"] = p.delta_J_deg;
+    j["D_bar_deg"] = p.D_bar_deg;
+    j["centre_rmse_mm"] = p.centre_rmse_mm;
+  }
+  return j;
+}
+
+nlohmann::json extension_choice_json(const ExtensionChoice& c) {
+  return {{"objective", to_string(c.objective)},
+          {"status", c.status},
+          {"extension_mm", c.extension_mm},
+          {"objective_value", c.objective_value},
+          {"solver",
+           {{"algorithm", c.solver.algorithm},
+            {"evaluations", c.solver.evaluations},
+            {"status", c.solver.status},
+            {"converged", c.solver.converged}}},
+          {"climb", climb_verdict_json(c.climb)},
+          {"pitch", pitch_metrics_json(c.pitch)}};
+}
+
 namespace {
 constexpr const char* kVerification = "section 'Verification of Transformation Controlling Method'";
 constexpr const char* kControl = "section 'Wheel Module Control', Eq. (T_Aim) and T(x) = T_Aim";

@@ -13,6 +13,9 @@
 ///   - from Q_k it runs away from the hub for the arc length L_Arc (sweep L_Arc / r2) and
 ///     ends at the tip P_k;
 ///   - a straight link joins the hub to Q_k.
+/// With a spoke reading whose offset t > 0 (Pro3Linkage::spoke_offset_mm) the working surface
+/// is the arc of radius r2 + t about the same centre over the same angles (the spoke's outer
+/// edge); its root and tip are then t further out, and `r2_mm` is r2 + t.
 /// The three spokes stand 120 degrees apart. `mirrored` flips the hand of the spokes.
 /// Lengths mm, angles rad.
 #include <array>
@@ -41,6 +44,7 @@ struct Pro3Wheel {
   std::array<Pro3Spoke, 3> spokes;
   double max_radius_mm = 0;    ///< largest distance of any wheel point from the hub
   double tip_radius_mm = 0;    ///< distance of a tip from the hub
+  double spoke_offset_mm = 0;  ///< working surface outside the chain's arc (spoke reading); r2_mm includes it
 };
 
 /// Builds the opened wheel at extension `extension_mm` (defaults: fully opened, i.e. the

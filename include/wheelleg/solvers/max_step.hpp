@@ -1,7 +1,8 @@
 #pragma once
 /// @file max_step.hpp
-/// Highest single step the SWhegPro3 wheel can climb by geometry alone (no-slip kinematics
-/// of models/stair_climb.hpp): flat approach, one riser, then a long landing.
+/// Highest single step the SWhegPro3 wheel can climb (models/stair_climb.hpp): flat
+/// approach, one riser, then a long landing; by geometry alone with the rigid contact model,
+/// or with friction and the motor's torque limit.
 ///
 /// The paper ("Highest single step") reports that the robot climbs a 20 cm step and that
 /// higher steps fail for lack of friction and rear-wheel torque, not geometry. This solver
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/robot.hpp"
 
 namespace wheelleg {
 
@@ -17,6 +19,10 @@ struct MaxStepOptions {
   double scan_step_mm = 5;      ///< coarse scan from scan_from_mm upwards
   double scan_from_mm = 10;
   double resolution_mm = 0.1;   ///< bisection stops when the bracket is this narrow
+  /// Contact model of each climb. Friction needs `robot` (its loads: the body pitched by
+  /// atan(riser / wheelbase) while the front wheel is on the step).
+  ContactModel contact = ContactModel::Rigid;
+  const Robot* robot = nullptr;
 };
 
 struct MaxStepResult {

@@ -61,10 +61,11 @@ BilinearError rod_table_bilinear_error(const SpanInverse& inv, const RodTableSpe
 /// Index of a stair type among the "type" column's labels (A, B, C, none).
 std::size_t rod_table_type_label(StairType t);
 
-/// Columns of the table (tread and riser with 3 decimals).
-std::vector<io::TableColumn> rod_table_columns();
+/// Columns of the table (tread and riser with 3 decimals); with `climb` also climb_status
+/// (ok / no_steady_state / cannot_climb) and least_clearance_mm.
+std::vector<io::TableColumn> rod_table_columns(bool climb = false);
 /// Columns for a grid: tread and riser get enough decimals (3 to 9) to print the axis exactly.
-std::vector<io::TableColumn> rod_table_columns(const RodTableSpec& spec);
+std::vector<io::TableColumn> rod_table_columns(const RodTableSpec& spec, bool climb = false);
 
 /// Metadata of the table (axes, row count, facts incl. the bilinear error, usage text).
 /// `tool_version`, `robot` and `command_line` are provenance.
@@ -77,7 +78,10 @@ struct RodTableCounts {
   std::size_t rows = 0, ok = 0, beyond_max = 0, below_min = 0;
 };
 
-/// Streams every row of the grid to `writer` (the caller calls writer.finish()).
-RodTableCounts write_rod_table_rows(const SpanInverse& inv, const RodTableSpec& spec, io::TableWriter& writer);
+struct ClimbTable;
+/// Streams every row of the grid to `writer` (the caller calls writer.finish()). With
+/// `climb` (solvers/climb_table.hpp) the rows carry its verdict columns.
+RodTableCounts write_rod_table_rows(const SpanInverse& inv, const RodTableSpec& spec, io::TableWriter& writer,
+                                    const ClimbTable* climb = nullptr);
 
 }  // namespace wheelleg

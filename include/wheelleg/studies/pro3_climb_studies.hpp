@@ -16,9 +16,6 @@
 
 namespace wheelleg {
 
-/// Steps simulated by default: enough for the climb to settle into its periodic cycle
-/// (the step-to-step drift shrinks by about 0.65 per step on 300 x 160 mm).
-inline constexpr int kDefaultClimbSteps = 48;
 
 /// The robot's SWhegPro3 linkage; InputError when the robot file has none.
 const Pro3Linkage& require_pro3(const Robot& robot);
@@ -28,12 +25,27 @@ const Pro3Linkage& require_pro3(const Robot& robot);
 Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
                          const std::string& flag = "--extension");
 
+/// The toolkit's climb options for a robot on a stair: contact model (default friction),
+/// friction coefficient (default the robot file's; `mu` overrides it when given), the load
+/// cases of pro3_wheel_loads() on the stair's slope with the robot's wheelbase
+/// (hip_to_hip_mm), and `until_steady` (simulate until the climb settles, at most
+/// kClimbStepCap steps) unless `steps` is given. InputError naming `--friction` for a
+/// coefficient outside (0, 10].
+ClimbOptions pro3_climb_options(const Robot& robot, double tread_mm, double riser_mm,
+                                ContactModel model = ContactModel::Friction,
+                                std::optional<double> mu = std::nullopt, bool until_steady = true);
+
+/// Parses "rigid" / "friction"; anything else throws InputError naming `flag`.
+ContactModel parse_contact_model(const std::string& flag, const std::string& text);
+
 struct WheelbaseRequest {
   double tread_mm = 300, riser_mm = 160;
   std::optional<double> extension_mm;   ///< default fully opened
   double min_mm = 0, max_mm = 0;        ///< 0 = the study's defaults (see wheelbase.hpp)
   double step_mm = 1;
-  int steps = kDefaultClimbSteps;
+  std::optional<int> steps;             ///< exactly this many steps; default: until steady (kClimbStepCap)
+  ContactModel contact = ContactModel::Friction;
+  std::optional<double> friction;       ///< mu override
   int samples = 360;
 };
 

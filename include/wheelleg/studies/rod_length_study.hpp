@@ -5,6 +5,7 @@
 /// (section "Verification of Transformation Controlling Method").
 #include <nlohmann/json.hpp>
 
+#include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/studies/study.hpp"
 
@@ -15,6 +16,16 @@ namespace wheelleg {
 /// d_extension_d_riser, valid_extension_mm [lo, hi], solver {algorithm, iterations,
 /// converged, termination}.
 nlohmann::json rod_length_to_json(const RodLengthResult& r);
+
+/// A climb verdict as JSON: {status, reason?, riser_contacts, slip_mm, least_clearance_mm,
+/// max_friction_ratio, max_torque_nm}.
+nlohmann::json climb_verdict_json(const ClimbVerdict& v);
+/// Pitch metrics as JSON: {available, wheelbase_mm, pitch_rmse_deg, delta_J_deg, D_bar_deg,
+/// centre_rmse_mm}.
+nlohmann::json pitch_metrics_json(const PitchMetrics& p);
+/// One objective's choice as JSON: {objective, status, extension_mm, objective_value, solver,
+/// climb, pitch}.
+nlohmann::json extension_choice_json(const ExtensionChoice& c);
 
 /// "rod_length": parameters {"stairs": [{"id", "tread_mm", "riser_mm"}],
 ///                           "type_range_step_mm": number > 0 (optional, default 1)}.

@@ -1,0 +1,87 @@
+#pragma once
+/// @file climb_plan.hpp
+/// Per-stair decisions for SWhegPro3: the push-rod extension under an objective, with the
+/// climb verdict at that extension (models/stair_climb.hpp, friction model by default).
+///
+/// Objectives (`rod-length --objective`):
+///   - t-aim     : the paper's rule T(x) = T_Aim (section "Wheel Module Control"), clamped to
+///                 the stroke (solvers/rod_length.hpp);
+///   - clearance : the extension that maximises the least spoke-riser clearance among the
+///                 extensions that climb (status "ok");
+///   - pitch     : the extension that minimises the body-pitch RMSE about the stair slope over
+///                 one steady cycle, with the robot's wheelbase (solvers/wheelbase.hpp).
+/// clearance and pitch are solved by NLopt LN_BOBYQA, bounded to the climbable stroke,
+/// from kPlanStarts evenly spaced seeds (multistart); an extension that does not climb scores
+/// a penalty. Every solve reports algorithm, evaluations and status. Lengths mm, angles deg
+/// only in *_deg fields.
+#include <optional>
+#include <string>
+
+#include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/robot.hpp"
+#include "wheelleg/solvers/wheelbase.hpp"
+
+namespace wheelleg {
+
+enum class RodObjective { TAim, Clearance, Pitch };
+/// "t-aim", "clearance", "pitch".
+std::string to_string(RodObjective o);
+/// Parses the names above; anything else throws InputError naming `flag`.
+RodObjective parse_rod_objective(const std::string& flag, const std::string& text);
+
+/// Seeds of the multistart, evenly spaced over the climbable stroke.
+inline constexpr int kPlanStarts = 8;
+
+/// The climb verdict at one extension, as rod-length, rod-table and plan report it.
+struct ClimbVerdict {
+  std::string status;            ///< "ok", "no_steady_state", "cannot_climb"
+  std::string reason;            ///< cannot_climb / no_steady_state: why
+  int riser_contacts = 0;
+  double slip_mm = 0;
+  double least_clearance_mm = 0;
+  double max_friction_ratio = 0;
+  double max_torque_nm = 0;
+};
+ClimbVerdict verdict_of(const ClimbResult& climb);
+
+/// The climb of the robot's wheel at extension `x` on a stair (until steady, at most
+/// kClimbStepCap steps). Throws InputError when x lies outside the wheel's buildable stroke.
+ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double extension_mm,
+                     ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt);
+
+/// Body pitch over one steady cycle with wheelbase W (the robot's hip_to_hip_mm by default).
+struct PitchMetrics {
+  bool available = false;        ///< false when the climb has no steady cycle
+  double wheelbase_mm = 0;
+  double pitch_rmse_deg = 0;
+  double delta_J_deg = 0;        ///< the paper's Delta-J (max J - min J) over the cycle
+  double D_bar_deg = 0;          ///< the paper's D-bar (mean J - S)
+  double centre_rmse_mm = 0;
+};
+PitchMetrics pitch_metrics(const ClimbResult& climb, double wheelbase_mm);
+
+/// The lowest extension at which the wheel can be built (L5 >= 1 mm), and the stroke top.
+struct ClimbableStroke {
+  double lo_mm = 0, hi_mm = 0;
+};
+ClimbableStroke climbable_stroke(const Robot& robot);
+
+/// One objective's choice for one stair.
+struct ExtensionChoice {
+  RodObjective objective = RodObjective::TAim;
+  std::string status;            ///< "ok"; t-aim: the rod status ("beyond_max_extension", ...);
+                                 ///< clearance/pitch: "no_climbing_extension" when none climbs
+  double extension_mm = 0;
+  double objective_value = 0;    ///< clearance mm (max) or pitch RMSE deg (min); t-aim: T - T_Aim
+  ClimbVerdict climb;
+  PitchMetrics pitch;
+  SolverReport solver;
+};
+
+/// Chooses the extension for `objective` and climbs there. `wheelbase_mm` <= 0 uses the
+/// robot's hip_to_hip_mm.
+ExtensionChoice choose_extension(const Robot& robot, double tread_mm, double riser_mm, RodObjective objective,
+                                 ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
+                                 double wheelbase_mm = 0);
+
+}  // namespace wheelleg

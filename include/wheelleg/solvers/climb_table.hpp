@@ -1,0 +1,57 @@
+#pragma once
+/// @file climb_table.hpp
+/// Climb verdicts over a (tread, riser) grid at the per-stair push-rod extension x*(L, H) of
+/// the paper's rule (rod-table's climb_status and least_clearance_mm columns).
+///
+/// A climb per cell costs milliseconds, too much for a million cells. The verdict is a
+/// function of the stair that changes only across boundary curves of the stair plane, so it
+/// is located by a quadtree: climbs on a coarse lattice of the grid (every kClimbTableStride
+/// points), then every block whose four corners disagree is split, and its new points
+/// climbed, down to neighbouring grid points. Inside a block whose corners agree the verdict
+/// is theirs and least_clearance_mm is interpolated bilinearly between them; cells climbed
+/// are exact. The assumption - no verdict region thinner than a block that does not touch a
+/// block corner - is checked by full climbs on a fixed sample of interpolated cells, and the
+/// table states the result (`verdict_check_cells`, `verdict_check_mismatches`,
+/// `clearance_check_max_error_mm`). Deterministic at any thread count. Memory: one small
+/// record per cell, so grids above kClimbTableMaxCells are refused (use --no-climb).
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/robot.hpp"
+#include "wheelleg/solvers/rod_table.hpp"
+
+namespace wheelleg {
+
+inline constexpr std::size_t kClimbTableStride = 32;
+inline constexpr double kClimbTableMaxCells = 4.1e6;
+/// Interpolated cells re-checked by full climbs.
+inline constexpr std::size_t kClimbTableCheckCells = 64;
+
+/// Verdict codes, in the order of the climb_status column's labels.
+enum class ClimbCode : std::uint8_t { Ok = 0, NoSteadyState = 1, CannotClimb = 2 };
+std::uint8_t climb_code(const std::string& verdict);
+
+struct ClimbCell {
+  std::uint8_t code = 0;
+  bool climbed = false;          ///< a full climb was run for this cell
+  float clearance_mm = 0;        ///< least spoke-riser clearance (exact or interpolated)
+};
+
+struct ClimbTable {
+  std::vector<ClimbCell> cells;  ///< row-major like the rod table: i_tread * riser.count + i_riser
+  std::size_t climbs = 0;        ///< full climbs run (lattice + refinement)
+  std::size_t check_cells = 0, check_mismatches = 0;
+  double clearance_check_max_error_mm = 0;
+  std::size_t counts[3] = {0, 0, 0};
+};
+
+/// Builds the verdict map for `spec` with the robot's wheel at x*(L, H) (clamped to the
+/// climbable stroke). `threads` >= 1. Throws InputError naming the flags when the grid has
+/// more than kClimbTableMaxCells cells.
+ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
+                             ContactModel model, std::optional<double> mu, unsigned threads);
+
+}  // namespace wheelleg

@@ -1,0 +1,442 @@
+// Event search of the climb (see climb/events.hpp): closed-form pivot events, the
+// Lipschitz branch-and-bound of rolling phases, and the sampled bracket of the others.
+#include "wheelleg/models/climb/events.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wheelleg/units.hpp"
+
+namespace wheelleg::climb {
+
+using planar::Vec2;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kGapEps = 1e-9;     // mm: touching pairs count as free up to this overlap
+constexpr double kWindowRad = 0.5;   // root search window
+constexpr double kLeafRad = 1e-4;    // branch-and-bound leaf width
+constexpr double kRootTolRad = 1e-13;
+
+Vec2 to_world(const PhasePose& p, Vec2 b) { return p.hub + planar::rotate(b, p.theta_rad); }
+Vec2 to_body(const PhasePose& p, Vec2 w) { return planar::rotate(w - p.hub, -p.theta_rad); }
+
+// Bisection for a sign change of f on [lo, hi] (f(lo) > 0 >= f(hi)).
+double bisect(const std::function<double(double)>& f, double lo, double hi) {
+  while (hi - lo > kRootTolRad) {
+    const double m = 0.5 * (lo + hi);
+    if (f(m) > 0) lo = m; else hi = m;
+  }
+  return hi;
+}
+
+// First d in [a, b] where f (positive = free) crosses to <= 0 at a point accepted by
+// `valid`. f must be V-Lipschitz in d. Branch-and-bound: an interval whose end values
+// satisfy |f(lo)| + |f(hi)| > V (hi - lo) holds no root. Leaves of width kLeafRad are
+// resolved by bisection on a sign change, or on a quadratic dip below zero.
+struct RootSearch {
+  const std::function<double(double)>& f;
+  const std::function<bool(double)>& valid;
+  double V;
+  double found = kInf;
+
+  bool leaf(double lo, double hi, double flo, double fhi) {
+    if (flo > 0 && fhi <= 0) {
+      const double r = bisect(f, lo, hi);
+      if (valid(r)) { found = r; return true; }
+      return false;
+    }
+    if (flo > 0 && fhi > 0) {
+      const double m = 0.5 * (lo + hi), fm = f(m);
+      if (fm <= 0) {
+        const double r = bisect(f, lo, m);
+        if (valid(r)) { found = r; return true; }
+        return false;
+      }
+      // Quadratic through the three values; its minimum, if inside and below zero.
+      const double h = 0.5 * (hi - lo);
+      const double a2 = (flo - 2 * fm + fhi) / (2 * h * h), a1 = (fhi - flo) / (2 * h);
+      if (a2 > 0) {
+        const double t = -a1 / (2 * a2);
+        if (std::fabs(t) < h && f(m + t) <= 0) {
+          const double r = bisect(f, lo, m + t);
+          if (valid(r)) { found = r; return true; }
+        }
+      }
+    }
+    return false;
+  }
+  bool run(double lo, double hi, double flo, double fhi) {
+    if (std::fabs(flo) + std::fabs(fhi) > V * (hi - lo) * (1 + 1e-9) + 1e-12) return false;
+    if (hi - lo <= kLeafRad) return leaf(lo, hi, flo, fhi);
+    const double m = 0.5 * (lo + hi), fm = f(m);
+    if (run(lo, m, flo, fm)) return true;
+    return run(m, hi, fm, fhi);
+  }
+};
+
+// `g` is the raw gap (positive = free). Pairs touching at `a` (|g| tiny, e.g. the contact
+// just left) get their shift widened so that only a further approach counts.
+double first_root(const std::function<double(double)>& g, const std::function<bool(double)>& valid,
+                  double a, double b, double V) {
+  const double ga = g(a);
+  const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+  const std::function<double(double)> f = [&](double d) { return g(d) + shift; };
+  RootSearch s{f, valid, V};
+  s.run(a, b, f(a), f(b));
+  return s.found;
+}
+
+}  // namespace
+
+ContactPair pair_of(const Event& e) {
+  switch (e.kind) {
+    case EvKind::VertexSeg: return {PairKind::VertexLine, e.a, e.b, 1};
+    case EvKind::ArcSeg:
+    case EvKind::Tangent: return {PairKind::CircleLine, e.a, e.b, 1};
+    case EvKind::CornerArc: return {PairKind::CornerCircle, e.a, e.b, e.side};
+    case EvKind::CornerLink: return {PairKind::CornerLine, e.a, e.b, e.side};
+    default: break;
+  }
+  return {PairKind::VertexLine, -1, -1, 1};
+}
+
+EvKind kind_of(PairKind k) {
+  switch (k) {
+    case PairKind::VertexLine: return EvKind::VertexSeg;
+    case PairKind::CircleLine: return EvKind::ArcSeg;
+    case PairKind::CornerCircle: return EvKind::CornerArc;
+    case PairKind::CornerLine: return EvKind::CornerLink;
+  }
+  return EvKind::VertexSeg;
+}
+
+// Gap functions (positive = free), at pose p.
+double EventSearch::gap_vertex_seg(const PhasePose& p, int v, int s) const {
+  const auto& q = geom.segs[static_cast<std::size_t>(s)];
+  return planar::dot(q.n, to_world(p, body.vertices[static_cast<std::size_t>(v)].b) - q.seg.a);
+}
+bool EventSearch::in_seg(const StairSeg& q, Vec2 w) const {
+  const double t = planar::dot(q.e, w - q.seg.a);
+  return t >= -1e-7 && t <= q.len + 1e-7;
+}
+double EventSearch::gap_arc_seg(const PhasePose& p, int k, int s) const {
+  const auto& q = geom.segs[static_cast<std::size_t>(s)];
+  const Vec2 c = to_world(p, body.arcs[static_cast<std::size_t>(k)].centre);
+  return planar::dot(q.n, c - q.seg.a) - r2;
+}
+bool EventSearch::arc_seg_valid(const PhasePose& p, int k, int s) const {
+  const auto& q = geom.segs[static_cast<std::size_t>(s)];
+  const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+  const Vec2 c = to_world(p, arc.centre);
+  if (!in_seg(q, c - r2 * q.n)) return false;
+  const Vec2 dir = planar::rotate(-1.0 * q.n, -p.theta_rad);
+  return arc.contains_angle(std::atan2(dir.y, dir.x), 1e-9);
+}
+double EventSearch::gap_corner_arc(const PhasePose& p, int c, int k) const {
+  const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
+  return planar::norm(kb - body.arcs[static_cast<std::size_t>(k)].centre) - r2;
+}
+bool EventSearch::corner_arc_valid(const PhasePose& p, int c, int k) const {
+  const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
+  const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+  const Vec2 d = kb - arc.centre;
+  return arc.contains_angle(std::atan2(d.y, d.x), 1e-9);
+}
+double EventSearch::gap_corner_link(const PhasePose& p, int c, int k) const {
+  const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
+  const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
+  return planar::cross(e, kb) / planar::norm(e);
+}
+bool EventSearch::corner_link_valid(const PhasePose& p, int c, int k) const {
+  const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
+  const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
+  const double l = planar::norm(e);
+  const double t = planar::dot(e, kb) / l;
+  return t >= -1e-7 && t <= l + 1e-7;
+}
+
+// Signed gap of a contact pair of kind `kind` (positive = free).
+double EventSearch::pair_gap(const PhasePose& p, EvKind kind, int a, int b, int side) const {
+  switch (kind) {
+    case EvKind::VertexSeg: return gap_vertex_seg(p, a, b);
+    case EvKind::ArcSeg:
+    case EvKind::Tangent: return gap_arc_seg(p, a, b);
+    case EvKind::CornerArc: return side * gap_corner_arc(p, b, a);
+    case EvKind::CornerLink: return side * gap_corner_link(p, b, a);
+    default: return 1.0;
+  }
+}
+
+bool EventSearch::is_current(EvKind kind, int a, int b) const {
+  auto same_kind = [](EvKind x, EvKind y) {
+    auto norm_kind = [](EvKind k) { return k == EvKind::Tangent ? EvKind::ArcSeg : k; };
+    return norm_kind(x) == norm_kind(y);
+  };
+  return same_kind(kind, cur_kind) && a == cur_a && b == cur_b;
+}
+
+// Pivot phases in closed form. Every point turns clockwise about the pivot P on a circle:
+// W(d) = P + rho (cos(psi0 - d), sin(psi0 - d)). Each contact condition is then
+// A cos(x) = B or A sin(x) = B in the rotation d (paper's no-slip assumption, section
+// "Wheelbase Identification"); the first valid crossing in (0, limit] is kept.
+template <typename Consider>
+void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose& p0, double limit,
+                              Consider&& consider) const {
+  const Vec2 P = ph.pivot;
+  const double two_pi = 2 * kPi;
+  auto norm_d = [&](double d) {
+    d = planar::wrap_2pi(d);
+    return d > two_pi - 1e-12 ? 0.0 : d;
+  };
+  const double reach = 2.0 * body.r_max + 1.0;
+  // Decreasing crossing of g(d) = k0 + rho cos(psi0 - d - nu): the solution with
+  // sin(psi0 - d - nu) < 0, i.e. psi0 - d - nu = -acos(c).
+  auto line_crossing = [&](Vec2 w0, Vec2 n, Vec2 a, double offset) -> double {
+    const Vec2 v = w0 - P;
+    const double rho = planar::norm(v);
+    if (rho < 1e-12) return kInf;
+    const double c = (offset - planar::dot(n, P - a)) / rho;
+    if (c < -1 || c > 1) return kInf;
+    const double psi0 = std::atan2(v.y, v.x), nu = std::atan2(n.y, n.x);
+    const double d = norm_d(psi0 - nu + std::acos(c));
+    // A pair touching now and separating has its decreasing root a full turn away.
+    if (d < 1e-12 && planar::dot(n, w0 - a) - offset > -kGapEps &&
+        std::sin(psi0 - nu) >= 0) return kInf;
+    return d;
+  };
+  for (int sgi = 0; sgi < static_cast<int>(geom.segs.size()); ++sgi) {
+    const auto& q = geom.segs[static_cast<std::size_t>(sgi)];
+    if (planar::distance(P, q.seg) > reach) continue;
+    for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
+      if (is_current(EvKind::VertexSeg, v, sgi)) continue;
+      const double d = line_crossing(to_world(p0, body.vertices[static_cast<std::size_t>(v)].b), q.n, q.seg.a, 0.0);
+      if (d <= limit && in_seg(q, to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(v)].b)))
+        consider({d, EvKind::VertexSeg, v, sgi, 1});
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (cur_kind == EvKind::CornerArc && k == cur_a) {
+        const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
+        if (sgi == c.tread || sgi == c.riser) continue;  // touchdown handled above
+      }
+      if (cur_kind == EvKind::VertexSeg && sgi == cur_b) {
+        const auto& vv = body.vertices[static_cast<std::size_t>(cur_a)];
+        if (vv.spoke == k && vv.part != WheelPart::Hub) continue;
+      }
+      const double d = line_crossing(to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre), q.n, q.seg.a, r2);
+      if (d <= limit && arc_seg_valid(pose_at(ph, r2, d), k, sgi)) consider({d, EvKind::ArcSeg, k, sgi, 1});
+    }
+  }
+  for (int ci = 0; ci < static_cast<int>(geom.corners.size()); ++ci) {
+    const Vec2 K = geom.corners[static_cast<std::size_t>(ci)].p;
+    if (planar::norm(K - P) > reach) continue;
+    const Vec2 D = P - K;
+    const double delta = planar::norm(D), beta = std::atan2(D.y, D.x);
+    for (int k = 0; k < 3; ++k) {
+      // Corner on the arc's circle: |C(d) - K| = r2 with C(d) on a circle about P:
+      // delta rho cos(theta - beta) = (r2^2 - delta^2 - rho^2) / 2, theta = psi_c - d.
+      if (!is_current(EvKind::CornerArc, k, ci) && delta > 1e-12) {
+        const Vec2 v = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre) - P;
+        const double rho = planar::norm(v), psic = std::atan2(v.y, v.x);
+        if (rho > 1e-12) {
+          const double c = (r2 * r2 - delta * delta - rho * rho) / (2 * delta * rho);
+          if (c >= -1 && c <= 1) {
+            const double g0 = gap_corner_arc(p0, ci, k);
+            for (double sgn : {1.0, -1.0}) {
+              double d = norm_d(psic - (beta + sgn * std::acos(c)));
+              if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;  // the touch we start from
+              if (d <= limit && corner_arc_valid(pose_at(ph, r2, d), ci, k)) {
+                consider({d, EvKind::CornerArc, k, ci, g0 >= 0 ? 1 : -1});
+              }
+            }
+          }
+        }
+      }
+      // Corner on the link's line (body frame): the corner turns counter-clockwise about
+      // the pivot's body point p: cross(e, p + R(d) w) = 0.
+      if (!is_current(EvKind::CornerLink, k, ci)) {
+        const Vec2 e0 = body.link_end[static_cast<std::size_t>(k)];
+        const Vec2 e = (1.0 / planar::norm(e0)) * e0;
+        const Vec2 pb = to_body(p0, P), w = to_body(p0, K) - pb;
+        const double wl = planar::norm(w);
+        if (wl > 1e-12) {
+          const double sv = -planar::cross(e, pb) / wl;
+          if (sv >= -1 && sv <= 1) {
+            const double om = std::atan2(w.y, w.x), ep = std::atan2(e.y, e.x);
+            const double g0 = gap_corner_link(p0, ci, k);
+            const double a0 = std::asin(sv);
+            for (double x : {a0, kPi - a0}) {
+              double d = norm_d(x - om + ep);
+              if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;
+              if (d <= limit && corner_link_valid(pose_at(ph, r2, d), ci, k))
+                consider({d, EvKind::CornerLink, k, ci, g0 >= 0 ? 1 : -1});
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// Earliest event of phase `ph` in (0, d_limit]; returns Event with d = inf if none.
+Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
+  Event best;
+  auto consider = [&](Event e) {
+    if (e.d < best.d - 1e-12) best = e;
+  };
+  const double V = 3.0 * body.r_max + 2.0;
+  const PhasePose p0 = pose_at(ph, r2, 0.0);
+
+  // Closed-form events of the current contact.
+  if ((ph.motion == MotionKind::Roll)) {
+    // The contact runs counter-clockwise along the arc at 1 rad per rad of rotation.
+    const auto& arc = body.arcs[static_cast<std::size_t>(cur_a)];
+    const auto& q = geom.segs[static_cast<std::size_t>(cur_b)];
+    const Vec2 dir = planar::rotate(-1.0 * q.n, -p0.theta_rad);
+    double off = arc.offset_of(std::atan2(dir.y, dir.x));
+    if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
+    consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
+    const Vec2 c0 = to_world(p0, arc.centre);
+    const double t = planar::dot(q.e, c0 - r2 * q.n - q.seg.a);
+    consider({std::max(0.0, (q.len - t) / r2), EvKind::SegEnd, cur_a, cur_b, 1});
+  } else {
+    // Pivot: an arc through the pivot becomes tangent to a segment through the pivot when
+    // the direction (arc centre - pivot), which turns clockwise at 1 rad/rad, is the
+    // segment's normal.
+    auto tangency = [&](int k, int s) {
+      const Vec2 c = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre);
+      const Vec2 v = c - ph.pivot;
+      const Vec2 n = geom.segs[static_cast<std::size_t>(s)].n;
+      double d = planar::wrap_2pi(std::atan2(v.y, v.x) - std::atan2(n.y, n.x));
+      if (d > 2 * kPi - 1e-10) d = 0;
+      // Only when the arc continues counter-clockwise from the pivot point (it will then
+      // roll forward): the pivot is not the arc's counter-clockwise end.
+      const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+      const Vec2 pb = to_body(p0, ph.pivot) - arc.centre;
+      const double off = arc.offset_of(std::atan2(pb.y, pb.x));
+      const bool at_ccw_end = std::fabs(off - arc.sweep_rad) < 1e-9;
+      if (!at_ccw_end) consider({d, EvKind::Tangent, k, s, 1});
+    };
+    if (cur_kind == EvKind::CornerArc) {
+      const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
+      tangency(cur_a, c.tread);
+      tangency(cur_a, c.riser);
+    } else if (cur_kind == EvKind::VertexSeg) {
+      const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
+      if (v.part == WheelPart::Tip || v.part == WheelPart::Root) tangency(v.spoke, cur_b);
+    }
+  }
+  const double limit = std::min(d_limit, best.d);
+
+  if (!(ph.motion == MotionKind::Roll) && closed_form_pivots) {
+    closed_form_pivot_events(ph, p0, limit, consider);
+    return best;
+  }
+
+  // Root-isolated events, window by window.
+  for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
+    const double w1 = std::min(limit, w0 + kWindowRad);
+    const PhasePose pw = pose_at(ph, r2, w0);
+    const double reach = 1.5 * body.r_max + 1.0;
+    auto run = [&](EvKind kind, int a, int b, int side) {
+      if (is_current(kind, a, b)) return;
+      std::function<double(double)> f;
+      std::function<bool(double)> valid;
+      if (kind == EvKind::VertexSeg) {
+        f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, r2, d), a, b) ; };
+        valid = [&, a, b](double d) {
+          return in_seg(geom.segs[static_cast<std::size_t>(b)],
+                        to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(a)].b));
+        };
+      } else if (kind == EvKind::ArcSeg) {
+        f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, r2, d), a, b) ; };
+        valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, r2, d), a, b); };
+      } else if (kind == EvKind::CornerArc) {
+        f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, r2, d), b, a) ; };
+        valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, r2, d), b, a); };
+      } else {
+        f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, r2, d), b, a) ; };
+        valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, r2, d), b, a); };
+      }
+      const double d = first_root(f, valid, w0, w1, V);
+      if (d < kInf) consider({d, kind, a, b, side});
+    };
+    for (int s = 0; s < static_cast<int>(geom.segs.size()); ++s) {
+      const auto& q = geom.segs[static_cast<std::size_t>(s)];
+      if (planar::distance(pw.hub, q.seg) > reach) continue;
+      for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
+        // The rolling arc's own ends meet its line only at the closed-form ArcEnd event.
+        if ((ph.motion == MotionKind::Roll) && s == cur_b && body.vertices[static_cast<std::size_t>(v)].spoke == cur_a &&
+            body.vertices[static_cast<std::size_t>(v)].part != WheelPart::Hub)
+          continue;
+        run(EvKind::VertexSeg, v, s, 1);
+      }
+      for (int k = 0; k < 3; ++k) {
+        // Tangency of the pivoting arc to the pivot's own segments is closed-form above.
+        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::CornerArc && k == cur_a) {
+          const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
+          if (s == c.tread || s == c.riser) continue;
+        }
+        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::VertexSeg && s == cur_b) {
+          const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
+          if (v.spoke == k && v.part != WheelPart::Hub) continue;
+        }
+        run(EvKind::ArcSeg, k, s, 1);
+      }
+    }
+    for (int c = 0; c < static_cast<int>(geom.corners.size()); ++c) {
+      const Vec2 cp = geom.corners[static_cast<std::size_t>(c)].p;
+      if (planar::norm(cp - pw.hub) > reach) continue;
+      // Which side of the corner a feature starts on; a zero gap is resolved by a step ahead.
+      auto side_of = [&](auto gap) {
+        const double g0 = gap(pw);
+        if (g0 > 1e-9) return 1;
+        if (g0 < -1e-9) return -1;
+        return gap(pose_at(ph, r2, w0 + 1e-6)) >= 0 ? 1 : -1;
+      };
+      for (int k = 0; k < 3; ++k) {
+        run(EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }));
+        run(EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }));
+      }
+    }
+    if (best.d <= w1) break;
+  }
+  return best;
+}
+
+double first_crossing(const std::function<double(double)>& f, double a, double b, double step, double tol) {
+  if (!(b > a)) return kInf;
+  double lo = a, flo = f(a);
+  if (!(flo > 0)) return a;
+  auto refine = [&](double x0, double x1) {
+    while (x1 - x0 > tol) {
+      const double m = 0.5 * (x0 + x1);
+      if (f(m) > 0) x0 = m; else x1 = m;
+    }
+    return x1;
+  };
+  double fprev = flo, xprev = lo;
+  bool have_prev = false;
+  while (lo < b) {
+    const double hi = std::min(b, lo + step), fhi = f(hi);
+    if (!(fhi > 0)) return refine(lo, hi);
+    // A dip between samples: the parabola through (xprev, lo, hi).
+    if (have_prev) {
+      const double h1 = lo - xprev, h2 = hi - lo;
+      const double s1 = (flo - fprev) / h1, s2 = (fhi - flo) / h2;
+      const double c2 = (s2 - s1) / (h1 + h2);
+      if (c2 > 0) {
+        const double xm = 0.5 * (xprev + lo) - s1 / (2 * c2);  // vertex
+        if (xm > xprev && xm < hi) {
+          const double fm = f(xm);
+          if (!(fm > 0)) return refine(xm < lo ? xprev : lo, xm);
+        }
+      }
+    }
+    xprev = lo, fprev = flo, have_prev = true;
+    lo = hi, flo = fhi;
+  }
+  return kInf;
+}
+
+}  // namespace wheelleg::climb

@@ -1,0 +1,183 @@
+// Per-stair push-rod decisions with climb verdicts (see climb_plan.hpp).
+#include "wheelleg/solvers/climb_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <nlopt.hpp>
+
+#include "wheelleg/errors.hpp"
+#include "wheelleg/models/pro3_linkage.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/units.hpp"
+
+namespace wheelleg {
+
+std::string to_string(RodObjective o) {
+  switch (o) {
+    case RodObjective::TAim: return "t-aim";
+    case RodObjective::Clearance: return "clearance";
+    case RodObjective::Pitch: return "pitch";
+  }
+  return "?";
+}
+
+RodObjective parse_rod_objective(const std::string& flag, const std::string& text) {
+  if (text == "t-aim") return RodObjective::TAim;
+  if (text == "clearance") return RodObjective::Clearance;
+  if (text == "pitch") return RodObjective::Pitch;
+  throw InputError(flag + ": expected t-aim, clearance or pitch, got \"" + text + "\"");
+}
+
+ClimbVerdict verdict_of(const ClimbResult& c) {
+  ClimbVerdict v;
+  v.status = c.verdict();
+  if (c.status != "ok") v.reason = c.reason;
+  else if (!c.steady)
+    v.reason = "no periodic cycle within " + std::to_string(c.stair.steps) + " steps; drift " +
+               std::to_string(c.drift_mm) + " mm per step at the end";
+  v.riser_contacts = c.riser_contacts;
+  v.slip_mm = c.slip_mm;
+  v.least_clearance_mm = c.riser_clearance_mm;
+  v.max_friction_ratio = c.max_friction_ratio;
+  v.max_torque_nm = c.max_torque_nm;
+  return v;
+}
+
+ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double x, ContactModel model,
+                     std::optional<double> mu) {
+  const Pro3Wheel wheel = pro3_wheel_for(robot, x);
+  StairProfile st;
+  st.tread_mm = tread_mm;
+  st.riser_mm = riser_mm;
+  st.steps = kClimbStepCap;
+  return simulate_climb(wheel, st, pro3_climb_options(robot, tread_mm, riser_mm, model, mu, true));
+}
+
+PitchMetrics pitch_metrics(const ClimbResult& c, double W) {
+  PitchMetrics m;
+  m.wheelbase_mm = W;
+  if (c.verdict() != "ok") return m;
+  const PeriodicTrajectory traj(c);
+  const WheelbaseEval e = evaluate_wheelbase(traj, W, 360);
+  m.available = true;
+  m.pitch_rmse_deg = e.pitch_rmse_deg;
+  m.delta_J_deg = e.cost_gap_deg;
+  m.D_bar_deg = e.cost_mean_deviation_deg;
+  m.centre_rmse_mm = e.rmse_mm;
+  return m;
+}
+
+ClimbableStroke climbable_stroke(const Robot& robot) {
+  const Pro3Linkage& k = require_pro3(robot);
+  // make_pro3_wheel needs L5 >= 1 mm; L5 grows with x on the assembled branch.
+  double lo = k.stroke_min_mm, hi = k.stroke_max_mm;
+  auto buildable = [&](double x) {
+    const auto s = pro3_chain(k, x);
+    return pro3_chain_valid(s) && s.L5_mm >= 1.0;
+  };
+  if (!buildable(hi)) throw InputError("--robot: the SWhegPro3 wheel cannot be built at full extension");
+  if (!buildable(lo)) {
+    double a = lo, b = hi;
+    for (int i = 0; i < 100 && b - a > 1e-9; ++i) {
+      const double m = 0.5 * (a + b);
+      (buildable(m) ? b : a) = m;
+    }
+    lo = b;
+  }
+  return {lo, hi};
+}
+
+namespace {
+constexpr double kPenalty = 1e3;
+
+struct Objective {
+  const Robot* robot;
+  double tread, riser, W;
+  RodObjective objective;
+  ContactModel model;
+  std::optional<double> mu;
+  int evaluations = 0;
+  // Minimised: -clearance or pitch RMSE; a stair that does not climb scores kPenalty.
+  double value(double x) {
+    ++evaluations;
+    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu);
+    if (c.verdict() != "ok") return kPenalty;
+    if (objective == RodObjective::Clearance) return -c.riser_clearance_mm;
+    const PitchMetrics p = pitch_metrics(c, W);
+    return p.available ? p.pitch_rmse_deg : kPenalty;
+  }
+};
+double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  return static_cast<Objective*>(data)->value(x[0]);
+}
+}  // namespace
+
+// Section "Wheel Module Control": x with T(x) = T_Aim is the paper's optimal length; the
+// clearance and pitch objectives go beyond the paper (docs/paper-notes.md §15).
+ExtensionChoice choose_extension(const Robot& robot, double tread, double riser, RodObjective objective,
+                                 ContactModel model, std::optional<double> mu, double wheelbase_mm) {
+  if (!(tread > 0) || !(riser > 0) || !std::isfinite(tread) || !std::isfinite(riser))
+    throw std::invalid_argument("choose_extension: stair sizes must be finite and positive");
+  const double W = wheelbase_mm > 0 ? wheelbase_mm : robot.specs.hip_to_hip_mm;
+  ExtensionChoice ch;
+  ch.objective = objective;
+  const ClimbableStroke stroke = climbable_stroke(robot);
+  if (objective == RodObjective::TAim) {
+    const Pro3Interval iv = robot_pro3_interval(robot, "--robot");
+    const RodLengthResult r = solve_rod_length(*robot.pro3, iv, tread, riser);
+    ch.status = to_string(r.status);
+    ch.extension_mm = std::clamp(r.extension_mm, stroke.lo_mm, stroke.hi_mm);
+    ch.objective_value = r.residual_mm;
+    ch.solver = {r.solver.algorithm, r.solver.iterations, r.solver.termination, r.solver.converged};
+  } else {
+    Objective obj{&robot, tread, riser, W, objective, model, mu};
+    const double lo = stroke.lo_mm, hi = stroke.hi_mm, width = hi - lo;
+    double best_f = std::numeric_limits<double>::infinity(), best_x = hi;
+    int best_code = 0;
+    for (int i = 0; i < kPlanStarts; ++i) {
+      const double x0 = lo + width * (static_cast<double>(i) + 0.5) / kPlanStarts;
+      nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+      opt.set_lower_bounds(std::vector<double>{lo});
+      opt.set_upper_bounds(std::vector<double>{hi});
+      opt.set_min_objective(nlopt_objective, &obj);
+      opt.set_xtol_abs(1e-3);
+      opt.set_maxeval(40);
+      opt.set_initial_step(std::vector<double>{0.5 * width / kPlanStarts});
+      std::vector<double> x{x0};
+      double f = 0;
+      int code = 0;
+      try {
+        code = static_cast<int>(opt.optimize(x, f));
+      } catch (const nlopt::roundoff_limited&) {
+        code = -4;
+        f = obj.value(x[0]);
+      }
+      if (f < best_f - 1e-12) best_f = f, best_x = x[0], best_code = code;
+    }
+    ch.solver.algorithm = "NLopt LN_BOBYQA multistart from " + std::to_string(kPlanStarts) +
+                          " evenly spaced seeds over the climbable stroke [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "] mm; an extension that does not climb scores " +
+                          std::to_string(static_cast<int>(kPenalty));
+    ch.solver.evaluations = obj.evaluations;
+    ch.solver.status = nlopt_result_name(best_code);
+    ch.solver.converged = best_code >= 1 && best_code <= 4;
+    ch.extension_mm = best_x;
+    if (best_f >= kPenalty) {
+      ch.status = "no_climbing_extension";
+      ch.solver.converged = false;
+    } else {
+      ch.status = "ok";
+      ch.objective_value = objective == RodObjective::Clearance ? -best_f : best_f;
+    }
+  }
+  const ClimbResult c = climb_at(robot, tread, riser, ch.extension_mm, model, mu);
+  ch.climb = verdict_of(c);
+  ch.pitch = pitch_metrics(c, W);
+  return ch;
+}
+
+}  // namespace wheelleg
