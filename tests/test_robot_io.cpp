@@ -81,6 +81,30 @@ TEST(RobotIo, ValidationNamesPaths) {
   expect_error(d, "/schema: expected one of \"wheelleg.robot/1\"");
   d = base; d["drive_train"]["reduction_ratio"] = "39";
   expect_error(d, "/drive_train/reduction_ratio: expected a number, got \"39\"");
+  d = base; d["dynamics"]["timestep_s"] = 0;
+  expect_error(d, "r.json: /dynamics/timestep_s: expected a number in");
+  d = base; d["dynamics"]["contact_time_constant_s"] = 0.001;
+  expect_error(d, "/dynamics/contact_time_constant_s: expected a value >= 2 timestep_s");
+  d = base; d["dynamics"].erase("velocity_gain_nm_s_per_rad");
+  expect_error(d, "/dynamics: missing required key \"velocity_gain_nm_s_per_rad\"");
+  d = base; d["dynamics"]["spoke_radius"] = 1;
+  expect_error(d, "/dynamics/spoke_radius: unknown key");
+}
+
+TEST(RobotIo, DynamicsSectionIsOptionalAndTyped) {
+  EXPECT_FALSE(io::load_robot("swhegpro").dynamics.has_value());
+  const Robot p3 = io::load_robot("swhegpro3");
+  ASSERT_TRUE(p3.dynamics.has_value());
+  EXPECT_DOUBLE_EQ(p3.dynamics->timestep_s, 0.001);
+  EXPECT_DOUBLE_EQ(p3.dynamics->velocity_gain_nm_s_per_rad, 20.0);
+  EXPECT_DOUBLE_EQ(p3.dynamics->tip_over_pitch_limit_deg, 60.0);
+  // Every value of the section is a labelled assumption with its reason.
+  const auto doc = nlohmann::json::parse(*builtin_file("data/robots/swhegpro3.json"));
+  for (const auto& [key, v] : doc["dynamics"].items()) {
+    if (key == "description") continue;
+    ASSERT_TRUE(v.is_object()) << key;
+    EXPECT_TRUE(v.contains("assumption") && v["assumption"].is_string() && !v["assumption"].get<std::string>().empty()) << key;
+  }
 }
 
 TEST(Sha256, KnownVectors) {

@@ -51,6 +51,34 @@ struct MassDistribution {
   double cog_height_above_hub_line_mm = 0;  ///< body centre of mass above the line through the hubs
 };
 
+/// Dynamic-model values the paper does not give (robot-file section "dynamics", every value a
+/// labelled assumption). Used only by the MuJoCo export and simulation (sim/). Units in the
+/// names; the parser checks ranges and that contact_time_constant_s >= 2 timestep_s (MuJoCo's
+/// stability condition for soft contacts).
+struct DynamicsParams {
+  double wheel_module_axial_inertia_kg_m2 = 0;      ///< module inertia about its axle
+  double wheel_module_transverse_inertia_kg_m2 = 0; ///< about a wheel diameter
+  double wheel_reflected_rotor_inertia_kg_m2 = 0;   ///< rotor inertia x reduction^2 (MuJoCo armature)
+  double motor_max_speed_rad_s = 0;                 ///< no-load speed at the rotor
+  double velocity_gain_nm_s_per_rad = 0;            ///< wheel-speed servo gain at the wheel
+  double spoke_capsule_radius_mm = 0;               ///< half the contact edge's thickness
+  double outline_max_chord_deviation_mm = 0;        ///< sagitta bound of the arc chords
+  double wheel_width_mm = 0;                        ///< module width along the axle
+  double contact_time_constant_s = 0;               ///< MuJoCo solref[0]
+  double contact_damping_ratio = 0;                 ///< MuJoCo solref[1]
+  double contact_impedance_min = 0;                 ///< MuJoCo solimp[0]
+  double contact_impedance_max = 0;                 ///< MuJoCo solimp[1]
+  double contact_impedance_width_mm = 0;            ///< MuJoCo solimp[2] (in mm here)
+  double timestep_s = 0;                            ///< integration step
+  double tip_over_pitch_limit_deg = 0;              ///< |pitch| beyond this: tipped over
+  double tip_over_roll_limit_deg = 0;               ///< |roll| beyond this: tipped over
+  double stall_window_s = 0;                        ///< stalled: progress below the minimum over this window
+  double stall_min_progress_mm = 0;
+  double default_wheel_speed_rad_s = 0;             ///< commanded wheel speed when none is given
+  double approach_gap_mm = 0;                       ///< scene: flat gap before the first riser
+  double landing_length_mm = 0;                     ///< scene: top landing length
+};
+
 /// SWhegPro3 wheel-module linkage constants (paper, "Wheel Module Control").
 struct Pro3Linkage {
   double theta0_rad = 0, theta1_rad = 0, theta2_rad = 0, theta3_rad = 0, theta4_rad = 0;
@@ -85,6 +113,7 @@ struct Robot {
   DriveTrain drive;
   ContactParams contact;
   MassDistribution mass;
+  std::optional<DynamicsParams> dynamics;  ///< optional section "dynamics" (MuJoCo model)
   std::optional<Pro3Linkage> pro3;     ///< SWhegPro3 wheel linkage
   std::optional<ProTransform> pro;     ///< SWhegPro rim transformation
 };

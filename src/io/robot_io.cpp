@@ -91,6 +91,45 @@ MassDistribution parse_mass(const JsonNode& n) {
   return m;
 }
 
+DynamicsParams parse_dynamics(const JsonNode& n) {
+  n.only_keys({"description", "wheel_module_axial_inertia_kg_m2", "wheel_module_transverse_inertia_kg_m2",
+               "wheel_reflected_rotor_inertia_kg_m2", "motor_max_speed_rad_s", "velocity_gain_nm_s_per_rad",
+               "spoke_capsule_radius_mm", "outline_max_chord_deviation_mm", "wheel_width_mm",
+               "contact_time_constant_s", "contact_damping_ratio", "contact_impedance_min",
+               "contact_impedance_max", "contact_impedance_width_mm", "timestep_s",
+               "tip_over_pitch_limit_deg", "tip_over_roll_limit_deg", "stall_window_s",
+               "stall_min_progress_mm", "default_wheel_speed_rad_s", "approach_gap_mm",
+               "landing_length_mm"});
+  if (n.has("description")) n.at("description").string();
+  DynamicsParams d;
+  d.wheel_module_axial_inertia_kg_m2 = n.at("wheel_module_axial_inertia_kg_m2").number_in(1e-6, 100.0);
+  d.wheel_module_transverse_inertia_kg_m2 = n.at("wheel_module_transverse_inertia_kg_m2").number_in(1e-6, 100.0);
+  d.wheel_reflected_rotor_inertia_kg_m2 = n.at("wheel_reflected_rotor_inertia_kg_m2").number_in(0.0, 100.0);
+  d.motor_max_speed_rad_s = n.at("motor_max_speed_rad_s").number_in(1e-3, 1e5);
+  d.velocity_gain_nm_s_per_rad = n.at("velocity_gain_nm_s_per_rad").number_in(1e-3, 1e5);
+  d.spoke_capsule_radius_mm = n.at("spoke_capsule_radius_mm").number_in(0.1, 100.0);
+  d.outline_max_chord_deviation_mm = n.at("outline_max_chord_deviation_mm").number_in(0.01, 50.0);
+  d.wheel_width_mm = n.at("wheel_width_mm").number_in(1.0, 1000.0);
+  d.timestep_s = n.at("timestep_s").number_in(1e-5, 0.01);
+  d.contact_time_constant_s = n.at("contact_time_constant_s").number_in(1e-5, 1.0);
+  if (d.contact_time_constant_s < 2 * d.timestep_s)
+    n.at("contact_time_constant_s").fail_expected("a value >= 2 timestep_s (MuJoCo's soft-contact stability limit)");
+  d.contact_damping_ratio = n.at("contact_damping_ratio").number_in(0.01, 100.0);
+  d.contact_impedance_min = n.at("contact_impedance_min").number_in(1e-4, 0.9999);
+  d.contact_impedance_max = n.at("contact_impedance_max").number_in(1e-4, 0.9999);
+  if (d.contact_impedance_max < d.contact_impedance_min)
+    n.at("contact_impedance_max").fail_expected("a value >= contact_impedance_min");
+  d.contact_impedance_width_mm = n.at("contact_impedance_width_mm").number_in(1e-3, 1000.0);
+  d.tip_over_pitch_limit_deg = n.at("tip_over_pitch_limit_deg").number_in(1.0, 89.0);
+  d.tip_over_roll_limit_deg = n.at("tip_over_roll_limit_deg").number_in(1.0, 89.0);
+  d.stall_window_s = n.at("stall_window_s").number_in(0.1, 100.0);
+  d.stall_min_progress_mm = n.at("stall_min_progress_mm").number_in(0.0, 1e4);
+  d.default_wheel_speed_rad_s = n.at("default_wheel_speed_rad_s").number_in(1e-3, 1e3);
+  d.approach_gap_mm = n.at("approach_gap_mm").number_in(0.0, 1e4);
+  d.landing_length_mm = n.at("landing_length_mm").number_in(1.0, 1e5);
+  return d;
+}
+
 Pro3Linkage parse_pro3(const JsonNode& n) {
   n.only_keys({"theta0_deg", "theta1_deg", "theta2_deg", "theta3_deg", "theta4_deg", "r1_mm",
                "r2_mm", "l_mm", "L1_mm", "L2_mm", "L3_mm", "L_arc_mm", "rod_base_length_mm",
@@ -146,7 +185,7 @@ std::vector<std::string> builtin_robot_names() { return {"swhegpro", "swhegpro3"
 Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   JsonNode root(doc, file);
   root.only_keys({"schema", "name", "description", "specifications", "drive_train", "contact",
-                  "mass_distribution", "wheel_linkage", "rim_transform"});
+                  "mass_distribution", "dynamics", "wheel_linkage", "rim_transform"});
   root.at("schema").string_of({"wheelleg.robot/1"});
   Robot r;
   r.name = root.at("name").string();
@@ -156,6 +195,7 @@ Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   r.drive = parse_drive(root.at("drive_train"));
   r.contact = parse_contact(root.at("contact"));
   r.mass = parse_mass(root.at("mass_distribution"));
+  if (root.has("dynamics")) r.dynamics = parse_dynamics(root.at("dynamics"));
   if (root.has("wheel_linkage")) r.pro3 = parse_pro3(root.at("wheel_linkage"));
   if (root.has("rim_transform")) r.pro = parse_pro(root.at("rim_transform"));
   return r;
@@ -219,6 +259,30 @@ nlohmann::json robot_to_json(const Robot& r) {
                       {"gearbox_efficiency", r.drive.gearbox_efficiency}};
   j["contact"] = {{"friction_coefficient", r.contact.friction_coefficient}};
   j["mass_distribution"] = {{"cog_height_above_hub_line_mm", r.mass.cog_height_above_hub_line_mm}};
+  if (r.dynamics) {
+    const DynamicsParams& d = *r.dynamics;
+    j["dynamics"] = {{"wheel_module_axial_inertia_kg_m2", d.wheel_module_axial_inertia_kg_m2},
+                     {"wheel_module_transverse_inertia_kg_m2", d.wheel_module_transverse_inertia_kg_m2},
+                     {"wheel_reflected_rotor_inertia_kg_m2", d.wheel_reflected_rotor_inertia_kg_m2},
+                     {"motor_max_speed_rad_s", d.motor_max_speed_rad_s},
+                     {"velocity_gain_nm_s_per_rad", d.velocity_gain_nm_s_per_rad},
+                     {"spoke_capsule_radius_mm", d.spoke_capsule_radius_mm},
+                     {"outline_max_chord_deviation_mm", d.outline_max_chord_deviation_mm},
+                     {"wheel_width_mm", d.wheel_width_mm},
+                     {"contact_time_constant_s", d.contact_time_constant_s},
+                     {"contact_damping_ratio", d.contact_damping_ratio},
+                     {"contact_impedance_min", d.contact_impedance_min},
+                     {"contact_impedance_max", d.contact_impedance_max},
+                     {"contact_impedance_width_mm", d.contact_impedance_width_mm},
+                     {"timestep_s", d.timestep_s},
+                     {"tip_over_pitch_limit_deg", d.tip_over_pitch_limit_deg},
+                     {"tip_over_roll_limit_deg", d.tip_over_roll_limit_deg},
+                     {"stall_window_s", d.stall_window_s},
+                     {"stall_min_progress_mm", d.stall_min_progress_mm},
+                     {"default_wheel_speed_rad_s", d.default_wheel_speed_rad_s},
+                     {"approach_gap_mm", d.approach_gap_mm},
+                     {"landing_length_mm", d.landing_length_mm}};
+  }
   if (r.pro3) {
     const auto& k = *r.pro3;
     j["wheel_linkage"] = {{"theta0_deg", rad_to_deg(k.theta0_rad)},
