@@ -17,6 +17,8 @@ find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+# MuJoCo (Debian 12: libmujoco-dev 2.2.2 installs mujocoConfig.cmake, target mujoco::mujoco).
+find_package(mujoco 2.2 REQUIRED CONFIG)
 if(TARGET NLopt::nlopt)
   set(WHEELLEG_NLOPT_TARGET NLopt::nlopt)
 else()
@@ -99,6 +101,9 @@ add_library(wheelleg
   src/solvers/rod_length.cpp
   src/solvers/rod_table.cpp
   src/studies/rod_length_study.cpp
+  src/sim/mjcf_export.cpp
+  src/sim/simulate.cpp
+  src/io/smoothness_report.cpp
   ${WHEELLEG_EMBED_CPP}
 )
 add_library(wheelleg::wheelleg ALIAS wheelleg)
@@ -110,7 +115,7 @@ target_include_directories(wheelleg PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wheelleg
   PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json ${WHEELLEG_NLOPT_TARGET}
-  PRIVATE $<BUILD_INTERFACE:wheelleg_warnings>)
+  PRIVATE mujoco::mujoco $<BUILD_INTERFACE:wheelleg_warnings>)
 
 # ---------------------------------------------------------------- executable
 add_executable(wheelleg_cli
@@ -130,6 +135,8 @@ add_executable(wheelleg_cli
   src/cli/cmd_rod_table.cpp
   src/cli/cmd_rim_angle.cpp
   src/cli/cmd_rim.cpp
+  src/cli/cmd_export.cpp
+  src/cli/cmd_simulate.cpp
 )
 set_target_properties(wheelleg_cli PROPERTIES
   OUTPUT_NAME wheelleg

@@ -7,5 +7,6 @@ add_executable(wheelleg_bench
   bench_wheelbase.cpp
   bench_rod_table.cpp
   bench_rim.cpp
+  bench_sim.cpp
 )
 target_link_libraries(wheelleg_bench PRIVATE wheelleg::wheelleg benchmark::benchmark wheelleg_warnings)

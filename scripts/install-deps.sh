@@ -7,6 +7,7 @@ packages=(
   build-essential cmake
   libnlopt-cxx-dev libceres-dev libeigen3-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libmujoco-dev libqhull-dev  # mujocoConfig.cmake names /usr/include/libqhull_r but does not depend on it
 )
 
 missing=()

@@ -19,8 +19,9 @@ add_executable(wheelleg_tests
   test_rod_table.cpp
   test_pro_rim.cpp
   test_rim_optimize.cpp
+  test_sim.cpp
 )
-target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg GTest::gtest wheelleg_warnings)
+target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings)
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -35,6 +36,7 @@ set(WHEELLEG_E2E_SCRIPTS
   wheelbase
   rod_length
   rim
+  sim
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}

@@ -9,6 +9,7 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
+#include "wheelleg/io/smoothness_report.hpp"
 #include "wheelleg/models/smoothness.hpp"
 #include "wheelleg/units.hpp"
 
@@ -34,55 +35,32 @@ void run_smoothness(const SmoothnessOptions& o) {
   if (o.from >= to) throw InputError("--from: must be below --to (" + std::to_string(o.from) + " >= " + std::to_string(to) + ")");
   std::vector<AttitudeSample> window(log.samples.begin() + static_cast<std::ptrdiff_t>(o.from),
                                      log.samples.begin() + static_cast<std::ptrdiff_t>(to));
-  YawReference ref = o.yaw == "mean" ? YawReference::Mean : (o.yaw == "trend" ? YawReference::LinearTrend : YawReference::Ignore);
-  auto J = cost_series_rad(window, ref);
-  double mean = 0, rms = 0, lo = J.front(), hi = J.front();
-  for (double j : J) mean += j, rms += j * j, lo = std::min(lo, j), hi = std::max(hi, j);
-  mean /= static_cast<double>(J.size());
-  rms = std::sqrt(rms / static_cast<double>(J.size()));
-
-  std::size_t period = o.period;
-  std::string period_source = "given";
-  if (period == 0) {
-    auto est = estimate_period_samples(J, 5, J.size() / 2);
-    period = est.value_or(0);
-    period_source = est ? "autocorrelation" : "none";
-  }
-  auto gaps = mean_cycle_gap(J, period);
-  std::string status = gaps.cycles > 0 ? "ok" : "no_whole_cycle";
-
-  nlohmann::json out = {
-      {"log", o.log},
-      {"status", status},
-      {"samples", J.size()},
-      {"window", {o.from, to}},
-      {"rate_hz", o.rate_hz},
-      {"yaw_reference", o.yaw},
-      {"J", {{"mean_deg", rad_to_deg(mean)}, {"rms_deg", rad_to_deg(rms)}, {"min_deg", rad_to_deg(lo)}, {"max_deg", rad_to_deg(hi)}}},
-      {"cycles", {{"period_samples", period}, {"period_s", static_cast<double>(period) / o.rate_hz},
-                  {"period_source", period_source}, {"count", gaps.cycles},
-                  {"delta_J_bar_deg", gaps.cycles ? nlohmann::json(rad_to_deg(gaps.mean_gap_rad)) : nlohmann::json(nullptr)}}}};
-  if (o.slope_deg) {
-    double d = mean_deviation_rad(J, deg_to_rad(*o.slope_deg));
-    out["deviation"] = {{"slope_deg", *o.slope_deg}, {"D_bar_deg", rad_to_deg(d)},
-                        {"D_bar_pct", *o.slope_deg != 0 ? nlohmann::json(100.0 * rad_to_deg(d) / *o.slope_deg) : nlohmann::json(nullptr)}};
-  }
+  io::SmoothnessRequest req;
+  req.yaw = o.yaw == "mean" ? YawReference::Mean : (o.yaw == "trend" ? YawReference::LinearTrend : YawReference::Ignore);
+  req.yaw_name = o.yaw;
+  req.period_samples = o.period;
+  req.slope_deg = o.slope_deg;
+  req.rate_hz = o.rate_hz;
+  nlohmann::json out = io::smoothness_report_json(window, req);
+  out["log"] = o.log;
+  out["window"] = {o.from, to};
   if (!log.logged_cost.empty()) {
     double worst = 0;
     for (std::size_t i = 0; i < n_all; ++i) {
-      const auto& s = log.samples[i];
-      worst = std::max(worst, std::fabs(log.logged_cost[i] - 1000.0 * (s.pitch_rad * s.pitch_rad + s.roll_rad * s.roll_rad)));
+      worst = std::max(worst, std::fabs(log.logged_cost[i] - io::swheg_logged_cost(log.samples[i])));
     }
     out["logged_cost_check"] = {{"formula", "1000 (pitch^2 + roll^2)"}, {"max_abs_error", worst}};
   }
   if (o.json) {
     print_json(out);
   } else {
-    std::cout << o.log << ": " << J.size() << " samples, J mean " << io::format_number(rad_to_deg(mean), 4)
-              << " deg, max " << io::format_number(rad_to_deg(hi), 4) << " deg";
-    if (gaps.cycles)
-      std::cout << "; DeltaJ_bar " << io::format_number(rad_to_deg(gaps.mean_gap_rad), 4) << " deg over "
-                << gaps.cycles << " cycles of " << period << " samples";
+    const auto& c = out["cycles"];
+    std::cout << o.log << ": " << out["samples"].get<std::size_t>() << " samples, J mean "
+              << io::format_number(out["J"]["mean_deg"].get<double>(), 4) << " deg, max "
+              << io::format_number(out["J"]["max_deg"].get<double>(), 4) << " deg";
+    if (c["count"].get<std::size_t>() > 0)
+      std::cout << "; DeltaJ_bar " << io::format_number(c["delta_J_bar_deg"].get<double>(), 4) << " deg over "
+                << c["count"].get<std::size_t>() << " cycles of " << c["period_samples"].get<std::size_t>() << " samples";
     else
       std::cout << "; no whole cycle found";
     if (o.slope_deg) std::cout << "; D_bar " << io::format_number(out["deviation"]["D_bar_deg"].get<double>(), 4) << " deg";

@@ -56,5 +56,7 @@ void setup_rod_length(CLI::App& app);
 void setup_rod_table(CLI::App& app);
 void setup_rim_angle(CLI::App& app);
 void setup_rim(CLI::App& app);
+void setup_export(CLI::App& app);
+void setup_simulate(CLI::App& app);
 
 }  // namespace wheelleg::cli

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   cli::setup_rod_table(app);
   cli::setup_rim_angle(app);
   cli::setup_rim(app);
+  cli::setup_export(app);
+  cli::setup_simulate(app);
 
   try {
     // Fault injection for the end-to-end test of the internal-failure path (exit 1).

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 
 namespace wheelleg::io {
 
@@ -59,6 +60,15 @@ AttitudeLog read_attitude_log(const std::string& path) {
   }
   if (log.samples.empty()) throw InputError(path + ": no samples after the header row");
   return log;
+}
+
+std::string attitude_log_csv(const std::vector<AttitudeSample>& samples) {
+  std::string out = "cost,yaw,pitch,roll\n";
+  out.reserve(samples.size() * 80 + out.size());
+  auto num = [](double v) { return nlohmann::json(v).dump(); };  // shortest round-trip form
+  for (const auto& s : samples)
+    out += num(swheg_logged_cost(s)) + ',' + num(s.yaw_rad) + ',' + num(s.pitch_rad) + ',' + num(s.roll_rad) + '\n';
+  return out;
 }
 
 }  // namespace wheelleg::io

@@ -1,0 +1,99 @@
+#pragma once
+/// @file mjcf_export.hpp
+/// MuJoCo model (MJCF XML) of a wheel-leg robot and an optional staircase, generated as a
+/// string from the robot file (no I/O, no MuJoCo call). Issue 11; model and assumptions in
+/// docs/paper-notes.md section 14.
+///
+/// Frames: world x forward (the climbing direction), y left, z up; SI units inside the MJCF
+/// (m, kg, s, rad, N m), converted from the library's mm at this edge. The robot is a free
+/// body box (the ROBOT SPECIFICATIONS body dimensions; its mass is the total mass minus the
+/// modules, its centre of mass `mass_distribution.cog_height_above_hub_line_mm` above the hub
+/// line, inertia of a uniform box) carrying the wheel modules on hinge joints about y. Each
+/// module has the robot file's module mass and the "dynamics" inertias, and a velocity servo
+/// (gain `velocity_gain_nm_s_per_rad`) whose torque is limited to the wheel torque the drive
+/// train can give, Kt * I_max * reduction * belt * efficiency.
+///
+/// Spokes (SWhegPro3): the exact outline of models/pro3_wheel.hpp at the requested extension
+/// (paper, "Parameters of the Wheels", "Wheel Module Control"; notes section 10), in the
+/// wheel's x-z plane. Each arc is split into equal chords whose sagitta is at most
+/// `outline_max_chord_deviation_mm`; the hub -> root link is one straight piece. Every chord
+/// and link is a capsule of radius `spoke_capsule_radius_mm`. The largest distance between the
+/// chain's centreline and the exact outline (both ways, sampled) is computed and stated.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wheelleg/models/planar.hpp"
+#include "wheelleg/robot.hpp"
+
+namespace wheelleg::sim {
+
+/// Bounds every scene count up front.
+inline constexpr int kMaxStairSteps = 20;
+
+/// A straight flight: `steps` risers of `riser_mm`, treads of `tread_mm` between them, then a
+/// landing. steps = 0 is flat ground only.
+struct StairScene {
+  double tread_mm = 300;
+  double riser_mm = 160;
+  int steps = 6;
+};
+
+struct MjcfRequest {
+  std::optional<double> extension_mm;  ///< push-rod extension; default fully opened (stroke_max_mm)
+  std::optional<double> wheelbase_mm;  ///< front-rear hub distance; default specs.hip_to_hip_mm
+  std::optional<StairScene> stair;     ///< staircase scene; none: flat ground only
+  bool ground = true;                  ///< false: no ground and no stair (free-fall checks)
+};
+
+/// One wheel's capsule chain, wheel frame, mm (planar x forward, y up = MJCF x, z).
+struct SpokeChain {
+  std::vector<planar::Segment> pieces;  ///< capsule centrelines, all spokes
+  int arc_chords = 0;                   ///< chords per arc
+  double capsule_radius_mm = 0;
+  double max_deviation_mm = 0;          ///< largest centreline-outline distance, both ways
+  double hull_perimeter_mm = 0;         ///< perimeter of the convex hull of the capsules
+  double max_radius_mm = 0;             ///< farthest capsule surface point from the hub
+  double lowest_point_mm = 0;           ///< lowest capsule surface point below the hub at angle 0
+};
+
+/// Where things are in the exported model, SI-free (mm), for callers and tests.
+struct MjcfLayout {
+  double extension_mm = 0, wheelbase_mm = 0, track_mm = 0;
+  double total_mass_kg = 0, body_mass_kg = 0, module_mass_kg = 0;
+  int modules = 0;
+  std::vector<std::string> wheel_names;        ///< body names, e.g. "wheel_front_left"
+  std::vector<planar::Vec2> hub_xy_mm;         ///< hub positions in the body frame (x, y)
+  double initial_hub_height_mm = 0;            ///< hub z at the start (wheels 1 mm above ground)
+  double wheel_torque_limit_nm = 0;            ///< actuator force range, at the wheel
+  std::optional<StairScene> stair;
+  std::vector<double> riser_x_mm;              ///< x of riser k (k = 1 .. steps) in the world
+  SpokeChain chain;
+};
+
+struct MjcfModel {
+  std::string xml;     ///< the whole self-contained MJCF document
+  MjcfLayout layout;
+};
+
+/// Builds the capsule chain of the SWhegPro3 wheel at `extension_mm` (throws InputError
+/// naming `--extension` outside the stroke or where the chain is not assembled).
+SpokeChain pro3_spoke_chain(const Robot& robot, std::optional<double> extension_mm);
+
+/// The wheel torque the drive train can give, N m at the wheel:
+/// motor_torque_constant * motor_current_limit * reduction * belt * gearbox_efficiency.
+double wheel_torque_limit_nm(const DriveTrain& d);
+
+/// Generates the MJCF. Requires the robot's "dynamics" and "wheel_linkage" sections
+/// (InputError naming --robot otherwise); InputError naming the flag for an extension outside
+/// the stroke, a wheelbase at which the wheels would overlap (below two maximum radii), or a
+/// stair with steps outside [0, kMaxStairSteps], a non-positive tread or a negative riser
+/// (`--stair`).
+MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req);
+
+/// Summary for `wheelleg export mjcf --json`: layout, masses, the chain's deviation, limits.
+nlohmann::json mjcf_summary_json(const Robot& robot, const MjcfLayout& layout);
+
+}  // namespace wheelleg::sim

@@ -1,0 +1,95 @@
+#pragma once
+/// @file simulate.hpp
+/// Dynamic stair climb of the exported MJCF model (sim/mjcf_export.hpp) in MuJoCo, through its
+/// C API, in-process and without a display (issue 11; docs/paper-notes.md section 14). All
+/// physics is MuJoCo's: this code only commands constant wheel speeds, steps the model and
+/// records what happens.
+///
+/// Status rules (checked at every attitude sample, 100 Hz; thresholds from the robot file's
+/// "dynamics" section):
+///   - "tipped_over": |pitch| > tip_over_pitch_limit_deg or |roll| > tip_over_roll_limit_deg;
+///   - "fell_back": the body is more than one tread (flat ground: one maximum wheel radius)
+///     behind the farthest it has reached;
+///   - "climbed": every hub is past the last riser by more than a maximum wheel radius;
+///   - "stalled": the body advanced less than stall_min_progress_mm over stall_window_s;
+///   - "duration_reached": none of the above before the duration ran out.
+/// The run stops at the first of them. Attitude is the body's ZYX Euler angles (yaw about z,
+/// pitch about y, roll about x; x forward, y left, z up, so climbing nose-up gives a negative
+/// pitch), radians.
+///
+/// Deterministic: MuJoCo runs single-threaded with fixed inputs, so the same request gives
+/// the same result and the same JSON bytes.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wheelleg/models/smoothness.hpp"
+#include "wheelleg/robot.hpp"
+#include "wheelleg/sim/mjcf_export.hpp"
+
+namespace wheelleg::sim {
+
+/// Longest simulated time a request may ask for, s (bounds the step count up front).
+inline constexpr double kMaxDuration_s = 120.0;
+/// Duration when none is given, s. Runs normally end earlier, at their status.
+inline constexpr double kDefaultDuration_s = 60.0;
+/// Attitude sample rate, Hz (the SWheg logs' rate).
+inline constexpr double kAttitudeRate_hz = 100.0;
+
+struct SimRequest {
+  StairScene stair;                       ///< steps = 0: flat ground (library only)
+  std::optional<double> extension_mm;     ///< default fully opened
+  std::optional<double> wheelbase_mm;     ///< default specs.hip_to_hip_mm
+  std::optional<double> speed_rad_s;      ///< commanded wheel speed; default dynamics.default_wheel_speed_rad_s
+  std::optional<double> duration_s;       ///< default kDefaultDuration_s, at most kMaxDuration_s
+};
+
+struct WheelStats {
+  std::string name;
+  double mean_abs_torque_nm = 0;          ///< at the wheel, over the run
+  double peak_abs_torque_nm = 0;
+  double torque_saturated_fraction = 0;   ///< share of steps at the torque limit
+  double turned_rad = 0;                  ///< hinge angle at the end
+  double contact_time_s = 0;              ///< time with at least one contact
+  double slip_distance_mm = 0;            ///< integral of the mean tangential contact-point speed
+};
+
+struct SimResult {
+  std::string status;                     ///< see the file comment
+  std::string reason;                     ///< one sentence for people
+  int steps_climbed = 0;                  ///< risers that every rear hub is past
+  double time_s = 0;                      ///< simulated time at the end of the run
+  std::optional<double> climb_time_s;     ///< when "climbed"
+  double speed_rad_s = 0, duration_s = 0;
+  std::vector<AttitudeSample> attitude;   ///< 100 Hz from t = 0
+  std::vector<double> body_x_mm, body_z_mm;  ///< body frame origin (hub-line midpoint), per sample
+  std::vector<double> front_wheel_angle_rad; ///< first module's hinge angle, per sample
+  std::size_t window_from = 0, window_to = 0;  ///< samples with every hub on the flight
+  std::size_t period_samples = 0;         ///< one spoke pitch at the measured wheel speed
+  std::vector<WheelStats> wheels;
+  int mujoco_warnings = 0;                ///< MuJoCo warning count (0 expected)
+  double slope_rad = 0;                   ///< stair slope atan(H / L)
+  MjcfLayout layout;
+};
+
+/// Runs the simulation. InputError naming the flag for invalid or unreachable settings:
+/// `--tread`, `--riser` outside (0, 10000] / (0, 1000] mm, `--steps` outside
+/// [0, kMaxStairSteps], `--extension` outside the stroke, `--wheelbase` below two maximum
+/// wheel radii, `--speed` non-positive or above the motor's no-load speed at the wheel,
+/// `--duration` outside (0, kMaxDuration_s]; `--robot` without a "dynamics" section.
+/// std::runtime_error when MuJoCo rejects the generated model (an internal failure).
+SimResult simulate(const Robot& robot, const SimRequest& req);
+
+/// The summary printed by `wheelleg simulate --json`: status, steps, times, the smoothness
+/// block (same shape as `wheelleg smoothness --json`, over the window), per-wheel torque and
+/// slip, the MuJoCo version and every setting.
+nlohmann::json simulation_summary_json(const Robot& robot, const SimResult& r);
+
+/// MuJoCo's version string (mj_versionString()) and number (mj_version()).
+std::string mujoco_version_string();
+int mujoco_version_number();
+
+}  // namespace wheelleg::sim

@@ -1,0 +1,349 @@
+#include "wheelleg/sim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+#include <mujoco/mujoco.h>
+
+#include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
+#include "wheelleg/io/robot_io.hpp"
+#include "wheelleg/io/smoothness_report.hpp"
+#include "wheelleg/sim/mujoco_load.hpp"
+#include "wheelleg/units.hpp"
+
+namespace wheelleg::sim {
+
+// ------------------------------------------------------------------ loading
+
+void MjModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void MjDataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+namespace {
+// Warnings are counted in mjData; never printed (stdout carries the JSON) nor logged to a file.
+void quiet_warning(const char*) {}
+[[noreturn]] void fatal_error(const char* msg) {
+  std::fprintf(stderr, "wheelleg: internal error: MuJoCo: %s\n", msg);
+  std::fflush(stderr);
+  std::_Exit(kExitInternal);
+}
+void install_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = quiet_warning;
+    mju_user_error = fatal_error;
+  });
+}
+}  // namespace
+
+MjModelPtr load_mjcf_string(const std::string& xml) {
+  install_handlers();
+  // mjVFS holds 2000 file names of 1000 bytes: heap, not stack.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "wheelleg_model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
+  const int idx = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo rejected the generated model: ") + err);
+  return MjModelPtr(m);
+}
+
+MjDataPtr make_data(const mjModel_* m) {
+  mjData* d = mj_makeData(m);
+  if (!d) throw std::runtime_error("MuJoCo: cannot allocate mjData");
+  return MjDataPtr(d);
+}
+
+std::string mujoco_version_string() { return mj_versionString(); }
+int mujoco_version_number() { return mj_version(); }
+
+// ------------------------------------------------------------------ simulation
+
+namespace {
+
+constexpr double kMToMm = 1e3;
+
+/// ZYX Euler angles of a unit quaternion (w, x, y, z).
+AttitudeSample attitude_of(const mjtNum* q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  AttitudeSample s;
+  s.roll_rad = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  s.pitch_rad = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
+  s.yaw_rad = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  return s;
+}
+
+int id_or_throw(const mjModel* m, int type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error("MuJoCo model lacks \"" + name + "\"");
+  return id;
+}
+
+void validate(const Robot& robot, const SimRequest& req, double speed, double duration) {
+  const StairScene& s = req.stair;
+  if (!std::isfinite(s.tread_mm) || s.tread_mm <= 0 || s.tread_mm > 1e4)
+    throw InputError("--tread: expected a tread in (0, 10000] mm, got " + io::format_number(s.tread_mm));
+  if (!std::isfinite(s.riser_mm) || s.riser_mm <= 0 || s.riser_mm > 1e3)
+    throw InputError("--riser: expected a riser in (0, 1000] mm, got " + io::format_number(s.riser_mm));
+  if (s.steps < 0 || s.steps > kMaxStairSteps)
+    throw InputError("--steps: expected 0 to " + std::to_string(kMaxStairSteps) + " steps, got " + std::to_string(s.steps));
+  const double max_speed = robot.dynamics->motor_max_speed_rad_s / (robot.drive.reduction_ratio * robot.drive.belt_ratio);
+  if (!std::isfinite(speed) || speed <= 0 || speed > max_speed)
+    throw InputError("--speed: " + io::format_number(speed) + " rad/s is unreachable: the motors reach at most " +
+                     io::format_number(max_speed) + " rad/s at the wheel (motor_max_speed_rad_s / reduction / belt)");
+  if (!std::isfinite(duration) || duration <= 0 || duration > kMaxDuration_s)
+    throw InputError("--duration: expected (0, " + io::format_number(kMaxDuration_s) + "] s, got " + io::format_number(duration));
+  const double stride = 1.0 / (kAttitudeRate_hz * robot.dynamics->timestep_s);
+  if (std::fabs(stride - std::round(stride)) > 1e-9 || std::round(stride) < 1)
+    throw InputError("--robot: dynamics/timestep_s must divide the " + io::format_number(1.0 / kAttitudeRate_hz) +
+                     " s attitude period");
+}
+
+}  // namespace
+
+// Issue 11: the paper's Webots stair experiments ("Wheelbase Identification", "Stair
+// Climbing Experiments") redone in MuJoCo; model and rules in docs/paper-notes.md section 14.
+SimResult simulate(const Robot& robot, const SimRequest& req) {
+  if (!robot.dynamics)
+    throw InputError("--robot: robot \"" + robot.name + "\" has no \"dynamics\" section, which the simulation needs");
+  const DynamicsParams& dyn = *robot.dynamics;
+  SimResult r;
+  r.speed_rad_s = req.speed_rad_s.value_or(dyn.default_wheel_speed_rad_s);
+  r.duration_s = req.duration_s.value_or(kDefaultDuration_s);
+  validate(robot, req, r.speed_rad_s, r.duration_s);
+
+  MjcfRequest mreq;
+  mreq.extension_mm = req.extension_mm;
+  mreq.wheelbase_mm = req.wheelbase_mm;
+  mreq.stair = req.stair;
+  const MjcfModel model = export_mjcf(robot, mreq);
+  r.layout = model.layout;
+  const MjcfLayout& L = r.layout;
+  r.slope_rad = std::atan2(req.stair.riser_mm, req.stair.tread_mm);
+
+  MjModelPtr mp = load_mjcf_string(model.xml);
+  mjModel* m = mp.get();
+  MjDataPtr dp = make_data(m);
+  mjData* d = dp.get();
+
+  const int body = id_or_throw(m, mjOBJ_BODY, "body");
+  const int qadr_body = m->jnt_qposadr[id_or_throw(m, mjOBJ_JOINT, "root")];
+  const std::size_t nw = L.wheel_names.size();
+  std::vector<int> wheel_body(nw), wheel_qadr(nw), actuator(nw);
+  for (std::size_t i = 0; i < nw; ++i) {
+    const std::string suffix = L.wheel_names[i].substr(6);
+    wheel_body[i] = id_or_throw(m, mjOBJ_BODY, L.wheel_names[i]);
+    wheel_qadr[i] = m->jnt_qposadr[id_or_throw(m, mjOBJ_JOINT, "hinge_" + suffix)];
+    actuator[i] = id_or_throw(m, mjOBJ_ACTUATOR, "drive_" + suffix);
+  }
+  std::vector<int> geom_wheel(static_cast<std::size_t>(m->ngeom), -1);
+  for (int g = 0; g < m->ngeom; ++g)
+    for (std::size_t i = 0; i < nw; ++i)
+      if (m->geom_bodyid[g] == wheel_body[i]) geom_wheel[static_cast<std::size_t>(g)] = static_cast<int>(i);
+
+  for (std::size_t i = 0; i < nw; ++i) d->ctrl[actuator[i]] = r.speed_rad_s;
+  r.wheels.resize(nw);
+  for (std::size_t i = 0; i < nw; ++i) r.wheels[i].name = L.wheel_names[i];
+
+  const double dt = m->opt.timestep;
+  const long stride = std::lround(1.0 / (kAttitudeRate_hz * dt));
+  const long total_steps = std::lround(std::ceil(r.duration_s / dt - 1e-9));
+  const int steps = req.stair.steps;
+  const double back_limit_mm = steps > 0 ? req.stair.tread_mm : L.chain.max_radius_mm;
+  const std::size_t stall_samples = static_cast<std::size_t>(std::lround(dyn.stall_window_s * kAttitudeRate_hz));
+  const double torque_limit = L.wheel_torque_limit_nm;
+  std::vector<double> jacp(3 * static_cast<std::size_t>(m->nv));
+  std::vector<double> slip_sum(nw), torque_sum(nw);
+  std::vector<int> slip_count(nw);
+  std::vector<long> saturated(nw);
+  double body_x_max = -INFINITY;
+  long done_steps = 0;
+
+  auto hub = [&](std::size_t i, int axis) { return d->xpos[3 * wheel_body[i] + axis] * kMToMm; };
+  for (long step = 0; step <= total_steps; ++step) {
+    mj_step1(m, d);  // positions, velocities, contacts of this instant
+    if (step % stride == 0) {
+      const AttitudeSample a = attitude_of(d->qpos + qadr_body + 3);
+      const double bx = d->xpos[3 * body] * kMToMm, bz = d->xpos[3 * body + 2] * kMToMm;
+      r.attitude.push_back(a);
+      r.body_x_mm.push_back(bx);
+      r.body_z_mm.push_back(bz);
+      r.front_wheel_angle_rad.push_back(d->qpos[wheel_qadr[0]]);
+      r.time_s = static_cast<double>(step) * dt;
+      body_x_max = std::max(body_x_max, bx);
+      double rear_x = INFINITY, rear_z = INFINITY;
+      for (std::size_t i = 0; i < nw; ++i) rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
+      int climbed = 0;
+      for (int k = 1; k <= steps; ++k)
+        if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;
+      r.steps_climbed = std::max(r.steps_climbed, climbed);
+      const std::size_t n = r.attitude.size();
+      if (std::fabs(a.pitch_rad) > deg_to_rad(dyn.tip_over_pitch_limit_deg) ||
+          std::fabs(a.roll_rad) > deg_to_rad(dyn.tip_over_roll_limit_deg)) {
+        r.status = "tipped_over";
+        r.reason = "body pitch " + io::format_number(rad_to_deg(a.pitch_rad), 4) + " deg, roll " +
+                   io::format_number(rad_to_deg(a.roll_rad), 4) + " deg beyond the limits (" +
+                   io::format_number(dyn.tip_over_pitch_limit_deg) + ", " + io::format_number(dyn.tip_over_roll_limit_deg) + " deg)";
+      } else if (body_x_max - bx > back_limit_mm) {
+        r.status = "fell_back";
+        r.reason = "the body moved " + io::format_number(body_x_max - bx, 4) + " mm back from the farthest it reached";
+      } else if (steps > 0 && climbed == steps && rear_x > L.riser_x_mm.back() + L.chain.max_radius_mm) {
+        r.status = "climbed";
+        r.reason = "every hub is on the top landing";
+        r.climb_time_s = r.time_s;
+      } else if (n > stall_samples && bx - r.body_x_mm[n - 1 - stall_samples] < dyn.stall_min_progress_mm) {
+        r.status = "stalled";
+        r.reason = "the body advanced " + io::format_number(bx - r.body_x_mm[n - 1 - stall_samples], 4) + " mm in the last " +
+                   io::format_number(dyn.stall_window_s) + " s";
+      }
+      if (!r.status.empty() || step == total_steps) break;
+    }
+    // Contact-point slip: velocity of the wheel's material point at each contact, tangential part.
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      int w = geom_wheel[static_cast<std::size_t>(con.geom1)];
+      if (w < 0) w = geom_wheel[static_cast<std::size_t>(con.geom2)];
+      if (w < 0) continue;
+      const std::size_t wi = static_cast<std::size_t>(w);
+      mj_jac(m, d, jacp.data(), nullptr, con.pos, wheel_body[wi]);
+      double v[3] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < m->nv; ++j) v[k] += jacp[static_cast<std::size_t>(k * m->nv + j)] * d->qvel[j];
+      const double vn = v[0] * con.frame[0] + v[1] * con.frame[1] + v[2] * con.frame[2];
+      const double vt = std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - vn * vn));
+      slip_sum[wi] += vt;
+      ++slip_count[wi];
+    }
+    for (std::size_t i = 0; i < nw; ++i) {
+      if (slip_count[i] > 0) {
+        r.wheels[i].contact_time_s += dt;
+        r.wheels[i].slip_distance_mm += slip_sum[i] / slip_count[i] * dt * kMToMm;
+      }
+      slip_sum[i] = 0;
+      slip_count[i] = 0;
+    }
+    mj_step2(m, d);  // actuation, constraint forces, integration
+    for (std::size_t i = 0; i < nw; ++i) {
+      const double tau = std::fabs(d->actuator_force[actuator[i]]);
+      torque_sum[i] += tau;
+      r.wheels[i].peak_abs_torque_nm = std::max(r.wheels[i].peak_abs_torque_nm, tau);
+      if (tau >= torque_limit * (1 - 1e-9)) ++saturated[i];
+    }
+    ++done_steps;
+  }
+  if (r.status.empty()) {
+    r.status = "duration_reached";
+    r.reason = "the duration ran out before the climb ended";
+  }
+  for (std::size_t i = 0; i < nw; ++i) {
+    r.wheels[i].mean_abs_torque_nm = done_steps ? torque_sum[i] / static_cast<double>(done_steps) : 0;
+    r.wheels[i].torque_saturated_fraction = done_steps ? static_cast<double>(saturated[i]) / static_cast<double>(done_steps) : 0;
+    r.wheels[i].turned_rad = d->qpos[wheel_qadr[i]];
+  }
+  for (int w = 0; w < mjNWARNING; ++w) r.mujoco_warnings += d->warning[w].number;
+
+  // Smoothness window: every hub on the flight, i.e. the body on the stair's slope. Flat
+  // ground: the whole run.
+  const std::size_t n = r.attitude.size();
+  if (steps > 0) {
+    const double first = L.riser_x_mm.front(), last = L.riser_x_mm.back();
+    const double half_wb = 0.5 * L.wheelbase_mm;
+    bool in = false;
+    for (std::size_t s = 0; s < n; ++s) {
+      const bool on = r.body_x_mm[s] - half_wb >= first && r.body_x_mm[s] + half_wb <= last;
+      if (on && !in) r.window_from = s, in = true;
+      if (on) r.window_to = s + 1;
+    }
+  } else {
+    r.window_from = 0;
+    r.window_to = n;
+  }
+  if (r.window_to > r.window_from + 1) {
+    const double turned = r.front_wheel_angle_rad[r.window_to - 1] - r.front_wheel_angle_rad[r.window_from];
+    const double seconds = static_cast<double>(r.window_to - 1 - r.window_from) / kAttitudeRate_hz;
+    const int spokes = robot.pro3 ? robot.pro3->spoke_count : 3;
+    if (turned > 0 && seconds > 0)
+      r.period_samples = static_cast<std::size_t>(std::lround(kAttitudeRate_hz * (2 * kPi / spokes) / (turned / seconds)));
+  }
+  return r;
+}
+
+nlohmann::json simulation_summary_json(const Robot& robot, const SimResult& r) {
+  const DynamicsParams& dyn = *robot.dynamics;
+  const MjcfLayout& L = r.layout;
+  nlohmann::json smooth = nullptr;
+  if (r.window_to > r.window_from + 1 && r.period_samples >= 2) {
+    std::vector<AttitudeSample> window(r.attitude.begin() + static_cast<std::ptrdiff_t>(r.window_from),
+                                       r.attitude.begin() + static_cast<std::ptrdiff_t>(r.window_to));
+    io::SmoothnessRequest sr;
+    sr.period_samples = r.period_samples;
+    sr.period_source = "wheel_speed";
+    if (L.stair && L.stair->steps > 0) sr.slope_deg = rad_to_deg(r.slope_rad);
+    sr.rate_hz = kAttitudeRate_hz;
+    smooth = io::smoothness_report_json(window, sr);
+    smooth["window"] = {r.window_from, r.window_to};
+  }
+  const double motor_factor = robot.drive.reduction_ratio * robot.drive.belt_ratio * robot.drive.gearbox_efficiency;
+  nlohmann::json wheels = nlohmann::json::array();
+  for (const auto& w : r.wheels) {
+    wheels.push_back({{"name", w.name},
+                      {"mean_abs_torque_nm", w.mean_abs_torque_nm},
+                      {"peak_abs_torque_nm", w.peak_abs_torque_nm},
+                      {"mean_abs_motor_torque_nm", w.mean_abs_torque_nm / motor_factor},
+                      {"peak_abs_motor_torque_nm", w.peak_abs_torque_nm / motor_factor},
+                      {"torque_saturated_fraction", w.torque_saturated_fraction},
+                      {"turned_deg", rad_to_deg(w.turned_rad)},
+                      {"contact_time_s", w.contact_time_s},
+                      {"slip_distance_mm", w.slip_distance_mm},
+                      {"mean_slip_speed_mm_s", w.contact_time_s > 0 ? nlohmann::json(w.slip_distance_mm / w.contact_time_s)
+                                                                     : nlohmann::json(nullptr)}});
+  }
+  const double travelled = r.body_x_mm.empty() ? 0 : r.body_x_mm.back() - r.body_x_mm.front();
+  nlohmann::json settings = {
+      {"robot", robot.name},
+      {"robot_source", robot.source},
+      {"robot_sha256", robot.sha256},
+      {"tread_mm", L.stair ? nlohmann::json(L.stair->tread_mm) : nlohmann::json(nullptr)},
+      {"riser_mm", L.stair ? nlohmann::json(L.stair->riser_mm) : nlohmann::json(nullptr)},
+      {"steps", L.stair ? L.stair->steps : 0},
+      {"slope_deg", rad_to_deg(r.slope_rad)},
+      {"extension_mm", L.extension_mm},
+      {"wheelbase_mm", L.wheelbase_mm},
+      {"track_mm", L.track_mm},
+      {"speed_rad_s", r.speed_rad_s},
+      {"duration_s", r.duration_s},
+      {"attitude_rate_hz", kAttitudeRate_hz},
+      {"friction_coefficient", robot.contact.friction_coefficient},
+      {"wheel_torque_limit_nm", L.wheel_torque_limit_nm},
+      {"riser_x_mm", L.riser_x_mm},
+      {"spokes", {{"arc_chords", L.chain.arc_chords},
+                  {"capsule_radius_mm", L.chain.capsule_radius_mm},
+                  {"max_outline_deviation_mm", L.chain.max_deviation_mm},
+                  {"max_radius_mm", L.chain.max_radius_mm}}},
+      {"dynamics", io::robot_to_json(robot)["dynamics"]}};
+  (void)dyn;
+  return {{"status", r.status},
+          {"reason", r.reason},
+          {"steps_climbed", r.steps_climbed},
+          {"time_s", r.time_s},
+          {"climb_time_s", r.climb_time_s ? nlohmann::json(*r.climb_time_s) : nlohmann::json(nullptr)},
+          {"travelled_mm", travelled},
+          {"samples", r.attitude.size()},
+          {"smoothness", smooth},
+          {"wheels", wheels},
+          {"mujoco", {{"version", mujoco_version_string()}, {"version_number", mujoco_version_number()}, {"warnings", r.mujoco_warnings}}},
+          {"settings", settings}};
+}
+
+}  // namespace wheelleg::sim
