@@ -51,6 +51,7 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_rod_length.json
   problems/swhegpro_rim_mapping.json
   problems/swhegpro_rim.json
+  problems/swhegpro3_sim.json
 )
 set(WHEELLEG_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
 set(WHEELLEG_DATA_ABS "")
@@ -103,6 +104,7 @@ add_library(wheelleg
   src/studies/rod_length_study.cpp
   src/sim/mjcf_export.cpp
   src/sim/simulate.cpp
+  src/studies/sim_studies.cpp
   src/io/smoothness_report.cpp
   ${WHEELLEG_EMBED_CPP}
 )

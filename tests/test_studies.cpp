@@ -66,6 +66,15 @@ TEST(Studies, ReproduceClaimsMatchExpectations) {
       "rodlength.little_adjustment.type_ranges",  // paper-notes §11: 8 mm at the 240 x 135 corner
       "rim.spec.max_radius",                      // paper-notes §13: 162.7 mm at the assumed 30 mm stroke
       "rim.module_centre.max",                    // paper-notes §13: 14.1 cm exceeds the 13 cm max radius
+      // paper-notes §14: the MuJoCo model (assumed contact, inertia, servo) does not reproduce
+      // the paper's Webots numbers; one set of assumptions, nothing tuned per claim.
+      "sim.wheelbase.460",                        // 460 mm shakes less than 510 mm in MuJoCo
+      "sim.wheelbase.560",                        // 560 mm shakes less than 510 mm in MuJoCo
+      "sim.wheelbase.most_stable",                // 460 mm has the lowest DeltaJ_bar of the three
+      "sim.stair.A1.D_bar",                       // A1 tips over (pitch beyond 60 deg) on the first step
+      "sim.stair.A1.delta_J_bar",
+      "sim.stair.A2.D_bar",                       // -5.7 deg against the paper's 0.22 deg
+      "sim.stair.A2.delta_J_bar",                 // 3.3 deg against the paper's 6.39 deg
   };
   auto results = reproduce_results();
   ASSERT_GT(results.at("summary").at("total").get<int>(), 0);

@@ -7,6 +7,7 @@
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
+#include "wheelleg/studies/sim_studies.hpp"
 #include "wheelleg/studies/study.hpp"
 
 namespace wheelleg {
@@ -23,6 +24,7 @@ const std::vector<StudyInfo>& study_registry() {
       {"rod_length", "SWhegPro3 optimal push-rod extension T(x) = T_Aim per stair", &run_rod_length_study},
       {"rim_mapping", "SWhegPro push-rod -> rim-angle mapping, linear fit, S-leg radii", &run_rim_mapping_study},
       {"rim_compliance", "SWhegPro rim-compliance maximisation (NLopt, multistart)", &run_rim_compliance_study},
+      {"sim_stairs", "SWhegPro3 MuJoCo stair climbs: wheelbase, A1/A2 D_bar and DeltaJ_bar, B1", &run_sim_stairs_study},
   };
   return studies;
 }
