@@ -1,7 +1,9 @@
 // MuJoCo climb (issue 11): a 6-step climb of 300 x 160 mm with the robot file's settings,
 // single-threaded. The counter "realtime_factor" is simulated seconds per wall-clock second;
-// the issue asks for at least 10.
+// the issue asks for at least 10 (measured 18 on the 2-core build machine, docs/paper-notes.md
+// section 14).
 #include <chrono>
+#include <ctime>
 
 #include <benchmark/benchmark.h>
 
@@ -15,16 +17,20 @@ void BM_SimulateClimb300x160SixSteps(benchmark::State& state) {
   const Robot robot = io::load_robot("swhegpro3");
   sim::SimRequest req;
   req.stair = {300, 160, 6};
-  double simulated_s = 0, wall_s = 0;
+  double simulated_s = 0, wall_s = 0, cpu_s = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const sim::SimResult r = sim::simulate(robot, req);
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu_s += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     simulated_s += r.time_s;
     benchmark::DoNotOptimize(r.steps_climbed);
   }
   state.counters["simulated_s"] = simulated_s / static_cast<double>(state.iterations());
   state.counters["realtime_factor"] = wall_s > 0 ? simulated_s / wall_s : 0;
+  // The same against this process's CPU time: insensitive to other load on the machine.
+  state.counters["cpu_realtime_factor"] = cpu_s > 0 ? simulated_s / cpu_s : 0;
 }
 BENCHMARK(BM_SimulateClimb300x160SixSteps)->Unit(benchmark::kMillisecond)->Iterations(3);
 

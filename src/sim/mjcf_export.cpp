@@ -30,12 +30,6 @@ std::string num(double v) {
 }
 std::string m(double mm) { return num(mm * kMmToM); }
 
-const DynamicsParams& require_dynamics(const Robot& robot) {
-  if (!robot.dynamics)
-    throw InputError("--robot: robot \"" + robot.name + "\" has no \"dynamics\" section, which the MuJoCo model needs");
-  return *robot.dynamics;
-}
-
 double distance_to_pieces(planar::Vec2 p, const std::vector<planar::Segment>& pieces) {
   double best = INFINITY;
   for (const auto& s : pieces) best = std::min(best, planar::distance(p, s));
@@ -68,6 +62,22 @@ std::string wheel_name(int axle, int axles, bool left) {
 }
 
 }  // namespace
+
+const DynamicsParams& require_dynamics(const Robot& robot) {
+  if (!robot.dynamics)
+    throw InputError("--robot: robot \"" + robot.name + "\" has no \"dynamics\" section, which the MuJoCo model needs");
+  return *robot.dynamics;
+}
+
+void check_stair(const StairScene& s, const std::string& tread_flag, const std::string& riser_flag,
+                 const std::string& steps_flag) {
+  if (!std::isfinite(s.tread_mm) || s.tread_mm <= 0 || s.tread_mm > 1e4)
+    throw InputError(tread_flag + ": expected a tread in (0, 10000] mm, got " + io::format_number(s.tread_mm));
+  if (!std::isfinite(s.riser_mm) || s.riser_mm <= 0 || s.riser_mm > 1e3)
+    throw InputError(riser_flag + ": expected a riser in (0, 1000] mm, got " + io::format_number(s.riser_mm));
+  if (s.steps < 0 || s.steps > kMaxStairSteps)
+    throw InputError(steps_flag + ": expected 0 to " + std::to_string(kMaxStairSteps) + " steps, got " + std::to_string(s.steps));
+}
 
 double wheel_torque_limit_nm(const DriveTrain& d) {
   return d.motor_torque_constant_nm_per_a * d.motor_current_limit_a * d.reduction_ratio * d.belt_ratio *
@@ -149,12 +159,7 @@ MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req) {
   L.initial_hub_height_mm = L.chain.lowest_point_mm + kStartClearance_mm;
   if (req.stair) {
     const StairScene& s = *req.stair;
-    if (s.steps < 0 || s.steps > kMaxStairSteps)
-      throw InputError("--stair: steps must be in [0, " + std::to_string(kMaxStairSteps) + "], got " + std::to_string(s.steps));
-    if (!std::isfinite(s.tread_mm) || s.tread_mm <= 0 || s.tread_mm > 1e4)
-      throw InputError("--stair: tread must be in (0, 10000] mm, got " + io::format_number(s.tread_mm));
-    if (!std::isfinite(s.riser_mm) || s.riser_mm <= 0 || s.riser_mm > 1e3)
-      throw InputError("--stair: riser must be in (0, 1000] mm, got " + io::format_number(s.riser_mm));
+    check_stair(s, "--stair", "--stair", "--stair");
     if (!req.ground) throw InputError("--stair: a stair needs the ground");
     L.stair = s;
   }
@@ -188,8 +193,8 @@ MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req) {
     << "\"/>\n  </default>\n";
   x << "  <worldbody>\n";
   if (req.ground) {
-    // World geoms collide with the robot only (contype 0, conaffinity 1); robot geoms the reverse.
-    x << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"1\"/>\n";
+    // World geoms collide with the robot only (contype 0); robot geoms never with each other (conaffinity 0).
+    x << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"3\"/>\n";
     if (L.stair && L.stair->steps > 0) {
       // Each step is a slab (riser high, from (k-1) H to k H; the hollow below is enclosed by
       // the lower slabs) cut along y into strips: one under each wheel plane and one between
@@ -199,9 +204,11 @@ MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req) {
       const StairScene& s = *L.stair;
       const double wheel_half_y = 0.5 * dyn.wheel_width_mm + kStairSideMargin_mm;
       const double inner_half_y = 0.5 * L.track_mm - wheel_half_y;
-      struct Strip { const char* name; double y_mm, half_y_mm; };
-      std::vector<Strip> strips = {{"left", 0.5 * L.track_mm, wheel_half_y}, {"right", -0.5 * L.track_mm, wheel_half_y}};
-      if (inner_half_y > 0) strips.push_back({"middle", 0.0, inner_half_y});
+      // Collision bits: spokes 1, body box 2. A wheel strip meets only spokes, the middle strip
+      // only the body box (the wheels run 49 mm outside it), the ground both.
+      struct Strip { const char* name; double y_mm, half_y_mm; int conaffinity; };
+      std::vector<Strip> strips = {{"left", 0.5 * L.track_mm, wheel_half_y, 1}, {"right", -0.5 * L.track_mm, wheel_half_y, 1}};
+      if (inner_half_y > 0) strips.push_back({"middle", 0.0, inner_half_y, 2});
       for (int k = 1; k <= s.steps; ++k) {
         const double x0 = first_riser_x + (k - 1) * s.tread_mm;
         const double len = k < s.steps ? s.tread_mm : dyn.landing_length_mm;
@@ -210,7 +217,7 @@ MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req) {
         for (const Strip& st : strips) {
           x << "    <body name=\"step_" << k << '_' << st.name << "\" pos=\"" << m(x0 + len / 2) << ' ' << m(st.y_mm) << ' '
             << m(top - s.riser_mm / 2) << "\">\n      <geom name=\"step_" << k << '_' << st.name
-            << "\" type=\"box\" contype=\"0\" conaffinity=\"1\" size=\"" << m(len / 2) << ' ' << m(st.half_y_mm) << ' '
+            << "\" type=\"box\" contype=\"0\" conaffinity=\"" << st.conaffinity << "\" size=\"" << m(len / 2) << ' ' << m(st.half_y_mm) << ' '
             << m(s.riser_mm / 2) << "\"/>\n    </body>\n";
         }
       }
@@ -223,7 +230,7 @@ MjcfModel export_mjcf(const Robot& robot, const MjcfRequest& req) {
   x << "      <freejoint name=\"root\"/>\n";
   x << "      <inertial pos=\"0 0 " << m(cog) << "\" mass=\"" << num(mb) << "\" diaginertia=\"" << num(mb / 12 * (bw * bw + bh * bh))
     << ' ' << num(mb / 12 * (bl * bl + bh * bh)) << ' ' << num(mb / 12 * (bl * bl + bw * bw)) << "\"/>\n";
-  x << "      <geom name=\"body_box\" type=\"box\" contype=\"1\" conaffinity=\"0\" pos=\"0 0 " << m(cog) << "\" size=\""
+  x << "      <geom name=\"body_box\" type=\"box\" contype=\"2\" conaffinity=\"0\" pos=\"0 0 " << m(cog) << "\" size=\""
     << m(sp.body_length_mm / 2) << ' ' << m(sp.body_width_mm / 2) << ' ' << m(sp.body_height_mm / 2) << "\"/>\n";
   for (std::size_t i = 0; i < L.wheel_names.size(); ++i) {
     const std::string& name = L.wheel_names[i];

@@ -91,13 +91,7 @@ int id_or_throw(const mjModel* m, int type, const std::string& name) {
 }
 
 void validate(const Robot& robot, const SimRequest& req, double speed, double duration) {
-  const StairScene& s = req.stair;
-  if (!std::isfinite(s.tread_mm) || s.tread_mm <= 0 || s.tread_mm > 1e4)
-    throw InputError("--tread: expected a tread in (0, 10000] mm, got " + io::format_number(s.tread_mm));
-  if (!std::isfinite(s.riser_mm) || s.riser_mm <= 0 || s.riser_mm > 1e3)
-    throw InputError("--riser: expected a riser in (0, 1000] mm, got " + io::format_number(s.riser_mm));
-  if (s.steps < 0 || s.steps > kMaxStairSteps)
-    throw InputError("--steps: expected 0 to " + std::to_string(kMaxStairSteps) + " steps, got " + std::to_string(s.steps));
+  check_stair(req.stair, "--tread", "--riser", "--steps");
   const double max_speed = robot.dynamics->motor_max_speed_rad_s / (robot.drive.reduction_ratio * robot.drive.belt_ratio);
   if (!std::isfinite(speed) || speed <= 0 || speed > max_speed)
     throw InputError("--speed: " + io::format_number(speed) + " rad/s is unreachable: the motors reach at most " +
@@ -115,9 +109,7 @@ void validate(const Robot& robot, const SimRequest& req, double speed, double du
 // Issue 11: the paper's Webots stair experiments ("Wheelbase Identification", "Stair
 // Climbing Experiments") redone in MuJoCo; model and rules in docs/paper-notes.md section 14.
 SimResult simulate(const Robot& robot, const SimRequest& req) {
-  if (!robot.dynamics)
-    throw InputError("--robot: robot \"" + robot.name + "\" has no \"dynamics\" section, which the simulation needs");
-  const DynamicsParams& dyn = *robot.dynamics;
+  const DynamicsParams& dyn = require_dynamics(robot);
   SimResult r;
   r.speed_rad_s = req.speed_rad_s.value_or(dyn.default_wheel_speed_rad_s);
   r.duration_s = req.duration_s.value_or(kDefaultDuration_s);
@@ -280,7 +272,6 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
 }
 
 nlohmann::json simulation_summary_json(const Robot& robot, const SimResult& r) {
-  const DynamicsParams& dyn = *robot.dynamics;
   const MjcfLayout& L = r.layout;
   nlohmann::json smooth = nullptr;
   if (r.window_to > r.window_from + 1 && r.period_samples >= 2) {
@@ -332,7 +323,6 @@ nlohmann::json simulation_summary_json(const Robot& robot, const SimResult& r) {
                   {"max_outline_deviation_mm", L.chain.max_deviation_mm},
                   {"max_radius_mm", L.chain.max_radius_mm}}},
       {"dynamics", io::robot_to_json(robot)["dynamics"]}};
-  (void)dyn;
   return {{"status", r.status},
           {"reason", r.reason},
           {"steps_climbed", r.steps_climbed},

@@ -78,6 +78,15 @@ struct MjcfModel {
   MjcfLayout layout;
 };
 
+/// The robot's "dynamics" section; InputError naming --robot when it has none.
+const DynamicsParams& require_dynamics(const Robot& robot);
+
+/// Checks a stair scene: tread in (0, 10000] mm, riser in (0, 1000] mm, steps in
+/// [0, kMaxStairSteps]. InputError naming the flag given for each (the CLI spells them
+/// differently in `export mjcf --stair` and `simulate --tread/--riser/--steps`).
+void check_stair(const StairScene& s, const std::string& tread_flag, const std::string& riser_flag,
+                 const std::string& steps_flag);
+
 /// Builds the capsule chain of the SWhegPro3 wheel at `extension_mm` (throws InputError
 /// naming `--extension` outside the stroke or where the chain is not assembled).
 SpokeChain pro3_spoke_chain(const Robot& robot, std::optional<double> extension_mm);
