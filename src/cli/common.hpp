@@ -62,5 +62,7 @@ void setup_rod_table(CLI::App& app);
 void setup_plan(CLI::App& app);
 void setup_rim_angle(CLI::App& app);
 void setup_rim(CLI::App& app);
+void setup_export(CLI::App& app);
+void setup_simulate(CLI::App& app);
 
 }  // namespace wheelleg::cli
