@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED CONFIG)
@@ -49,6 +50,7 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_wheelbase.json
   problems/swhegpro3_max_step.json
   problems/swhegpro3_rod_length.json
+  problems/swhegpro3_climb.json
   problems/swhegpro_rim_mapping.json
   problems/swhegpro_rim.json
   problems/swhegpro3_sim.json
@@ -109,6 +111,7 @@ add_library(wheelleg
   src/solvers/rod_length.cpp
   src/solvers/rod_table.cpp
   src/studies/rod_length_study.cpp
+  src/studies/climb_verdict_study.cpp
   src/sim/mjcf_export.cpp
   src/sim/simulate.cpp
   src/studies/sim_studies.cpp
@@ -123,7 +126,7 @@ target_include_directories(wheelleg PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wheelleg
-  PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json ${WHEELLEG_NLOPT_TARGET}
+  PUBLIC Threads::Threads Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json ${WHEELLEG_NLOPT_TARGET}
   PRIVATE mujoco::mujoco $<BUILD_INTERFACE:wheelleg_warnings>)
 
 # ---------------------------------------------------------------- executable

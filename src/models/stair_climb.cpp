@@ -5,8 +5,6 @@
 #include "wheelleg/models/stair_climb.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -37,7 +35,7 @@ std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 
 // Sampling steps of the bracketed searches (events.hpp, first_crossing): force limits along a
 // pivot or roll, a double slide, a drop. Roots are then bisected to the tolerances below.
-constexpr double kForceStepRad = 0.01;
+constexpr double kForceStepRad = 0.02;
 constexpr double kSlideStepRad = 0.002;
 constexpr double kDropStepMm = 0.25;
 constexpr double kAngleTolRad = 1e-11;
@@ -519,7 +517,6 @@ struct Climber {
       const ClimbPhase nx = single_phase(pe, phi, q);
       if (exclude(nx)) continue;
       if (!all_free(nx, {&q})) {
-        if (std::getenv("WHEELLEG_CLIMB_TRACE")) std::fprintf(stderr, "  single %s: another penetrates\n", scene.kind(q).c_str());
         if (why_single.empty()) why_single = scene.kind(q) + " cannot take over alone without another contact penetrating";
         continue;
       }
@@ -537,18 +534,11 @@ struct Climber {
         std::string w;
         auto nx = double_phase(pe, phi, T[i], T[j], w);
         if (!nx) {
-          if (std::getenv("WHEELLEG_CLIMB_TRACE"))
-            std::fprintf(stderr, "  double %s+%s: %s\n", scene.kind(T[i]).c_str(), scene.kind(T[j]).c_str(), w.c_str());
           if (why_double.empty()) why_double = "sliding on " + scene.kind(T[i]) + " and " + scene.kind(T[j]) + ": " + w;
           continue;
         }
         if (exclude(*nx)) continue;
         if (all_free(*nx, {&T[i], &T[j]})) return nx;
-        if (std::getenv("WHEELLEG_CLIMB_TRACE")) {
-          for (const auto& o : T)
-            if (!(o == T[i]) && !(o == T[j]) && !separates(*nx, o))
-              std::fprintf(stderr, "  double %s+%s: %s penetrates\n", scene.kind(T[i]).c_str(), scene.kind(T[j]).c_str(), scene.kind(o).c_str());
-        }
         if (why_double.empty()) why_double = "sliding on " + scene.kind(T[i]) + " and " + scene.kind(T[j]) + " makes a third contact penetrate";
       }
     for (const auto& q : T) {
@@ -862,6 +852,8 @@ struct Climber {
 
 WorldWheel wheel_in_world(const Pro3Wheel& wheel, Vec2 hub, double theta) {
   WorldWheel w;
+  w.arcs.reserve(wheel.spokes.size());
+  w.links.reserve(wheel.spokes.size());
   for (const auto& s : wheel.spokes) {
     planar::Arc a = s.arc;
     a.centre = hub + planar::rotate(s.arc.centre, theta);
@@ -912,15 +904,6 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
 
   Climber climber(wheel, opt, st, res);
   climber.run();
-  if (std::getenv("WHEELLEG_CLIMB_TRACE")) {
-    for (const auto& p : res.phases)
-      std::fprintf(stderr, "phase %-12s %s%s%s phi %.4f..%.4f hub (%.3f, %.3f) drop %.3f slip %.3f ratio %.3f ended by %s\n",
-                   to_string(p.motion).c_str(), climber.scene.kind(p.pair).c_str(),
-                   p.motion == MotionKind::DoubleSlide ? " + " : "",
-                   p.motion == MotionKind::DoubleSlide ? climber.scene.kind(p.pair2).c_str() : "",
-                   rad_to_deg(p.phi_start_rad), rad_to_deg(p.phi_end_rad), p.hub_start.x, p.hub_start.y, p.drop_mm,
-                   p.slip_mm, p.max_friction_ratio, p.ended_by.c_str());
-  }
 
   // Contact statistics.
   for (const auto& p : res.phases) {
@@ -931,12 +914,13 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   }
 
   // Uniform output samples.
+  const double out_step = opt.verdict_only ? kPi / 180.0 : opt.output_step_rad;
   const double phi_end = res.phases.back().phi_end_rad;
-  const auto n_samples = static_cast<std::size_t>(std::floor(phi_end / opt.output_step_rad)) + 1;
+  const auto n_samples = static_cast<std::size_t>(std::floor(phi_end / out_step)) + 1;
   res.samples.reserve(n_samples);
   std::size_t pi = 0;
   for (std::size_t i = 0; i < n_samples; ++i) {
-    const double phi = opt.output_step_rad * static_cast<double>(i);
+    const double phi = out_step * static_cast<double>(i);
     while (pi + 1 < res.phases.size() && res.phases[pi + 1].phi_start_rad <= phi) ++pi;
     const ClimbPhase& p = res.phases[pi];
     const PhasePose ps = pose_at(p, r2, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
@@ -958,7 +942,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     ss.reserve(res.samples.size());
     for (const auto& s : res.samples) ss.push_back({s.phi_rad, s.hub, s.contact, s.info.stair_part});
     const double x_last = (st.steps - 1) * L;  // top nosing
-    const SteadyState sst = analyse_steady_state(ss, opt.output_step_rad, L, H, x_last, opt.steady_tol_mm,
+    const SteadyState sst = analyse_steady_state(ss, out_step, L, H, x_last, opt.steady_tol_mm,
                                                  [&res](double phi) { return res.hub_at(phi); });
     res.drift_mm = sst.drift_mm;
     res.steady = sst.steady;
@@ -972,15 +956,18 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   // "ensure that the spokes will not collide with the vertical surface of the stairs"): the
   // least horizontal gap between each riser face (its open height band, below the nosing) and
   // the wheel parts within that band, leaving out the part resting on that riser's nosing.
-  {
+  if (!opt.verdict_only) {
     double best = kInf;
     int best_step = 0;
     std::size_t pi_c = 0;
     for (const auto& s : res.samples) {
       while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
       const WorldWheel ww = wheel_in_world(wheel, s.hub, s.theta_rad);
-      for (const auto& q : climber.scene.stair.segs) {
-        if (q.part != StairPart::Riser) continue;
+      // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
+      const int k_lo = std::max(1, static_cast<int>(std::floor((s.hub.x - rmax - 1) / L)) + 1);
+      const int k_hi = std::min(st.steps, static_cast<int>(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
+      for (int kr = k_lo; kr <= k_hi; ++kr) {
+        const StairSeg& q = climber.scene.stair.segs[ix(2 * kr - 1)];
         const double xr = q.seg.a.x;
         if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
         const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;

@@ -48,13 +48,15 @@ ClimbVerdict verdict_of(const ClimbResult& c) {
 }
 
 ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double x, ContactModel model,
-                     std::optional<double> mu) {
+                     std::optional<double> mu, bool verdict_only) {
   const Pro3Wheel wheel = pro3_wheel_for(robot, x);
   StairProfile st;
   st.tread_mm = tread_mm;
   st.riser_mm = riser_mm;
   st.steps = kClimbStepCap;
-  return simulate_climb(wheel, st, pro3_climb_options(robot, tread_mm, riser_mm, model, mu, true));
+  ClimbOptions o = pro3_climb_options(robot, tread_mm, riser_mm, model, mu, true);
+  o.verdict_only = verdict_only;
+  return simulate_climb(wheel, st, o);
 }
 
 PitchMetrics pitch_metrics(const ClimbResult& c, double W) {

@@ -30,20 +30,29 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
                      std::to_string(static_cast<long>(kClimbTableMaxCells)) +
                      " cells (one record per cell); use --no-climb for larger tables");
   const ClimbableStroke stroke = climbable_stroke(robot);
+  return build_verdict_map(
+      nt, nr,
+      [&](std::size_t i, std::size_t j) {
+        // SpanInverse counts its fallbacks: one per call here keeps it thread-safe.
+        const SpanInverse local(inv.linkage(), inv.interval());
+        RodStatus st;
+        const double L = spec.tread.at(i), H = spec.riser.at(j);
+        const double x = std::clamp(local.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
+        const ClimbResult c = climb_at(robot, L, H, x, model, mu);
+        ClimbCell cell;
+        cell.code = climb_code(c.verdict());
+        cell.climbed = true;
+        cell.clearance_mm = static_cast<float>(c.riser_clearance_mm);
+        return cell;
+      },
+      threads);
+}
+
+ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& climb_cell,
+                             unsigned threads) {
   ClimbTable t;
   t.cells.assign(nt * nr, ClimbCell{});
   auto idx = [nr](std::size_t i, std::size_t j) { return i * nr + j; };
-  auto climb_cell = [&](std::size_t i, std::size_t j) {
-    RodStatus st;
-    const double L = spec.tread.at(i), H = spec.riser.at(j);
-    const double x = std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
-    const ClimbResult c = climb_at(robot, L, H, x, model, mu);
-    ClimbCell cell;
-    cell.code = climb_code(c.verdict());
-    cell.climbed = true;
-    cell.clearance_mm = static_cast<float>(c.riser_clearance_mm);
-    return cell;
-  };
   // Climbs a batch of grid points on `threads` workers; results go to fixed slots.
   auto run_batch = [&](const std::vector<std::size_t>& pts) {
     const unsigned n = std::max(1u, threads);

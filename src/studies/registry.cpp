@@ -4,6 +4,7 @@
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/studies/foundation_studies.hpp"
+#include "wheelleg/studies/climb_verdict_study.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
@@ -22,6 +23,7 @@ const std::vector<StudyInfo>& study_registry() {
       {"pro3_wheelbase", "SWhegPro3 wheelbase RMSE sweep, phase difference, spoke-riser check", &run_pro3_wheelbase_study},
       {"pro3_max_step", "SWhegPro3 geometric highest single step", &run_pro3_max_step_study},
       {"rod_length", "SWhegPro3 optimal push-rod extension T(x) = T_Aim per stair", &run_rod_length_study},
+      {"pro3_climb", "SWhegPro3 climb verdicts on the paper's stairs and the A/B/C ranges (friction model)", &run_pro3_climb_study},
       {"rim_mapping", "SWhegPro push-rod -> rim-angle mapping, linear fit, S-leg radii", &run_rim_mapping_study},
       {"rim_compliance", "SWhegPro rim-compliance maximisation (NLopt, multistart)", &run_rim_compliance_study},
       {"sim_stairs", "SWhegPro3 MuJoCo stair climbs: wheelbase, A1/A2 D_bar and DeltaJ_bar, B1", &run_sim_stairs_study},

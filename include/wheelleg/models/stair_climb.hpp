@@ -55,6 +55,9 @@ struct ClimbOptions {
   bool until_steady = false;
   ContactModel contact = ContactModel::Rigid;
   climb::WheelLoads loads;            ///< Friction: mu, torque limit, load cases (see pro3_wheel_loads)
+  /// Only the verdict is wanted: the spoke-riser clearance is not computed (left 0) and the
+  /// steady-state analysis samples every 1 deg (an exact divisor of 120 deg).
+  bool verdict_only = false;
 };
 
 struct ClimbSample {

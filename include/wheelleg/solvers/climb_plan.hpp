@@ -46,8 +46,10 @@ ClimbVerdict verdict_of(const ClimbResult& climb);
 
 /// The climb of the robot's wheel at extension `x` on a stair (until steady, at most
 /// kClimbStepCap steps). Throws InputError when x lies outside the wheel's buildable stroke.
+/// `verdict_only` skips the clearance and samples coarsely (ClimbOptions::verdict_only).
 ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double extension_mm,
-                     ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt);
+                     ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
+                     bool verdict_only = false);
 
 /// Body pitch over one steady cycle with wheelbase W (the robot's hip_to_hip_mm by default).
 struct PitchMetrics {

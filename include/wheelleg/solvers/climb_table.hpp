@@ -16,6 +16,7 @@
 /// record per cell, so grids above kClimbTableMaxCells are refused (use --no-climb).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -47,6 +48,11 @@ struct ClimbTable {
   double clearance_check_max_error_mm = 0;
   std::size_t counts[3] = {0, 0, 0};
 };
+
+/// The quadtree itself over an nt x nr grid: `cell(i, j)` runs the exact evaluation of one
+/// grid point (it must be thread-safe and deterministic). `threads` >= 1.
+ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& cell,
+                             unsigned threads);
 
 /// Builds the verdict map for `spec` with the robot's wheel at x*(L, H) (clamped to the
 /// climbable stroke). `threads` >= 1. Throws InputError naming the flags when the grid has

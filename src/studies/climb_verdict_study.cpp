@@ -1,0 +1,251 @@
+// Study "pro3_climb" (see climb_verdict_study.hpp).
+#include "wheelleg/studies/climb_verdict_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <functional>
+#include <thread>
+
+#include "wheelleg/errors.hpp"
+#include "wheelleg/models/stair.hpp"
+#include "wheelleg/solvers/climb_plan.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/studies/rod_length_study.hpp"
+
+namespace wheelleg {
+
+namespace {
+constexpr const char* kSmoothness = "section 'Moving Smoothness' (SWhegPro3 Performance)";
+constexpr const char* kVerification = "section 'Verification of Transformation Controlling Method'";
+
+// f(i) for i in [0, n) on both cores; results in index order (deterministic).
+template <typename R, typename F>
+std::vector<R> parallel_map(std::size_t n, F&& f) {
+  std::vector<R> out(n);
+  const unsigned nth = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < nth; ++w)
+    pool.emplace_back([&, w] {
+      for (std::size_t i = w; i < n; i += nth) out[i] = f(i);
+    });
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+struct Range {
+  double t0, t1, r0, r1, step;
+  std::vector<std::pair<double, double>> stairs() const {
+    std::vector<std::pair<double, double>> v;
+    const auto nt = static_cast<int>(std::floor((t1 - t0) / step + 1e-9)), nr = static_cast<int>(std::floor((r1 - r0) / step + 1e-9));
+    for (int i = 0; i <= nt; ++i)
+      for (int j = 0; j <= nr; ++j) v.emplace_back(t0 + step * i, r0 + step * j);
+    return v;
+  }
+};
+
+Range parse_range(const io::JsonNode& n) {
+  n.only_keys({"tread_mm", "riser_mm", "step_mm"});
+  const auto t = n.at("tread_mm").numbers(2), r = n.at("riser_mm").numbers(2);
+  Range g{t[0], t[1], r[0], r[1], n.at("step_mm").number_in(0.1, 100)};
+  if (!(g.t0 > 0 && g.t1 >= g.t0)) n.at("tread_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
+  if (!(g.r0 > 0 && g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
+  if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4) n.at("step_mm").fail_expected("a step giving at most 2e4 stairs");
+  return g;
+}
+}  // namespace
+
+// Sections "Moving Smoothness" and "Verification of Transformation Controlling Method": which
+// stairs the robot climbs, fully opened or at T_Aim, and how smoothly (Delta-J of the body).
+StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx) {
+  p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "shrink", "shrink_ratio_min", "climbable_fraction_min",
+               "ranges", "reading_step_mm"});
+  const Robot robot = study_robot(ctx, "swhegpro3");
+  const ClimbableStroke stroke = climbable_stroke(robot);
+  const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");
+  const SpanInverse inv(*robot.pro3, iv);
+  const double W = robot.specs.hip_to_hip_mm;
+  auto t_aim_x = [&](double L, double H) {
+    RodStatus st;
+    return std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
+  };
+
+  StudyOutput out;
+  out.result["robot"] = robot.name;
+  out.result["contact_model"] = "friction";
+  out.result["friction_coefficient"] = robot.contact.friction_coefficient;
+  out.result["wheelbase_for_pitch_mm"] = W;
+  out.result["climbable_stroke_mm"] = {stroke.lo_mm, stroke.hi_mm};
+  // The paper's stairs, fully opened and at T_Aim.
+  std::map<std::string, std::pair<double, double>> stair_of;
+  auto stairs = p.at("stairs");
+  nlohmann::json rows = nlohmann::json::array();
+  struct StairRun {
+    ClimbResult open, aim;
+    double x_aim = 0;
+  };
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < stairs.size(); ++i) {
+    auto s = stairs.at(i);
+    s.only_keys({"id", "tread_mm", "riser_mm"});
+    const std::string id = s.at("id").string();
+    stair_of[id] = {s.at("tread_mm").positive(), s.at("riser_mm").positive()};
+    ids.push_back(id);
+  }
+  const auto runs = parallel_map<StairRun>(ids.size(), [&](std::size_t i) {
+    const auto [L, H] = stair_of.at(ids[i]);
+    StairRun r;
+    r.x_aim = t_aim_x(L, H);
+    r.open = climb_at(robot, L, H, stroke.hi_mm);
+    r.aim = climb_at(robot, L, H, r.x_aim);
+    return r;
+  });
+  std::map<std::string, const StairRun*> run_of;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    run_of[ids[i]] = &runs[i];
+    const auto [L, H] = stair_of.at(ids[i]);
+    const PitchMetrics po = pitch_metrics(runs[i].open, W), pa = pitch_metrics(runs[i].aim, W);
+    rows.push_back({{"id", ids[i]},
+                    {"tread_mm", L},
+                    {"riser_mm", H},
+                    {"type", to_string(classify_stair({L, H}))},
+                    {"fully_opened", {{"extension_mm", stroke.hi_mm},
+                                      {"climb", climb_verdict_json(verdict_of(runs[i].open))},
+                                      {"pitch", pitch_metrics_json(po)}}},
+                    {"t_aim", {{"extension_mm", runs[i].x_aim},
+                               {"climb", climb_verdict_json(verdict_of(runs[i].aim))},
+                               {"pitch", pitch_metrics_json(pa)}}}});
+  }
+  out.result["stairs"] = rows;
+  auto need = [&](const std::string& id, const io::JsonNode& where) -> const StairRun& {
+    if (!run_of.count(id)) where.fail_expected("an id listed in /stairs");
+    return *run_of.at(id);
+  };
+  auto list = [&](const char* key) {
+    std::vector<std::pair<std::string, io::JsonNode>> v;
+    const auto n = p.at(key);
+    for (std::size_t i = 0; i < n.size(); ++i) v.emplace_back(n.at(i).string(), n.at(i));
+    return v;
+  };
+  const auto& ref = paper_data("claims").at("swhegpro3_climbed_stairs");
+  const std::string src = ref.at("source").get<std::string>();
+  for (const auto& [id, node] : list("fully_opened")) {
+    const StairRun& r = need(id, node);
+    out.claims.push_back(qualitative_claim("climb.fully_opened." + id, "the fully opened wheel climbs " + id + " and settles into a periodic gait",
+                                           "the robot climbs " + id + " (field and simulation)",
+                                           {{"verdict", r.open.verdict()}, {"reason", r.open.reason}},
+                                           r.open.verdict() == "ok", "", src));
+  }
+  for (const auto& [id, node] : list("t_aim")) {
+    const StairRun& r = need(id, node);
+    out.claims.push_back(qualitative_claim("climb.t_aim." + id,
+                                           "at the paper's T_Aim extension (" + std::to_string(r.x_aim) + " mm) the wheel climbs " + id,
+                                           "the robot climbs " + id + " with the wheel shrunk to T_Aim (simulation)",
+                                           {{"verdict", r.aim.verdict()}, {"reason", r.aim.reason}},
+                                           r.aim.verdict() == "ok", "", kVerification));
+  }
+  for (const auto& [id, node] : list("unstable")) {
+    const StairRun& r = need(id, node);
+    out.claims.push_back(qualitative_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
+                                           "climbing " + id + " is not stable: the spokes are too short and miss a step",
+                                           {{"verdict", r.open.verdict()}, {"reason", r.open.reason}, {"drift_mm", r.open.drift_mm}},
+                                           r.open.verdict() != "ok", "", kSmoothness));
+  }
+  const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
+  for (const auto& [id, node] : list("shrink")) {
+    const StairRun& r = need(id, node);
+    const PitchMetrics po = pitch_metrics(r.open, W), pa = pitch_metrics(r.aim, W);
+    const bool both = po.available && pa.available && pa.delta_J_deg > 0;
+    const double ratio = both ? po.delta_J_deg / pa.delta_J_deg : 0.0;
+    nlohmann::json computed = {{"fully_opened", r.open.verdict()}, {"t_aim", r.aim.verdict()}};
+    if (both) {
+      computed["delta_J_fully_opened_deg"] = po.delta_J_deg;
+      computed["delta_J_t_aim_deg"] = pa.delta_J_deg;
+      computed["ratio"] = ratio;
+    }
+    out.claims.push_back(qualitative_claim(
+        "climb.shrink." + id,
+        "Delta-J of the body pitch (kinematic, wheelbase " + std::to_string(static_cast<int>(W)) +
+            " mm) fully opened over that at T_Aim, at least " + std::to_string(ratio_min).substr(0, 4),
+        "the optimal shrink wheel improves smoothness by more than 300 %", computed, both && ratio >= ratio_min, "",
+        kVerification));
+  }
+  // Fractions of the stair ranges that climb: the quadtree verdict map of climb_table.hpp
+  // (exact climbs on a lattice and wherever the verdict changes, checked on a sample).
+  auto ranges = p.at("ranges");
+  ranges.only_keys({"A", "B", "C"});
+  nlohmann::json fr = nlohmann::json::object();
+  // Every stair of the grid is climbed (verdict only), on both cores.
+  auto map_fraction = [&](const Range& g, const std::function<bool(double, double)>& climbs, nlohmann::json& info) {
+    const auto st = g.stairs();
+    const auto ok = parallel_map<char>(st.size(), [&](std::size_t i) { return static_cast<char>(climbs(st[i].first, st[i].second)); });
+    std::size_t n = 0;
+    for (char c : ok) n += c ? 1 : 0;
+    info = {{"stairs", st.size()}, {"climbing", n}};
+    return st.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(st.size());
+  };
+  // clearance / pitch: a stair counts when one of the objective's seed extensions climbs
+  // (choose_extension returns "no_climbing_extension" otherwise).
+  auto some_seed_climbs = [&](double L, double H) {
+    for (int i = 0; i < kPlanStarts; ++i) {
+      const double x = stroke.lo_mm + (stroke.hi_mm - stroke.lo_mm) * (i + 0.5) / kPlanStarts;
+      if (climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, true).verdict() == "ok") return true;
+    }
+    return false;
+  };
+  auto open_climbs = [&](double L, double H) { return climb_at(robot, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
+  auto aim_climbs = [&](double L, double H) { return climb_at(robot, L, H, t_aim_x(L, H), ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
+  double a_fraction = 0;
+  for (const char* name : {"A", "B", "C"}) {
+    if (!ranges.has(name)) continue;
+    const Range g = parse_range(ranges.at(name));
+    nlohmann::json fj = {{"tread_mm", {g.t0, g.t1}}, {"riser_mm", {g.r0, g.r1}}, {"step_mm", g.step}};
+    nlohmann::json info;
+    fj["fully_opened"] = map_fraction(g, open_climbs, info);
+    fj["fully_opened_map"] = info;
+    if (std::string(name) == "A") {
+      a_fraction = fj["fully_opened"].get<double>();
+    } else {
+      fj["t_aim"] = map_fraction(g, aim_climbs, info);
+      fj["t_aim_map"] = info;
+      const double any = map_fraction(
+          g, [&](double L, double H) { return open_climbs(L, H) || aim_climbs(L, H) || some_seed_climbs(L, H); }, info);
+      fj["clearance"] = any;
+      fj["pitch"] = any;
+      fj["clearance_pitch_map"] = info;
+      fj["note"] = "clearance and pitch: stairs on which some extension among the objective's seeds (or full, or T_Aim) climbs";
+    }
+    fr[name] = fj;
+  }
+  out.result["climbable_fraction"] = fr;
+  const double frac_min = p.at("climbable_fraction_min").number_in(0.0, 1.0);
+  out.claims.push_back(qualitative_claim(
+      "climb.fraction.A.fully_opened",
+      "the fully opened wheel climbs at least " + std::to_string(static_cast<int>(frac_min * 100)) +
+          " % of the A range (1 mm grid) and settles",
+      "A-type stairs, the most common, are climbed with outstanding performance", {{"fraction", a_fraction}},
+      a_fraction >= frac_min, "", kSmoothness));
+  // The A range under every spoke reading of the robot file.
+  const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
+  if (ranges.has("A") && robot.pro3) {
+    Range g = parse_range(ranges.at("A"));
+    g.step = rstep;
+    nlohmann::json rj = nlohmann::json::array();
+    for (const auto& [name, off] : robot.pro3->spoke_readings) {
+      Robot rr = robot;
+      rr.pro3->spoke_reading = name;
+      rr.pro3->spoke_offset_mm = off;
+      nlohmann::json info;
+      const double f = map_fraction(
+          g, [&](double L, double H) { return climb_at(rr, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; }, info);
+      const Pro3Wheel w = make_pro3_wheel(*rr.pro3, stroke.hi_mm);
+      rj.push_back({{"reading", name}, {"spoke_offset_mm", off}, {"tip_radius_mm", w.tip_radius_mm},
+                    {"A_fully_opened_fraction", f}, {"step_mm", rstep}, {"map", info}});
+    }
+    out.result["spoke_readings"] = rj;
+  }
+  return out;
+}
+
+}  // namespace wheelleg
