@@ -5,6 +5,7 @@ add_executable(wheelleg_bench
   bench_main.cpp
   bench_closed_forms.cpp
   bench_wheelbase.cpp
+  bench_climb.cpp
   bench_rod_table.cpp
   bench_rim.cpp
   bench_sim.cpp

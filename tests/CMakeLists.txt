@@ -37,6 +37,7 @@ set(WHEELLEG_E2E_SCRIPTS
   wheelbase
   rod_length
   rim
+  climb
   sim
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)

@@ -4,6 +4,7 @@
 // and the steady-state rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -15,6 +16,8 @@
 #include "wheelleg/models/climb/steady.hpp"
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
+#include "wheelleg/solvers/climb_table.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/units.hpp"
 
@@ -391,5 +394,56 @@ TEST(ClimbContact, PeriodicAdvanceOnceSteadyWithFriction) {
       EXPECT_NEAR(d.x, L, kSteadyTolerance_mm);
       EXPECT_NEAR(d.y, H, kSteadyTolerance_mm);
     }
+  }
+}
+
+// ---------------------------------------------------------------- table verdicts
+
+TEST(ClimbTable, SmallTablesClimbEveryCell) {
+  const SpanInverse inv(*robot().pro3);
+  RodTableSpec spec;
+  spec.tread = {290.0, 5.0, 3};
+  spec.riser = {140.0, 5.0, 3};
+  const ClimbTable t = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 2);
+  for (const auto& c : t.cells) EXPECT_TRUE(c.climbed);
+  EXPECT_EQ(t.check_cells, 0u);
+}
+
+TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
+  // A 13 x 13 grid over the A range, lattice stride 4: every cell against its own full climb.
+  const SpanInverse inv(*robot().pro3);
+  RodTableSpec spec;
+  spec.tread = {240.0, 5.0, 13};
+  spec.riser = {135.0, 2.5, 13};
+  const ClimbTable t = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 2, 4);
+  ASSERT_EQ(t.cells.size(), 169u);
+  EXPECT_LT(t.climbs, 169u + kClimbTableCheckCells);  // fewer climbs than cells + check
+  const ClimbableStroke stroke = climbable_stroke(robot());
+  std::size_t interpolated = 0, mismatches = 0;
+  for (std::size_t i = 0; i < 13; ++i)
+    for (std::size_t j = 0; j < 13; ++j) {
+      RodStatus st;
+      const double L = spec.tread.at(i), H = spec.riser.at(j);
+      const double x = std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
+      const ClimbResult c = climb_at(robot(), L, H, x);
+      const ClimbCell& cell = t.cells[i * 13 + j];
+      if (cell.climbed) {  // climbed cells are exact
+        EXPECT_EQ(cell.code, climb_code(c.verdict())) << L << " x " << H;
+        EXPECT_NEAR(cell.clearance_mm, c.riser_clearance_mm, 1e-4);
+      } else {
+        ++interpolated;
+        mismatches += cell.code != climb_code(c.verdict()) ? 1 : 0;
+      }
+    }
+  // Interpolated cells are not guaranteed: isolated stairs that do not climb (here 295 x 147.5)
+  // can hide inside a settled block. They are rare, and the table's own check reports them.
+  EXPECT_GT(interpolated, 0u);
+  EXPECT_LE(static_cast<double>(mismatches), 0.05 * static_cast<double>(interpolated));
+  EXPECT_EQ(t.check_mismatches > 0, mismatches > 0);
+  // Same bytes at any thread count.
+  const ClimbTable t1 = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 1, 4);
+  for (std::size_t k = 0; k < t.cells.size(); ++k) {
+    EXPECT_EQ(t.cells[k].code, t1.cells[k].code);
+    EXPECT_EQ(t.cells[k].clearance_mm, t1.cells[k].clearance_mm);
   }
 }

@@ -57,7 +57,7 @@ void run_rod_table(const RodTableOptions& o) {
     climb = build_climb_table(robot, inv, spec, model, o.friction, std::max(1u, std::thread::hardware_concurrency()));
     meta.facts.push_back({"climb_contact_model", to_string(model)});
     meta.facts.push_back({"climb_full_climbs", climb->climbs});
-    meta.facts.push_back({"climb_lattice_stride", kClimbTableStride});
+    meta.facts.push_back({"climb_verdicts_exact", climb->exact});
     meta.facts.push_back({"verdict_check_cells", climb->check_cells});
     meta.facts.push_back({"verdict_check_mismatches", climb->check_mismatches});
     meta.facts.push_back({"clearance_check_max_error_mm", climb->clearance_check_max_error_mm});

@@ -79,6 +79,27 @@ int side_at(const Scene& sc, const WheelPose& p, ContactPair q) {
   return corner_side(sc, p, q);
 }
 
+// Every contact pair whose stair part lies within `reach` of the hub, corner pairs sided at
+// pose `sided`.
+std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, const WheelPose& sided) {
+  std::vector<ContactPair> out;
+  for (int s = 0; s < static_cast<int>(sc.stair.segs.size()); ++s) {
+    if (planar::distance(hub, sc.stair.segs[ix(s)].seg) > reach) continue;
+    for (int v = 0; v < static_cast<int>(sc.wheel.vertices.size()); ++v) out.push_back({PairKind::VertexLine, v, s, 1});
+    for (int k = 0; k < 3; ++k) out.push_back({PairKind::CircleLine, k, s, 1});
+  }
+  for (int c = 0; c < static_cast<int>(sc.stair.corners.size()); ++c) {
+    if (planar::norm(sc.stair.corners[ix(c)].p - hub) > reach) continue;
+    for (int k = 0; k < 3; ++k)
+      for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
+        ContactPair p{kind, k, c, 1};
+        p.side = side_at(sc, sided, p);
+        out.push_back(p);
+      }
+  }
+  return out;
+}
+
 // The climb in progress.
 struct Climber {
   const Pro3Wheel& wheel;
@@ -299,27 +320,10 @@ struct Climber {
     };
     std::vector<Watch> watch;
     const PhasePose p0 = pose_at(ph, r2, 0.0);
-    const double reach = 2.0 * scene.wheel.r_max + 1.0;
-    auto add = [&](ContactPair p) {
-      if (p == a || p == b) return;
+    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
+      if (p == a || p == b) continue;
       const double g = scene.gap(wp(p0), p);
-      const double shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
-      watch.push_back({p, shift});
-    };
-    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
-      if (planar::distance(p0.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
-      for (int vtx = 0; vtx < static_cast<int>(scene.wheel.vertices.size()); ++vtx) add({PairKind::VertexLine, vtx, s, 1});
-      for (int k = 0; k < 3; ++k) add({PairKind::CircleLine, k, s, 1});
-    }
-    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
-      if (planar::norm(scene.stair.corners[ix(c)].p - p0.hub) > reach) continue;
-      for (int k = 0; k < 3; ++k) {
-        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
-          ContactPair q{kind, k, c, 1};
-          q.side = side_at(scene, wp(p0), q);
-          add(q);
-        }
-      }
+      watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
     // One evaluation of everything at d: returns false where the hub has no solution.
     struct State {
@@ -426,26 +430,10 @@ struct Climber {
       double shift;
     };
     std::vector<Watch> watch;
-    const double reach = 2.0 * scene.wheel.r_max + st.riser_mm + 1.0;
-    auto add = [&](ContactPair p) {
-      if (p == q) return;
+    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + st.riser_mm + 1.0, wp(p0))) {
+      if (p == q) continue;
       const double g = scene.gap(wp(p0), p);
-      const double shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
-      watch.push_back({p, shift});
-    };
-    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
-      if (planar::distance(p0.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
-      for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v) add({PairKind::VertexLine, v, s, 1});
-      for (int k = 0; k < 3; ++k) add({PairKind::CircleLine, k, s, 1});
-    }
-    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
-      if (planar::norm(scene.stair.corners[ix(c)].p - p0.hub) > reach) continue;
-      for (int k = 0; k < 3; ++k)
-        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
-          ContactPair p{kind, k, c, 1};
-          p.side = side_at(scene, wp(p0), p);
-          add(p);
-        }
+      watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
     double best = kInf;
     for (const auto& w : watch) {
@@ -467,24 +455,8 @@ struct Climber {
   // pairs take their side from `before`, a pose just before the event.
   std::vector<ContactPair> touching(const PhasePose& pe, const PhasePose& before) const {
     std::vector<ContactPair> out;
-    const double reach = 2.0 * scene.wheel.r_max + 1.0;
-    auto consider = [&](ContactPair p) {
+    for (const ContactPair& p : pairs_near(scene, pe.hub, 2.0 * scene.wheel.r_max + 1.0, wp(before)))
       if (std::fabs(scene.gap(wp(pe), p)) <= 1e-6 && scene.valid(wp(pe), p)) out.push_back(p);
-    };
-    for (int s = 0; s < static_cast<int>(scene.stair.segs.size()); ++s) {
-      if (planar::distance(pe.hub, scene.stair.segs[ix(s)].seg) > reach) continue;
-      for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v) consider({PairKind::VertexLine, v, s, 1});
-      for (int k = 0; k < 3; ++k) consider({PairKind::CircleLine, k, s, 1});
-    }
-    for (int c = 0; c < static_cast<int>(scene.stair.corners.size()); ++c) {
-      if (planar::norm(scene.stair.corners[ix(c)].p - pe.hub) > reach) continue;
-      for (int k = 0; k < 3; ++k)
-        for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
-          ContactPair p{kind, k, c, 1};
-          p.side = side_at(scene, wp(before), p);
-          consider(p);
-        }
-    }
     return out;
   }
 

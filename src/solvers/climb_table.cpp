@@ -23,7 +23,7 @@ struct Block {
 }  // namespace
 
 ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
-                             ContactModel model, std::optional<double> mu, unsigned threads) {
+                             ContactModel model, std::optional<double> mu, unsigned threads, std::size_t stride) {
   const std::size_t nt = spec.tread.count, nr = spec.riser.count;
   if (static_cast<double>(nt) * static_cast<double>(nr) > kClimbTableMaxCells)
     throw InputError(spec.tread_flag + "/" + spec.riser_flag + ": climb verdicts are limited to " +
@@ -45,11 +45,12 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
         cell.clearance_mm = static_cast<float>(c.riser_clearance_mm);
         return cell;
       },
-      threads);
+      threads, nt * nr <= kClimbTableExactCells && stride == kClimbTableStride ? 1 : stride);
 }
 
 ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& climb_cell,
-                             unsigned threads) {
+                             unsigned threads, std::size_t stride) {
+  if (stride < 1) stride = 1;
   ClimbTable t;
   t.cells.assign(nt * nr, ClimbCell{});
   auto idx = [nr](std::size_t i, std::size_t j) { return i * nr + j; };
@@ -65,9 +66,9 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     t.climbs += pts.size();
   };
   // Level 0: the lattice.
-  auto lattice = [](std::size_t n) {
+  auto lattice = [stride](std::size_t n) {
     std::vector<std::size_t> v;
-    for (std::size_t a = 0; a < n; a += kClimbTableStride) v.push_back(a);
+    for (std::size_t a = 0; a < n; a += stride) v.push_back(a);
     if (v.back() != n - 1) v.push_back(n - 1);
     return v;
   };
@@ -167,7 +168,11 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     t.check_cells = pick.size();
     t.climbs += pick.size();
   }
-  for (const auto& c : t.cells) ++t.counts[c.code];
+  t.exact = true;
+  for (const auto& c : t.cells) {
+    ++t.counts[c.code];
+    t.exact = t.exact && c.climbed;
+  }
   return t;
 }
 

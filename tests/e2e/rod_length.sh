@@ -21,11 +21,11 @@ run rod-length --tread 300 --riser 150 --json
 expect_true "rod-length output is deterministic" cmp -s "$E2E_OUT" "$E2E_TMP/a.json"
 
 # rod-table: every format, stdout and -o.
-expect_ok rod-table --tread 240:300:20 --riser 80:165:5 --format csv
+expect_ok rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format csv
 expect_true "CSV header" grep -q $'^tread_mm,riser_mm,slope_deg,type,extension_mm,status\r$' "$E2E_OUT"
 expect_true "CSV rows" test "$(wc -l < "$E2E_OUT")" -eq $((1 + 4 * 18))
 expect_true "CSV on stdout: error on stderr" grep -q "max_bilinear_error_mm = " "$E2E_ERR"
-expect_ok rod-table --tread 240:300:20 --riser 80:165:5 --format csv -o "$E2E_TMP/t.csv"
+expect_ok rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format csv -o "$E2E_TMP/t.csv"
 expect_true "-o writes nothing on stdout" test ! -s "$E2E_OUT"
 expect_true "CSV file" test -s "$E2E_TMP/t.csv"
 python3 - "$E2E_TMP/t.csv" <<'PY' && _e2e_ok || _e2e_bad "CSV + sidecar read back"
@@ -37,16 +37,16 @@ assert meta["facts"]["max_bilinear_error_mm"] > 0
 assert {r["status"] for r in rows} == {"ok", "beyond_max_extension"}
 assert [a["name"] for a in meta["axes"]] == ["tread_mm", "riser_mm"]
 PY
-expect_ok rod-table --tread 240:300:20 --riser 80:165:5 --format json
+expect_ok rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format json
 expect_json 'len(d["rows"]) == 72 and d["meta"]["facts"]["max_bilinear_error_mm"] > 0'
-expect_ok rod-table --tread 240:300:20 --riser 80:165:5 --format c-header -o "$E2E_TMP/t.h"
+expect_ok rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format c-header -o "$E2E_TMP/t.h"
 expect_true "C header compiles" gcc -std=c99 -Wall -Wextra -Werror -fsyntax-only -include "$E2E_TMP/t.h" -x c /dev/null
 expect_true "C header provenance" grep -q "sha256" "$E2E_TMP/t.h"
-expect_ok rod-table --tread 240:300:20 --riser 80:165:5 --format ros2-yaml
+expect_ok rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format ros2-yaml
 expect_true "YAML parameters" grep -q "ros__parameters:" "$E2E_OUT"
 expect_true "YAML states the error" grep -q "max_bilinear_error_mm:" "$E2E_OUT"
-run rod-table --tread 240:300:20 --riser 80:165:5 --format json; cp "$E2E_OUT" "$E2E_TMP/b.json"
-run rod-table --tread 240:300:20 --riser 80:165:5 --format json
+run rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format json; cp "$E2E_OUT" "$E2E_TMP/b.json"
+run rod-table --no-climb --tread 240:300:20 --riser 80:165:5 --format json
 expect_true "rod-table output is deterministic" cmp -s "$E2E_OUT" "$E2E_TMP/b.json"
 
 # Memory stays flat as the table grows: peak RSS of a 200k-row table vs an 11 x 11 one.
@@ -55,7 +55,7 @@ import resource, subprocess, sys
 exe, tmp = sys.argv[1], sys.argv[2]
 def peak_kb(args):
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    subprocess.run([exe, "rod-table"] + args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run([exe, "rod-table", "--no-climb"] + args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return max(before, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
 small = peak_kb(["--tread", "240:300:6", "--riser", "80:180:10", "--format", "ros2-yaml", "-o", tmp + "/m1.yaml"])
 large = peak_kb(["--tread", "240:450:0.21", "--riser", "80:180:0.5", "--format", "ros2-yaml", "-o", tmp + "/m2.yaml"])

@@ -27,6 +27,8 @@
 namespace wheelleg {
 
 inline constexpr std::size_t kClimbTableStride = 32;
+/// Tables up to this many cells climb every cell (exact verdicts, no quadtree).
+inline constexpr std::size_t kClimbTableExactCells = 4096;
 inline constexpr double kClimbTableMaxCells = 4.1e6;
 /// Interpolated cells re-checked by full climbs.
 inline constexpr std::size_t kClimbTableCheckCells = 64;
@@ -47,17 +49,19 @@ struct ClimbTable {
   std::size_t check_cells = 0, check_mismatches = 0;
   double clearance_check_max_error_mm = 0;
   std::size_t counts[3] = {0, 0, 0};
+  bool exact = false;            ///< every cell was climbed
 };
 
 /// The quadtree itself over an nt x nr grid: `cell(i, j)` runs the exact evaluation of one
 /// grid point (it must be thread-safe and deterministic). `threads` >= 1.
 ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& cell,
-                             unsigned threads);
+                             unsigned threads, std::size_t stride = kClimbTableStride);
 
 /// Builds the verdict map for `spec` with the robot's wheel at x*(L, H) (clamped to the
-/// climbable stroke). `threads` >= 1. Throws InputError naming the flags when the grid has
+/// climbable stroke); tables of at most kClimbTableExactCells cells climb every cell. `threads` >= 1. Throws InputError naming the flags when the grid has
 /// more than kClimbTableMaxCells cells.
 ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
-                             ContactModel model, std::optional<double> mu, unsigned threads);
+                             ContactModel model, std::optional<double> mu, unsigned threads,
+                             std::size_t stride = kClimbTableStride);
 
 }  // namespace wheelleg
