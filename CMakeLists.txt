@@ -113,6 +113,11 @@ add_library(wheelleg
   src/sim/simulate.cpp
   src/studies/sim_studies.cpp
   src/io/smoothness_report.cpp
+  src/models/outline.cpp
+  src/io/outline_writer.cpp
+  src/studies/outlines.cpp
+  src/io/gnuplot.cpp
+  src/studies/figures.cpp
   ${WHEELLEG_EMBED_CPP}
 )
 add_library(wheelleg::wheelleg ALIAS wheelleg)
@@ -125,6 +130,11 @@ target_include_directories(wheelleg PUBLIC
 target_link_libraries(wheelleg
   PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json ${WHEELLEG_NLOPT_TARGET}
   PRIVATE mujoco::mujoco $<BUILD_INTERFACE:wheelleg_warnings>)
+# dxflib (Debian libdxflib-dev): DXF outlines. No CMake package; found by path, used by target.
+find_path(WHEELLEG_DXFLIB_INCLUDE_DIR dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
+find_library(WHEELLEG_DXFLIB_LIBRARY dxflib REQUIRED)
+target_include_directories(wheelleg SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLUDE_DIR})
+target_link_libraries(wheelleg PRIVATE ${WHEELLEG_DXFLIB_LIBRARY})
 
 # ---------------------------------------------------------------- executable
 add_executable(wheelleg_cli
@@ -146,6 +156,7 @@ add_executable(wheelleg_cli
   src/cli/cmd_rim_angle.cpp
   src/cli/cmd_rim.cpp
   src/cli/cmd_export.cpp
+  src/cli/cmd_export_outline.cpp
   src/cli/cmd_simulate.cpp
 )
 set_target_properties(wheelleg_cli PROPERTIES

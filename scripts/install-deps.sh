@@ -8,6 +8,9 @@ packages=(
   libnlopt-cxx-dev libceres-dev libeigen3-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake names /usr/include/libqhull_r but does not depend on it
+  libdxflib-dev               # DXF outlines (export outline)
+  gnuplot-nox                 # report figures (reproduce), SVG terminal
+  chromium                    # the report's browser test
 )
 
 missing=()

@@ -21,8 +21,11 @@ add_executable(wheelleg_tests
   test_pro_rim.cpp
   test_rim_optimize.cpp
   test_sim.cpp
+  test_outline.cpp
 )
-target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings)
+target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
+  ${WHEELLEG_DXFLIB_LIBRARY})
+target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLUDE_DIR})
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -38,12 +41,19 @@ set(WHEELLEG_E2E_SCRIPTS
   rod_length
   rim
   sim
+  outline
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
     COMMAND ${CMAKE_COMMAND} -E env WHEELLEG=$<TARGET_FILE:wheelleg_cli>
             bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}.sh)
 endforeach()
+
+# The committed report in a real browser (headless Chromium): figures drawn, no console
+# errors, a screenshot that is not blank (issue 12).
+add_test(NAME browser_report
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report.sh ${PROJECT_SOURCE_DIR}/reports)
+set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
 
 # Install into a temporary prefix, then configure and build a tiny consumer against it.
 add_test(NAME install_consumer

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -108,4 +109,49 @@ TEST(Studies, CommittedReportMatchesFreshComputation) {
     EXPECT_EQ(f.at("pass"), c.at("pass")) << f.at("id");
   }
   EXPECT_EQ(committed.at("robots"), fresh.at("robots"));
+
+  // Figures (issue 12): every committed figure and its CSV byte-identical to a fresh one, and
+  // the reports that embed them. The SWheg J(t) figures need the shared logs folder.
+  const std::string logs = std::string(WHEELLEG_SHARED_DIR) + "/data/swheg-logs";
+  const bool have_logs = std::filesystem::is_directory(logs);
+  const FigureSet figures = make_figures(fresh, have_logs ? logs : "");
+  const std::string dir = std::string(WHEELLEG_SOURCE_DIR) + "/reports/";
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream b;
+    b << f.rdbuf();
+    return f ? b.str() : std::string("<missing " + path + ">");
+  };
+  ASSERT_GE(figures.figures.size(), 8u);
+  for (const auto& f : figures.figures) {
+    EXPECT_EQ(slurp(dir + "figures/" + f.name + ".svg"), f.svg)
+        << "figures/" << f.name << ".svg differs: run `make reproduce` and commit reports/";
+    for (const auto& [name, content] : f.data)
+      EXPECT_EQ(slurp(dir + "figures/" + name), content) << "figures/" << name << " differs";
+  }
+  if (have_logs) {
+    EXPECT_EQ(slurp(dir + "report.md"), render_report(fresh, &figures)) << "report.md differs";
+    EXPECT_EQ(slurp(dir + "report.html"), render_report_html(fresh, figures)) << "report.html differs";
+  }
+}
+
+TEST(Studies, FiguresAreDeterministicAndDrawn) {
+  const auto results = reproduce_results();
+  const FigureSet a = make_figures(results, "");
+  const FigureSet b = make_figures(results, "");
+  ASSERT_EQ(a.figures.size(), b.figures.size());
+  ASSERT_EQ(a.notes.size(), 1u);  // the SWheg logs were not asked for: a stated line instead
+  for (std::size_t i = 0; i < a.figures.size(); ++i) {
+    EXPECT_EQ(a.figures[i].svg, b.figures[i].svg) << a.figures[i].name;
+    EXPECT_NE(a.figures[i].svg.find("<path"), std::string::npos) << a.figures[i].name;
+    EXPECT_FALSE(a.figures[i].data.empty()) << a.figures[i].name;
+    // No time stamps: gnuplot's SVG terminal writes none, and neither do the drawings.
+    EXPECT_EQ(a.figures[i].svg.find("Date"), std::string::npos) << a.figures[i].name;
+  }
+  const std::string md = render_report(results, &a);
+  EXPECT_EQ(md.rfind("# wheelleg reproduction report\n\n## Summary\n", 0), 0u);
+  EXPECT_NE(md.find("](figures/pro3_outline.svg)"), std::string::npos);
+  const std::string html = render_report_html(results, a);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("http://www.w3.org/1999/xlink\" href"), std::string::npos);
 }

@@ -64,7 +64,7 @@ void run_export_mjcf(const ExportMjcfOptions& o) {
 }  // namespace
 
 void setup_export(CLI::App& app) {
-  auto* ex = app.add_subcommand("export", "Export a robot model for other tools (mjcf: MuJoCo)");
+  auto* ex = app.add_subcommand("export", "Export a robot model for other tools (mjcf: MuJoCo; outline: CAD)");
   ex->require_subcommand(1);
   auto opt = std::make_shared<ExportMjcfOptions>();
   auto* sub = ex->add_subcommand("mjcf", "One self-contained MuJoCo MJCF file of the robot, optionally with a staircase");
@@ -76,6 +76,7 @@ void setup_export(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "MJCF file to write (atomically)")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_mjcf(*opt); });
+  setup_export_outline(*ex);
 }
 
 }  // namespace wheelleg::cli

@@ -63,6 +63,8 @@ void setup_plan(CLI::App& app);
 void setup_rim_angle(CLI::App& app);
 void setup_rim(CLI::App& app);
 void setup_export(CLI::App& app);
+/// `export outline`, added under the `export` subcommand (cmd_export_outline.cpp).
+void setup_export_outline(CLI::App& export_app);
 void setup_simulate(CLI::App& app);
 
 }  // namespace wheelleg::cli

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wheelleg/models/outline.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/units.hpp"
 
@@ -12,19 +13,6 @@ namespace wheelleg {
 namespace {
 using planar::Vec2;
 constexpr double kMinLinkLength_mm = 1.0;
-
-// Farthest distance from the hub (origin) of any point of an arc.
-double arc_max_radius(const planar::Arc& a) {
-  const double c = planar::norm(a.centre);
-  double best = std::fmax(planar::norm(a.start_point()), planar::norm(a.end_point()));
-  if (c > 0) {
-    const double far_dir = std::atan2(a.centre.y, a.centre.x);  // away from the hub
-    if (a.contains_angle(far_dir)) best = std::fmax(best, c + a.radius_mm);
-  } else {
-    best = std::fmax(best, a.radius_mm);
-  }
-  return best;
-}
 
 Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, double offset_mm = 0) {
   Pro3Wheel w;
@@ -53,7 +41,7 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, d
     w.spokes[static_cast<std::size_t>(i)] = s;
   }
   w.max_radius_mm = 0;
-  for (const auto& s : w.spokes) w.max_radius_mm = std::fmax(w.max_radius_mm, arc_max_radius(s.arc));
+  for (const auto& s : w.spokes) w.max_radius_mm = std::fmax(w.max_radius_mm, max_radius_from_origin(s.arc));
   w.tip_radius_mm = planar::norm(w.spokes[0].tip);
   w.L5_mm = planar::norm(w.spokes[0].root);
   w.spoke_offset_mm = offset_mm;

@@ -47,6 +47,8 @@ expect_true "run --out writes result.json" test -s "$E2E_TMP/run/result.json"
 expect_ok reproduce --out "$E2E_TMP/rep" --json
 expect_true "results.json written" test -s "$E2E_TMP/rep/results.json"
 expect_true "report.md written" test -s "$E2E_TMP/rep/report.md"
+expect_true "report.html written" test -s "$E2E_TMP/rep/report.html"
+expect_true "figures written, each SVG with its CSV" bash -c 'ls "$1"/figures/*.svg >/dev/null && for f in "$1"/figures/*.svg; do test -s "${f%.svg}.csv" || exit 1; done' _ "$E2E_TMP/rep"
 
 # Error classes: exit 2, stdout empty, stderr names the flag / file and JSON path.
 expect_exit 2 "subcommand" 
@@ -92,7 +94,7 @@ expect_exit 2 "no-such-problem" run no-such-problem
 touch "$E2E_TMP/plainfile"
 expect_exit 2 "plainfile/sub" run stair_taxonomy --out "$E2E_TMP/plainfile/sub"
 expect_exit 2 "plainfile/sub" reproduce --out "$E2E_TMP/plainfile/sub"
-expect_true "no partial file left" test -z "$(ls -A "$E2E_TMP/rep" | grep -v -E '^(results.json|report.md)$')"
+expect_true "no partial file left" test -z "$(ls -A "$E2E_TMP/rep" | grep -v -E '^(results.json|report.md|report.html|figures)$')"
 # Internal failure: exit 1, stdout empty, stderr says so.
 
 WHEELLEG_FAULT_INJECT=internal "$WHEELLEG" stair --tread 300 --riser 120 --json >"$E2E_OUT" 2>"$E2E_ERR"; rc=$?

@@ -1,0 +1,36 @@
+#pragma once
+/// @file figures.hpp
+/// The figures of `wheelleg reproduce`: each an SVG with the data behind it as CSV beside
+/// it. Curves are plotted by gnuplot (io/gnuplot.hpp) from the CSV written here; geometric
+/// drawings (outlines, the stair, climb snapshots) are the models' own arcs and segments
+/// written as SVG paths. All numbers use a fixed format, so the bytes are deterministic.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wheelleg {
+
+struct Figure {
+  std::string name;     ///< file stem: figures/<name>.svg
+  std::string title;    ///< one line, for the report
+  std::string caption;  ///< what is drawn and where the numbers come from
+  std::string svg;
+  std::vector<std::pair<std::string, std::string>> data;  ///< CSV files beside it (name -> content)
+};
+
+struct FigureSet {
+  std::vector<Figure> figures;
+  std::vector<std::string> notes;  ///< figures left out, and why (e.g. the SWheg logs are absent)
+};
+
+/// Every figure, from a results document of reproduce_results() (the same run) and the
+/// built-in robots. `swheg_logs_dir`: the SWheg IMU logs folder; its J(t) figures are left
+/// out with a note when the folder is absent. Throws std::runtime_error when gnuplot fails.
+FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_logs_dir);
+
+/// Writes DIR/<name>.svg and each CSV atomically (creating DIR).
+void write_figures(const FigureSet& set, const std::string& dir);
+
+}  // namespace wheelleg

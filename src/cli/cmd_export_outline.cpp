@@ -1,0 +1,60 @@
+// wheelleg export outline [--robot R] [--extension MM | --rod MM] --format svg|dxf|csv -o FILE [--json]
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "common.hpp"
+#include "wheelleg/io/atomic_file.hpp"
+#include "wheelleg/io/json_out.hpp"
+#include "wheelleg/studies/outlines.hpp"
+
+namespace wheelleg::cli {
+
+namespace {
+struct ExportOutlineOptions {
+  std::string robot;
+  std::optional<double> extension_mm, rod_mm;
+  std::string format;
+  std::string output;
+  bool json = false;
+};
+
+void run_export_outline(const ExportOutlineOptions& o) {
+  const Robot robot = load_robot_option(o.robot);
+  const Outline outline = robot_outline(robot, o.extension_mm, o.rod_mm);
+  io::write_file_atomic(o.output, render_outline(outline, o.format));
+  const nlohmann::json j = {{"file", o.output},
+                            {"format", o.format},
+                            {"robot", robot.name},
+                            {"configuration", outline.configuration},
+                            {"arcs", outline.arcs.size()},
+                            {"segments", outline.segments.size()},
+                            {"max_radius_mm", outline.max_radius_mm()}};
+  if (o.json) {
+    print_json(j);
+    return;
+  }
+  std::cout << "wrote " << o.output << ": " << robot.name << " outline, " << outline.configuration << ", "
+            << outline.arcs.size() << " arcs and " << outline.segments.size() << " segments, largest radius "
+            << io::format_number(outline.max_radius_mm()) << " mm\n";
+}
+}  // namespace
+
+void setup_export_outline(CLI::App& export_app) {
+  auto opt = std::make_shared<ExportOutlineOptions>();
+  auto* sub = export_app.add_subcommand(
+      "outline", "The exact wheel outline for CAD (arcs as arcs, mm, hub at the origin): SVG, DXF or CSV");
+  add_robot_option(*sub, opt->robot, "swhegpro3");
+  sub->add_option("--extension", opt->extension_mm, "SWhegPro3 push-rod extension x, mm (default: fully opened)")
+      ->check(kFinite);
+  sub->add_option("--rod", opt->rod_mm, "SWhegPro push-rod length of both half-rims, mm (default: closed)")
+      ->check(kPositiveFinite);
+  sub->add_option("--format", opt->format, "svg, dxf or csv")
+      ->required()
+      ->check(CLI::IsMember({"svg", "dxf", "csv"}));
+  sub->add_option("-o,--output", opt->output, "File to write (atomically)")->required();
+  add_json_flag(*sub, opt->json);
+  sub->callback([opt]() { run_export_outline(*opt); });
+}
+
+}  // namespace wheelleg::cli

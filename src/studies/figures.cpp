@@ -1,0 +1,520 @@
+#include "wheelleg/studies/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "wheelleg/io/atomic_file.hpp"
+#include "wheelleg/io/attitude_log.hpp"
+#include "wheelleg/io/gnuplot.hpp"
+#include "wheelleg/io/json_out.hpp"
+#include "wheelleg/io/outline_writer.hpp"
+#include "wheelleg/io/robot_io.hpp"
+#include "wheelleg/models/outline.hpp"
+#include "wheelleg/models/pro3_linkage.hpp"
+#include "wheelleg/models/smoothness.hpp"
+#include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/models/stair_geometry.hpp"
+#include "wheelleg/solvers/climb_plan.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
+#include "wheelleg/studies/outlines.hpp"
+#include "wheelleg/studies/pro_rim_studies.hpp"
+#include "wheelleg/units.hpp"
+
+namespace wheelleg {
+
+namespace {
+
+using io::fixed;
+
+std::string f6(double v) { return fixed(v, 6); }
+std::string f1(double v) { return fixed(v, 1); }
+std::string f2(double v) { return fixed(v, 2); }
+
+const nlohmann::json& study_result(const nlohmann::json& results, const std::string& study) {
+  for (const auto& s : results.at("studies"))
+    if (s.at("study") == study) return s.at("result");
+  throw std::runtime_error("figures: no study \"" + study + "\" in the results");
+}
+
+// ------------------------------------------------------------------ direct SVG drawings
+const char* const kFont = "font-family=\"sans-serif\"";
+
+struct Canvas {
+  int width = 0, height = 0;
+  std::ostringstream body;
+  std::string text(double x, double y, const std::string& s, int size = 13, const char* anchor = "middle",
+                   const char* colour = "black") const {
+    return "<text x=\"" + f1(x) + "\" y=\"" + f1(y) + "\" " + kFont + " font-size=\"" + std::to_string(size) +
+           "\" text-anchor=\"" + anchor + "\" fill=\"" + colour + "\">" + s + "</text>\n";
+  }
+  std::string document(const std::string& title) const {
+    std::ostringstream s;
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\">\n<title>" << title << "</title>\n"
+      << "<rect x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << height << "\" fill=\"white\"/>\n"
+      << body.str() << "</svg>\n";
+    return s.str();
+  }
+};
+
+std::string path(const std::string& d, const std::string& stroke, double width, const std::string& extra = "") {
+  return "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + stroke + "\" stroke-width=\"" + f2(width) + "\"" +
+         (extra.empty() ? "" : " " + extra) + "/>\n";
+}
+
+std::string dot(planar::Vec2 p, const io::SvgFrame& f, double r, const std::string& fill) {
+  return "<circle cx=\"" + fixed(f.scale * p.x + f.dx) + "\" cy=\"" + fixed(-f.scale * p.y + f.dy) + "\" r=\"" +
+         f2(r) + "\" fill=\"" + fill + "\"/>\n";
+}
+
+planar::Arc circle(double r) { return planar::Arc{{0, 0}, r, 0, 2 * kPi}; }
+
+// A 100 mm scale bar at (x, y) px.
+std::string scale_bar(const Canvas& c, double x, double y, double scale) {
+  const double w = 100 * scale;
+  return path("M " + f1(x) + " " + f1(y) + " L " + f1(x + w) + " " + f1(y), "black", 2) +
+         c.text(x + w / 2, y - 5, "100 mm", 11);
+}
+
+// Outline rows of io::outline_csv with leading columns.
+std::string prefixed_rows(const std::string& csv, const std::string& prefix, bool with_header,
+                          const std::string& header_prefix) {
+  std::istringstream in(csv);
+  std::string line, out;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (first) {
+      first = false;
+      if (with_header) out += header_prefix + line + "\n";
+      continue;
+    }
+    out += prefix + line + "\n";
+  }
+  return out;
+}
+
+// A row of equal square panels, each centred on a hub, with two caption lines below.
+struct Panels {
+  Canvas canvas;
+  double scale = 1, panel = 0;
+  Panels(std::size_t n, double r_max_mm, double scale_px_per_mm, double pad_mm)
+      : scale(scale_px_per_mm), panel(2 * (r_max_mm + pad_mm) * scale_px_per_mm) {
+    canvas.width = static_cast<int>(std::ceil(static_cast<double>(n) * panel));
+    canvas.height = static_cast<int>(std::ceil(panel + 70));
+  }
+  io::SvgFrame frame(std::size_t i) const { return {scale, panel * (static_cast<double>(i) + 0.5), panel / 2 + 10}; }
+  void caption(std::size_t i, const std::string& line1, const std::string& line2) {
+    const double x = frame(i).dx;
+    canvas.body << canvas.text(x, panel + 30, line1) << canvas.text(x, panel + 50, line2, 12, "middle", "#1f77b4");
+  }
+  void finish() { canvas.body << scale_bar(canvas, 20, 25, scale); }
+};
+
+Figure make_figure(std::string name, std::string title, std::string caption,
+                   std::vector<std::pair<std::string, std::string>> data) {
+  Figure fig;
+  fig.name = std::move(name);
+  fig.title = std::move(title);
+  fig.caption = std::move(caption);
+  fig.data = std::move(data);
+  return fig;
+}
+
+Figure fig_pro3_outline(const Robot& robot) {
+  const Pro3Linkage& k = *robot.pro3;
+  const double fractions[3] = {0.0, 0.5, 1.0};
+  std::vector<Pro3Wheel> wheels;
+  for (double fr : fractions)
+    wheels.push_back(fr == 0.0 ? make_pro3_closed_wheel(k)
+                               : make_pro3_wheel(k, k.stroke_min_mm + fr * (k.stroke_max_mm - k.stroke_min_mm)));
+  double r_max = 0;
+  for (const auto& w : wheels) r_max = std::max(r_max, w.max_radius_mm);
+  Panels p(wheels.size(), r_max, 0.9, 15);
+  std::string csv;
+  for (std::size_t i = 0; i < wheels.size(); ++i) {
+    const Pro3Wheel& w = wheels[i];
+    const io::SvgFrame f = p.frame(i);
+    const Outline o = pro3_outline(w, robot.name);
+    p.canvas.body << path(io::svg_path_data(circle(w.tip_radius_mm), f), "#1f77b4", 1, "stroke-dasharray=\"5 4\"")
+                  << path(io::svg_path_data(o, f), "black", 2.5) << dot({0, 0}, f, 3, "black");
+    for (const auto& s : w.spokes) p.canvas.body << dot(s.tip, f, 3.5, "#d62728");
+    p.caption(i, f1(100 * fractions[i]) + " % of the stroke: x = " + f2(w.extension_mm) + " mm" + (w.closed ? " (closed wheel)" : ""),
+              "tip radius " + f2(w.tip_radius_mm) + " mm (dashed), largest radius " + f2(w.max_radius_mm) + " mm");
+    csv += prefixed_rows(io::outline_csv(o), fixed(fractions[i], 2) + "," + f6(w.extension_mm) + "," +
+                                                 f6(w.tip_radius_mm) + ",",
+                         i == 0, "stroke_fraction,extension_mm,tip_radius_mm,");
+  }
+  p.finish();
+  Figure fig = make_figure("pro3_outline", "SWhegPro3 wheel at 0 %, 50 % and 100 % of the push-rod stroke",
+                           "Exact outline (three spoke arcs of radius r2 and the hub-to-root links), to scale; tips in "
+                           "red, the tip radius dashed. 0 % is the closed wheel (the chain's limit L0 -> 0).",
+                           {{"pro3_outline.csv", csv}});
+  fig.svg = p.canvas.document(fig.title);
+  return fig;
+}
+
+Figure fig_sleg(const Robot& robot) {
+  const RimTriangle t = rim_triangle(robot);
+  const double fractions[4] = {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
+  std::vector<std::pair<double, Outline>> poses;
+  double r_max = 0;
+  for (double fr : fractions) {
+    const double l = t.closed_rod_mm + fr * (t.open_rod_mm - t.closed_rod_mm);
+    poses.emplace_back(l, robot_outline(robot, std::nullopt, l));
+    r_max = std::max(r_max, poses.back().second.max_radius_mm());
+  }
+  Panels p(poses.size(), r_max, 1.0, 12);
+  std::string csv;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const auto& [l, o] = poses[i];
+    const io::SvgFrame f = p.frame(i);
+    const double th = rad_to_deg(theta_trans_rad(t, l).value_or(0.0));
+    p.canvas.body << path(io::svg_path_data(circle(robot.specs.rim_radius_mm), f), "#aaaaaa", 1,
+                          "stroke-dasharray=\"4 4\"");
+    for (const auto& a : o.arcs) p.canvas.body << path(io::svg_path_data(a.arc, f), "black", 2.5);
+    for (const auto& s : o.segments) p.canvas.body << path(io::svg_path_data(s.segment, f), "#ff7f0e", 2);
+    p.canvas.body << dot({0, 0}, f, 3, "black");
+    p.caption(i, "rod " + f2(l) + " mm, theta_trans = " + f2(th) + " deg", "largest radius " + f2(o.max_radius_mm()) + " mm");
+    csv += prefixed_rows(io::outline_csv(o), f6(l) + "," + f6(th) + "," + f6(o.max_radius_mm()) + ",", i == 0,
+                         "rod_mm,theta_trans_deg,max_radius_mm,");
+  }
+  p.finish();
+  Figure fig = make_figure("sleg_openings", "SWhegPro module opening into the S-leg",
+                           "Both half-rims (black arcs) and push rods (orange) at four rod lengths from wheel mode to "
+                           "the end of the stroke, to scale; the wheel-mode circle dashed.",
+                           {{"sleg_openings.csv", csv}});
+  fig.svg = p.canvas.document(fig.title);
+  return fig;
+}
+
+const char* motion_colour(MotionKind m) {
+  switch (m) {
+    case MotionKind::Pivot:
+    case MotionKind::Roll: return "#2ca02c";
+    case MotionKind::DoubleSlide: return "#ff7f0e";
+    case MotionKind::Drop: return "#d62728";
+  }
+  return "black";
+}
+
+Figure fig_climb(const Robot& robot, const nlohmann::json& rod) {
+  const nlohmann::json* c1 = nullptr;
+  for (const auto& s : rod.at("stairs"))
+    if (s.at("id") == "C1") c1 = &s;
+  if (!c1) throw std::runtime_error("figures: stair C1 missing from the rod_length study");
+  const double tread = c1->at("tread_mm").get<double>(), riser = c1->at("riser_mm").get<double>();
+  const double x = c1->at("extension_mm").get<double>();
+  const ClimbResult climb = climb_at(robot, tread, riser, x, ContactModel::Friction);
+  const StairGeom g = build_stair(climb.stair);
+  if (climb.samples.empty()) throw std::runtime_error("figures: the C1 climb has no samples");
+  const double R = climb.wheel.max_radius_mm;
+  const double x0 = climb.samples.front().hub.x - R - 20, x1 = climb.samples.front().hub.x + 3 * tread + R;
+  std::vector<const ClimbSample*> in;
+  for (const auto& s : climb.samples)
+    if (s.hub.x <= x1 - R) in.push_back(&s);
+  double y_top = 0;
+  for (const auto* s : in) y_top = std::max(y_top, s->hub.y + R + 20);
+  const double scale = 0.8, margin = 40;
+  const io::SvgFrame f{scale, margin - scale * x0, margin + scale * y_top};
+  Canvas c;
+  c.width = static_cast<int>(std::ceil(2 * margin + scale * (x1 - x0)));
+  c.height = static_cast<int>(std::ceil(2 * margin + scale * (y_top + 30)));
+  std::string stair_d;
+  for (const auto& s : g.segs)
+    if (std::min(s.seg.a.x, s.seg.b.x) < x1 && std::max(s.seg.a.x, s.seg.b.x) > x0)
+      stair_d += (stair_d.empty() ? "" : " ") + io::svg_path_data(s.seg, f);
+  c.body << "<g clip-path=\"url(#climb-window)\">\n";
+  c.body << path(stair_d, "#555555", 3);
+  // Wheel snapshots every 30 deg of wheel angle.
+  int next = 0;
+  for (const auto* s : in) {
+    if (s->phi_rad + 1e-9 < deg_to_rad(30.0 * next)) continue;
+    ++next;
+    const WorldWheel w = wheel_in_world(climb.wheel, s->hub, s->theta_rad);
+    std::string d;
+    for (const auto& a : w.arcs) d += (d.empty() ? "" : " ") + io::svg_path_data(a, f);
+    for (const auto& l : w.links) d += " " + io::svg_path_data(l, f);
+    c.body << path(d, "#7f7f7f", 1, "stroke-opacity=\"0.6\"");
+  }
+  std::string hub_d;
+  std::string csv = "phi_deg,hub_x_mm,hub_y_mm,theta_deg,contact_x_mm,contact_y_mm,motion,contact,riser_contact\n";
+  for (std::size_t i = 0; i < in.size(); i += 2) {
+    const ClimbSample& s = *in[i];
+    hub_d += (hub_d.empty() ? "M " : " L ") + fixed(f.scale * s.hub.x + f.dx) + " " + fixed(-f.scale * s.hub.y + f.dy);
+    const bool riser_contact = s.info.stair_part == StairPart::Riser;
+    c.body << dot(s.contact, f, riser_contact ? 4.0 : 2.2, riser_contact ? "#1f77b4" : motion_colour(s.motion));
+    csv += f6(rad_to_deg(s.phi_rad)) + "," + f6(s.hub.x) + "," + f6(s.hub.y) + "," + f6(rad_to_deg(s.theta_rad)) + "," +
+           f6(s.contact.x) + "," + f6(s.contact.y) + "," + to_string(s.motion) + "," + s.info.kind() + "," +
+           (riser_contact ? "1" : "0") + "\n";
+  }
+  c.body << path(hub_d, "black", 1.5, "stroke-dasharray=\"6 3\"") << "</g>\n";
+  c.body << "<defs><clipPath id=\"climb-window\"><rect x=\"0\" y=\"0\" width=\"" << c.width << "\" height=\""
+         << c.height << "\"/></clipPath></defs>\n";
+  // Legend.
+  const std::pair<const char*, const char*> legend[] = {{"#2ca02c", "stick (pivot / roll)"},
+                                                        {"#ff7f0e", "double slide"},
+                                                        {"#d62728", "drop"},
+                                                        {"#1f77b4", "riser contact"}};
+  double ly = 20;
+  for (const auto& [colour, label] : legend) {
+    c.body << "<circle cx=\"20\" cy=\"" << f1(ly) << "\" r=\"4\" fill=\"" << colour << "\"/>\n"
+           << c.text(30, ly + 4, label, 12, "start");
+    ly += 18;
+  }
+  c.body << path("M 14 " + f1(ly) + " L 26 " + f1(ly), "black", 1.5, "stroke-dasharray=\"6 3\"")
+         << c.text(30, ly + 4, "hub path", 12, "start");
+  c.body << scale_bar(c, c.width - 40 - 100 * scale, 25, scale);
+  Figure fig;
+  fig.name = "climb_C1";
+  fig.title = "SWhegPro3 climbing the " + fixed(tread, 0) + " x " + fixed(riser, 0) + " mm stair at x* = " + f2(x) + " mm";
+  fig.caption = "Friction contact model; the wheel every 30 deg of wheel angle (grey), the hub path (dashed) and "
+                "the contact point coloured by the motion of its phase, over the first three steps. " +
+                std::to_string(climb.riser_contacts) + " riser contacts and " + f1(climb.slip_mm) +
+                " mm of sliding over the whole climb (verdict: " + climb.verdict() + ").";
+  fig.svg = c.document(fig.title);
+  fig.data = {{fig.name + ".csv", csv}};
+  return fig;
+}
+
+// ------------------------------------------------------------------ gnuplot figures
+std::string gp_header(int w, int h) {
+  return io::gnuplot_svg_terminal(w, h) + "set encoding utf8\nset datafile separator ','\nset grid lc rgb '#dddddd'\nset key box opaque\n";
+}
+
+// Axis labels; with a right-hand axis label the left ticks stop mirroring onto it.
+std::string gp_axes(const std::string& x, const std::string& y, const std::string& y2 = "") {
+  std::string out = "set xlabel '" + x + "'\nset ylabel '" + y + "'\n";
+  if (!y2.empty()) out += "set y2label '" + y2 + "'\nset ytics nomirror\nset y2tics\n";
+  return out;
+}
+
+Figure fig_span(const Robot& robot, const nlohmann::json& rod) {
+  const Pro3Linkage& k = *robot.pro3;
+  const Pro3Interval iv = robot_pro3_interval(robot, "swhegpro3");
+  std::string csv = "extension_mm,T_mm\n";
+  const int n = static_cast<int>(std::lround((iv.hi_mm - iv.lo_mm) / 0.25));
+  for (int i = 0; i <= n; ++i) {
+    const double x = i == n ? iv.hi_mm : iv.lo_mm + 0.25 * i;
+    const auto st = pro3_chain(k, x);
+    if (pro3_chain_valid(st)) csv += f6(x) + "," + f6(st.span_mm) + "\n";
+  }
+  std::string stairs = "id,tread_mm,riser_mm,target_T_mm,extension_mm,achieved_T_mm,status\n";
+  std::string arrows;
+  for (const auto& s : rod.at("stairs")) {
+    const double ta = s.at("target_T_mm").get<double>();
+    stairs += s.at("id").get<std::string>() + "," + f6(s.at("tread_mm").get<double>()) + "," +
+              f6(s.at("riser_mm").get<double>()) + "," + f6(ta) + "," + f6(s.at("extension_mm").get<double>()) + "," +
+              f6(s.at("achieved_T_mm").get<double>()) + "," + s.at("status").get<std::string>() + "\n";
+    arrows += "set arrow from graph 0, first " + f6(ta) + " to graph 1, first " + f6(ta) +
+              " nohead dt 2 lc rgb '#999999'\nset label '" + s.at("id").get<std::string>() + " T_{Aim}' at graph 0.01, first " +
+              f6(ta) + " offset 0,0.5 font ',9' tc rgb '#666666'\n";
+  }
+  Figure fig;
+  fig.name = "span_T";
+  fig.title = "Spoke span T(x) over the push-rod stroke, with the paper stairs' T_Aim and x*";
+  fig.caption = "T(x) of the paper's linkage chain over the assembled interval; dashed: T_Aim = sqrt(H^2 + (L - L_Arc)^2) "
+                "of the five paper stairs; points: the solved x* (clamped at the stroke end when T_Aim is out of reach).";
+  fig.data = {{fig.name + ".csv", csv}, {fig.name + "_stairs.csv", stairs}};
+  fig.svg = io::run_gnuplot(
+      gp_header(760, 440) + gp_axes("push-rod extension x (mm)", "spoke span T (mm)") + "set key left top\n" +
+          arrows + "plot '" + fig.name + ".csv' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'T(x)', \\\n  '" +
+          fig.name + "_stairs.csv' skip 1 using 5:6 with points pt 7 ps 1.2 lc rgb '#d62728' title 'x* of the paper stairs', \\\n  '" +
+          fig.name + "_stairs.csv' skip 1 using 5:6:1 with labels offset char -1.5,0.8 notitle\n",
+      fig.data);
+  return fig;
+}
+
+double interpolate_sweep(const nlohmann::json& sweep, double w, const char* key) {
+  for (std::size_t i = 1; i < sweep.size(); ++i) {
+    const double a = sweep[i - 1].at("wheelbase_mm").get<double>(), b = sweep[i].at("wheelbase_mm").get<double>();
+    if (w >= a && w <= b) {
+      const double t = (w - a) / (b - a);
+      return (1 - t) * sweep[i - 1].at(key).get<double>() + t * sweep[i].at(key).get<double>();
+    }
+  }
+  throw std::runtime_error("figures: wheelbase " + f2(w) + " mm outside the sweep");
+}
+
+Figure fig_wheelbase(const nlohmann::json& wb, const nlohmann::json& sim) {
+  std::string csv = "wheelbase_mm,rmse_mm,pitch_rmse_deg\n";
+  for (const auto& p : wb.at("sweep"))
+    csv += f6(p.at("wheelbase_mm").get<double>()) + "," + f6(p.at("rmse_mm").get<double>()) + "," +
+           f6(p.at("pitch_rmse_deg").get<double>()) + "\n";
+  std::vector<std::pair<std::string, std::pair<double, double>>> marks;
+  for (const auto& c : wb.at("comparisons"))
+    marks.push_back({f1(c.at("wheelbase_mm").get<double>()), {c.at("wheelbase_mm").get<double>(), c.at("rmse_mm").get<double>()}});
+  marks.push_back({"510 (paper)", {510.0, interpolate_sweep(wb.at("sweep"), 510.0, "rmse_mm")}});
+  const auto& opt = wb.at("optimum");
+  marks.push_back({"optimum " + f1(opt.at("wheelbase_mm").get<double>()),
+                   {opt.at("wheelbase_mm").get<double>(), opt.at("rmse_mm").get<double>()}});
+  std::sort(marks.begin(), marks.end(), [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
+  std::string mk = "label,wheelbase_mm,rmse_mm\n", labels;
+  int side = 0;
+  for (const auto& [label, p] : marks) {
+    mk += label + "," + f6(p.first) + "," + f6(p.second) + "\n";
+    labels += "set label '" + label + "' at first " + f6(p.first) + ", first " + f6(p.second) + " center offset char 0," +
+              (side++ % 2 ? "1.3" : "-1.3") + " font ',9'\n";
+  }
+  std::string mj = "wheelbase_mm,J_mean_deg,delta_J_bar_deg,status\n";
+  for (const auto& p : sim.at("wheelbase").at("curve"))
+    if (p.at("J_mean_deg").is_number())
+      mj += f6(p.at("wheelbase_mm").get<double>()) + "," + f6(p.at("J_mean_deg").get<double>()) + "," +
+            f6(p.at("delta_J_bar_deg").get<double>()) + "," + p.at("status").get<std::string>() + "\n";
+  Figure fig;
+  fig.name = "wheelbase_rmse";
+  fig.title = "Body-centre RMSE against wheelbase on the " + fixed(wb.at("tread_mm").get<double>(), 0) + " x " +
+              fixed(wb.at("riser_mm").get<double>(), 0) + " mm stair";
+  fig.caption = "Kinematic RMSE of the body centre over one steady cycle (1 mm sweep), the paper's 460, 510 and 560 mm "
+                "(510 interpolated on the sweep) and the NLopt optimum; on the right axis the MuJoCo climb's "
+                "Delta-J-bar at the same wheelbases.";
+  fig.data = {{fig.name + ".csv", csv}, {fig.name + "_marks.csv", mk}, {fig.name + "_mujoco.csv", mj}};
+  fig.svg = io::run_gnuplot(
+      gp_header(760, 480) +
+          gp_axes("wheelbase (mm)", "body-centre RMSE (mm)", "MuJoCo Delta J-bar (deg)") + "set key below\n" + labels +
+          "plot '" + fig.name + ".csv' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'RMSE (kinematic)', \\\n  '" +
+          fig.name + "_marks.csv' skip 1 using 2:3 with points pt 7 ps 1.3 lc rgb '#d62728' title '460 / 510 / 560 mm and optimum', \\\n  '" +
+          fig.name + "_mujoco.csv' skip 1 using 1:3 axes x1y2 with linespoints pt 5 dt 2 lc rgb '#2ca02c' title 'MuJoCo Delta J-bar'\n",
+      fig.data);
+  return fig;
+}
+
+Figure fig_phase(const nlohmann::json& wb) {
+  const auto& pd = wb.at("phase_difference");
+  std::string csv = "cycle_fraction,front_wheel_deg,rear_wheel_deg,phase_difference_deg,body_pitch_deg\n";
+  for (const auto& p : pd.at("series"))
+    csv += f6(p.at("cycle_fraction").get<double>()) + "," + f6(p.at("front_wheel_deg").get<double>()) + "," +
+           f6(p.at("rear_wheel_deg").get<double>()) + "," + f6(p.at("phase_difference_deg").get<double>()) + "," +
+           f6(p.at("body_pitch_deg").get<double>()) + "\n";
+  Figure fig;
+  fig.name = "phase_difference";
+  fig.title = "Front-rear wheel phase difference over a steady cycle (wheelbase " +
+              f1(pd.at("wheelbase_mm").get<double>()) + " mm)";
+  fig.caption = "Front minus rear wheel angle over one steady 120-deg cycle of the front wheel (both wheels on the "
+                "same no-slip trajectory), with the body pitch on the right axis.";
+  fig.data = {{fig.name + ".csv", csv}};
+  fig.svg = io::run_gnuplot(
+      gp_header(760, 400) +
+          gp_axes("fraction of the steady cycle", "phase difference (deg)", "body pitch (deg)") + "set key center top\n"
+          "plot '" + fig.name + ".csv' skip 1 using 1:4 with lines lw 2 lc rgb '#1f77b4' title 'front - rear', \\\n  '" +
+          fig.name + ".csv' skip 1 using 1:5 axes x1y2 with lines dt 2 lc rgb '#7f7f7f' title 'body pitch'\n",
+      fig.data);
+  return fig;
+}
+
+Figure fig_rod_theta(const Robot& robot, const nlohmann::json& mapping) {
+  const RimTriangle t = rim_triangle(robot);
+  const auto& fit = mapping.at("linear_fit");
+  const double slope = fit.at("slope_deg_per_mm").get<double>(), icpt = fit.at("intercept_deg").get<double>();
+  std::string csv = "rod_mm,theta_trans_deg,fit_deg,deviation_deg\n";
+  const int n = static_cast<int>(std::lround((t.open_rod_mm - t.closed_rod_mm) / 0.25));
+  for (int i = 0; i <= n; ++i) {
+    const double l = t.closed_rod_mm + 0.25 * i;
+    const auto th = theta_trans_rad(t, l);
+    if (!th) continue;
+    const double deg = rad_to_deg(*th), lin = slope * l + icpt;
+    csv += f6(l) + "," + f6(deg) + "," + f6(lin) + "," + f6(deg - lin) + "\n";
+  }
+  Figure fig;
+  fig.name = "rod_theta";
+  fig.title = "SWhegPro push-rod length to rim angle theta_trans, with the linear fit";
+  fig.caption = "Exact two-circle mapping over the stroke, the Ceres line fit of the rim_mapping study (slope " +
+                fixed(slope, 4) + " deg/mm) and its deviation on the right axis (largest " +
+                fixed(fit.at("max_deviation_deg").get<double>(), 3) + " deg).";
+  fig.data = {{fig.name + ".csv", csv}};
+  fig.svg = io::run_gnuplot(
+      gp_header(760, 400) +
+          gp_axes("push-rod length (mm)", "rim angle θ_{trans} (deg)", "exact - fit (deg)") + "set key left top\n"
+          "plot '" + fig.name + ".csv' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'exact', \\\n  '" +
+          fig.name + ".csv' skip 1 using 1:3 with lines dt 2 lc rgb '#d62728' title 'linear fit', \\\n  '" +
+          fig.name + ".csv' skip 1 using 1:4 axes x1y2 with lines lc rgb '#2ca02c' title 'deviation'\n",
+      fig.data);
+  return fig;
+}
+
+Figure fig_tradeoff(const nlohmann::json& rim) {
+  std::string csv = "max_radius_limit_mm,objective_mm,leg_max_radius_mm,feasible\n";
+  for (const auto& p : rim.at("tradeoff").at("points"))
+    csv += f6(p.at("max_radius_limit_mm").get<double>()) + "," + f6(p.at("objective_mm").get<double>()) + "," +
+           f6(p.at("leg_max_radius_mm").get<double>()) + "," + (p.at("feasible").get<bool>() ? "1" : "0") + "\n";
+  Figure fig;
+  fig.name = "rim_tradeoff";
+  fig.title = "SWhegPro rim trade-off: best compliant arc against the leg's maximum-radius limit";
+  fig.caption = "Each point is an NLopt COBYLA optimum of the compliant rim arc AC under the named constraints, with "
+                "the maximum-radius limit swept.";
+  fig.data = {{fig.name + ".csv", csv}};
+  fig.svg = io::run_gnuplot(
+      gp_header(760, 400) +
+          gp_axes("maximum-radius limit (mm)", "compliant arc AC (mm)") + "set key left top\n"
+          "plot '" + fig.name + ".csv' skip 1 using 1:2 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'best AC'\n",
+      fig.data);
+  return fig;
+}
+
+std::vector<Figure> fig_swheg_logs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> logs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".csv") logs.push_back(e.path());
+  std::sort(logs.begin(), logs.end());
+  std::vector<Figure> out;
+  for (const auto& p : logs) {
+    const io::AttitudeLog log = io::read_attitude_log(p.string());
+    const std::vector<double> J = cost_series_rad(log.samples, YawReference::Mean);
+    std::string csv = "t_s,J_deg\n";
+    for (std::size_t i = 0; i < J.size(); ++i)
+      csv += fixed(static_cast<double>(i) / 100.0, 2) + "," + f6(rad_to_deg(J[i])) + "\n";
+    std::string stem = p.stem().string();
+    std::string lower = stem;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    Figure fig;
+    fig.name = "swheg_J_" + lower;
+    fig.title = "SWheg log " + stem + ": smoothness cost J over time";
+    fig.caption = "J = sqrt(roll^2 + pitch^2 + yaw^2) of each IMU sample (yaw from its mean heading), 100 Hz, from " +
+                  p.filename().string() + ".";
+    fig.data = {{fig.name + ".csv", csv}};
+    fig.svg = io::run_gnuplot(gp_header(760, 320) +
+                                  gp_axes("time (s)", "J (deg)") + "set key off\n"
+                                  "plot '" + fig.name + ".csv' skip 1 using 1:2 with lines lc rgb '#1f77b4'\n",
+                              fig.data);
+    out.push_back(std::move(fig));
+  }
+  return out;
+}
+
+}  // namespace
+
+FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_logs_dir) {
+  const Robot pro3 = io::load_robot("swhegpro3");
+  const Robot pro = io::load_robot("swhegpro");
+  const auto& rod = study_result(results, "rod_length");
+  const auto& wb = study_result(results, "pro3_wheelbase");
+  FigureSet set;
+  set.figures.push_back(fig_pro3_outline(pro3));
+  set.figures.push_back(fig_span(pro3, rod));
+  set.figures.push_back(fig_climb(pro3, rod));
+  set.figures.push_back(fig_wheelbase(wb, study_result(results, "sim_stairs")));
+  set.figures.push_back(fig_phase(wb));
+  set.figures.push_back(fig_rod_theta(pro, study_result(results, "rim_mapping")));
+  set.figures.push_back(fig_sleg(pro));
+  set.figures.push_back(fig_tradeoff(study_result(results, "rim_compliance")));
+  std::error_code ec;
+  if (!swheg_logs_dir.empty() && std::filesystem::is_directory(swheg_logs_dir, ec)) {
+    for (auto& f : fig_swheg_logs(swheg_logs_dir)) set.figures.push_back(std::move(f));
+  } else {
+    set.notes.push_back("The SWheg J(t) figures are left out: the IMU logs folder `../shared/data/swheg-logs` is absent.");
+  }
+  return set;
+}
+
+void write_figures(const FigureSet& set, const std::string& dir) {
+  io::ensure_directory(dir);
+  for (const auto& f : set.figures) {
+    io::write_file_atomic(dir + "/" + f.name + ".svg", f.svg);
+    for (const auto& [name, content] : f.data) io::write_file_atomic(dir + "/" + name, content);
+  }
+}
+
+}  // namespace wheelleg
