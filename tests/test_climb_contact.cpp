@@ -447,3 +447,33 @@ TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
     EXPECT_EQ(t.cells[k].clearance_mm, t1.cells[k].clearance_mm);
   }
 }
+
+// ---------------------------------------------------------------- objectives vs a dense scan
+
+TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
+  // C1: every 1 mm of the climbable stroke, climbed; NLopt's multistart must do at least as
+  // well as the best scanned extension (to the scan's own resolution).
+  const ClimbableStroke s = climbable_stroke(robot());
+  double best_clear = -1, best_pitch = 1e9;
+  for (double x = std::ceil(s.lo_mm); x <= s.hi_mm + 1e-9; x += 1.0) {
+    const ClimbResult c = climb_at(robot(), 300, 120, x);
+    if (c.verdict() != "ok") continue;
+    best_clear = std::max(best_clear, c.riser_clearance_mm);
+    const PitchMetrics p = pitch_metrics(c, robot().specs.hip_to_hip_mm);
+    if (p.available) best_pitch = std::min(best_pitch, p.pitch_rmse_deg);
+  }
+  ASSERT_GE(best_clear, 0.0);
+  const ExtensionChoice clear = choose_extension(robot(), 300, 120, RodObjective::Clearance);
+  const ExtensionChoice pitch = choose_extension(robot(), 300, 120, RodObjective::Pitch);
+  ASSERT_EQ(clear.status, "ok");
+  ASSERT_EQ(pitch.status, "ok");
+  EXPECT_EQ(clear.climb.status, "ok");
+  EXPECT_EQ(pitch.climb.status, "ok");
+  EXPECT_GE(clear.objective_value, best_clear - 1e-6);
+  EXPECT_LE(pitch.objective_value, best_pitch + 0.05);
+  EXPECT_NEAR(pitch.pitch.pitch_rmse_deg, pitch.objective_value, 1e-9);
+  EXPECT_GT(clear.solver.evaluations, 0);
+  EXPECT_NE(clear.solver.algorithm.find("BOBYQA"), std::string::npos);
+  // A stair no extension climbs says so.
+  EXPECT_EQ(choose_extension(robot(), 340, 165, RodObjective::Clearance).status, "no_climbing_extension");
+}
