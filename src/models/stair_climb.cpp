@@ -244,16 +244,6 @@ struct Climber {
     return nx;
   }
 
-  // A drop down the riser face of pair `q`, if it is one and every other contact comes free.
-  std::optional<ClimbPhase> try_drop(const PhasePose& pe, double phi, const ContactPair& q,
-                                     const std::vector<ContactPair>& others) const {
-    if (!on_riser(scene, q)) return std::nullopt;
-    const ClimbPhase nx = drop_phase(pe, phi, q);
-    for (const auto& o : others)
-      if (!(o == q) && !separates(nx, o)) return std::nullopt;
-    return nx;
-  }
-
   // ---------------------------------------------------------------- events of a phase
 
   struct Ending {
