@@ -60,3 +60,18 @@ TEST(JsonReader, MalformedTextNamesTheFile) {
   std::string msg = error_of([] { wheelleg::io::parse_json_text("{ nope", "bad.json"); });
   EXPECT_EQ(msg.rfind("bad.json: malformed JSON at byte", 0), 0u) << msg;
 }
+
+TEST(JsonReader, ObjectsInPlaceOfNumbersFailInsteadOfRecursing) {
+  // issue 9: `{}` or {"value": {}} in place of a number recursed without end (a crash).
+  auto doc = nlohmann::json::parse(R"({"a": {}, "b": {"value": {}, "assumption": "w"},
+                                       "c": {"value": [1], "assumption": "w"}, "d": {"value": {"value": 1}}})");
+  JsonNode root(doc, "f.json");
+  for (const char* key : {"a", "b", "c", "d"}) {
+    EXPECT_THROW(root.at(key).positive(), InputError) << key;
+    EXPECT_THROW(root.at(key).number(), InputError) << key;
+    EXPECT_THROW(root.at(key).non_negative(), InputError) << key;
+    EXPECT_THROW(root.at(key).integer_in(0, 9), InputError) << key;
+  }
+  EXPECT_EQ(error_of([&] { root.at("b").positive(); }), "f.json: /b/value: expected a plain value, got an object");
+  EXPECT_NE(error_of([&] { root.at("a").positive(); }).find("f.json: /a: expected a value, or"), std::string::npos);
+}

@@ -117,10 +117,16 @@ std::vector<std::string> JsonNode::keys() const {
 JsonNode JsonNode::scalar() const {
   // A value may be written as {"value": v, "assumption": "why"} to mark it as an assumption
   // the paper does not state; readers see v.
-  if (value_->is_object() && value_->contains("value")) {
+  // One level only: a labelled assumption holds a plain value. Anything else that is an
+  // object fails here, so the typed readers never recurse (a `{}` or {"value": {}} used to
+  // recurse without end).
+  if (value_->is_object()) {
+    if (!value_->contains("value")) fail_expected("a value, or {\"value\": v, \"assumption\": \"reason\"}");
     only_keys({"value", "assumption"});
     at("assumption").string();
-    return at("value");
+    JsonNode v = at("value");
+    if (v.raw().is_object() || v.raw().is_array()) v.fail_expected("a plain value");
+    return v;
   }
   return *this;
 }
