@@ -65,7 +65,7 @@ void setup_climb(CLI::App& app) {
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kPositiveFinite);
   sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing (default: until the climb is steady, at most 150 steps)")->check(CLI::Range(1, 1000));
   sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
-  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
   sub->add_option("--csv", opt->csv, "Also write the trajectory CSV to this file (atomically)");

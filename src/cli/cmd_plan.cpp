@@ -92,10 +92,10 @@ void setup_plan(CLI::App& app) {
   auto opt = std::make_shared<PlanOptions>();
   auto* sub = app.add_subcommand(
       "plan", "SWhegPro3 settings for one stair: extension per objective with its climb verdict and pitch, and the wheelbase optimum");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm, at most 2000")->required()->check(kStairTreadMm);
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
   sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
-  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
   add_json_flag(*sub, opt->json);

@@ -78,7 +78,7 @@ void setup_rod_length(CLI::App& app) {
                   "extensions that climb) or pitch (smallest body-pitch RMSE over a steady cycle)")
       ->capture_default_str();
   sub->add_option("--contact", opt->contact, "Contact model of the climb check: friction (default) or rigid")->capture_default_str();
-  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_rod_length(*opt); });

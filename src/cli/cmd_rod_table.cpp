@@ -85,9 +85,9 @@ void setup_rod_table(CLI::App& app) {
   sub->add_option("--format", opt->format, "csv, json, c-header or ros2-yaml")->capture_default_str();
   add_robot_option(*sub, opt->robot, "swhegpro3");
   sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");
-  sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs)");
+  sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 20000 cells)");
   sub->add_option("--contact", opt->contact, "Contact model of the climb verdicts: friction (default) or rigid")->capture_default_str();
-  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   sub->callback([opt]() { run_rod_table(*opt); });
 }
 

@@ -96,7 +96,7 @@ void setup_wheelbase(CLI::App& app) {
   sub->add_option("--step", opt->step_mm, "Sweep step, mm (default: 1, finer when the range holds fewer than 50 points)")->check(kPositiveFinite);
   sub->add_option("--steps", opt->steps, "Simulate exactly this many steps (default: until the climb is steady, at most 150)")->check(CLI::Range(1, 1000));
   sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
-  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kPositiveFinite);
+  sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);
   sub->add_option("--csv", opt->csv, "Write the sweep as CSV to FILE (atomically)");

@@ -38,6 +38,24 @@ const CLI::Validator kLengthMm(
     },
     "MM", "length in mm");
 
+const CLI::Validator kFrictionCoefficient(
+    [](std::string& s) -> std::string {
+      double v = 0;
+      if (!parse_double(s, v) || !std::isfinite(v) || v <= 0 || v > 10)
+        return "expected a friction coefficient in (0, 10], got " + s;
+      return "";
+    },
+    "MU", "friction coefficient");
+
+const CLI::Validator kStairTreadMm(
+    [](std::string& s) -> std::string {
+      double v = 0;
+      if (!parse_double(s, v) || !std::isfinite(v) || v <= 0 || v > kMaxStairTread_mm)
+        return "expected a stair tread in (0, 2000] mm, got " + s;
+      return "";
+    },
+    "MM", "stair tread in mm");
+
 const CLI::Validator kFinite(
     [](std::string& s) -> std::string {
       double v = 0;

@@ -17,6 +17,13 @@ extern const CLI::Validator kPositiveFinite;
 extern const CLI::Validator kLengthMm;
 /// A finite number.
 extern const CLI::Validator kFinite;
+/// A Coulomb friction coefficient: finite, 0 < mu <= 10.
+extern const CLI::Validator kFrictionCoefficient;
+/// Largest tread `plan` takes, mm: longer "stairs" are flat ground, and the wheelbase sweep
+/// over one stair period would grow without bound.
+inline constexpr double kMaxStairTread_mm = 2000;
+/// A stair tread: finite, 0 < v <= kMaxStairTread_mm.
+extern const CLI::Validator kStairTreadMm;
 
 /// Adds `--robot NAME|FILE` with a default of `default_robot`.
 CLI::Option* add_robot_option(CLI::App& sub, std::string& target, const std::string& default_robot);

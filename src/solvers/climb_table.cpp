@@ -28,7 +28,8 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
   if (static_cast<double>(nt) * static_cast<double>(nr) > kClimbTableMaxCells)
     throw InputError(spec.tread_flag + "/" + spec.riser_flag + ": climb verdicts are limited to " +
                      std::to_string(static_cast<long>(kClimbTableMaxCells)) +
-                     " cells (one record per cell); use --no-climb for larger tables");
+                     " cells (a climb per cell near verdict boundaries, about 20 ms each); this grid has " +
+                     std::to_string(nt * nr) + "; use --no-climb for larger tables");
   const ClimbableStroke stroke = climbable_stroke(robot);
   return build_verdict_map(
       nt, nr,

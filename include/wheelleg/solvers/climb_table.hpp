@@ -29,7 +29,10 @@ namespace wheelleg {
 inline constexpr std::size_t kClimbTableStride = 32;
 /// Tables up to this many cells climb every cell (exact verdicts, no quadtree).
 inline constexpr std::size_t kClimbTableExactCells = 4096;
-inline constexpr double kClimbTableMaxCells = 4.1e6;
+/// Largest grid with climb verdicts: about 20 ms per climb and, on irregular verdict maps, a
+/// climb for most cells (101 x 101 took 7325 climbs, 159 s), so larger grids are refused
+/// before any work starts (use --no-climb).
+inline constexpr double kClimbTableMaxCells = 2.0e4;
 /// Interpolated cells re-checked by full climbs.
 inline constexpr std::size_t kClimbTableCheckCells = 64;
 
