@@ -60,7 +60,7 @@ bool on_riser(const Scene& sc, const ContactPair& p) {
          sc.stair.segs[ix(p.stair)].part == StairPart::Riser;
 }
 
-WheelPose wp(const PhasePose& p) { return {p.hub, p.theta_rad}; }
+WheelPose wp(const PhasePose& p) { return {p.hub, p.theta_rad, p.cos_theta, p.sin_theta}; }
 
 // Side of a corner pair from the stair's own geometry: the solid at a nosing lies forward and
 // down, along s = (1, -1) / sqrt 2. The pair's side is +1 when the solid lies outside the arc's

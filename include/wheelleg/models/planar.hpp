@@ -20,11 +20,10 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 /// Unit vector at angle `a_rad` from +x.
 inline Vec2 unit(double a_rad) { return {std::cos(a_rad), std::sin(a_rad)}; }
+/// `v` rotated counter-clockwise by the angle whose cosine and sine are `c` and `s`.
+inline Vec2 rotate_cs(Vec2 v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
 /// `v` rotated counter-clockwise by `a_rad`.
-inline Vec2 rotate(Vec2 v, double a_rad) {
-  const double c = std::cos(a_rad), s = std::sin(a_rad);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
+inline Vec2 rotate(Vec2 v, double a_rad) { return rotate_cs(v, std::cos(a_rad), std::sin(a_rad)); }
 /// `v` rotated counter-clockwise by 90 degrees.
 inline Vec2 perp(Vec2 v) { return {-v.y, v.x}; }
 

@@ -48,8 +48,8 @@ WheelFeatures wheel_features(const Pro3Wheel& w) {
   return b;
 }
 
-Vec2 to_world(const WheelPose& p, Vec2 b) { return p.hub + planar::rotate(b, p.theta_rad); }
-Vec2 to_body(const WheelPose& p, Vec2 w) { return planar::rotate(w - p.hub, -p.theta_rad); }
+Vec2 to_world(const WheelPose& p, Vec2 b) { return p.hub + planar::rotate_cs(b, p.cos_theta, p.sin_theta); }
+Vec2 to_body(const WheelPose& p, Vec2 w) { return planar::rotate_cs(w - p.hub, p.cos_theta, -p.sin_theta); }
 
 double Scene::gap(const WheelPose& p, const ContactPair& c) const {
   switch (c.kind) {
@@ -86,7 +86,7 @@ bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
       const auto& q = stair.segs[ix(c.stair)];
       const auto& arc = wheel.arcs[ix(c.wheel)];
       if (!in_seg(q, to_world(p, arc.centre) - wheel.r2 * q.n)) return false;
-      const Vec2 dir = planar::rotate(-1.0 * q.n, -p.theta_rad);
+      const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
       return arc.contains_angle(std::atan2(dir.y, dir.x), kArcTol_rad);
     }
     case PairKind::CornerCircle: {
@@ -124,7 +124,7 @@ Scene::Frame Scene::frame(const WheelPose& p, const ContactPair& c) const {
     }
     case PairKind::CornerLine: {
       f.point = stair.corners[ix(c.stair)].p;
-      const Vec2 e = planar::rotate(wheel.link_end[ix(c.wheel)], p.theta_rad);
+      const Vec2 e = planar::rotate_cs(wheel.link_end[ix(c.wheel)], p.cos_theta, p.sin_theta);
       f.normal = (-static_cast<double>(c.side) / planar::norm(e)) * planar::perp(e);
       break;
     }

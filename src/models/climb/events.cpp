@@ -18,8 +18,8 @@ constexpr double kWindowRad = 0.5;   // root search window
 constexpr double kLeafRad = 1e-4;    // branch-and-bound leaf width
 constexpr double kRootTolRad = 1e-13;
 
-Vec2 to_world(const PhasePose& p, Vec2 b) { return p.hub + planar::rotate(b, p.theta_rad); }
-Vec2 to_body(const PhasePose& p, Vec2 w) { return planar::rotate(w - p.hub, -p.theta_rad); }
+Vec2 to_world(const PhasePose& p, Vec2 b) { return p.to_world(b); }
+Vec2 to_body(const PhasePose& p, Vec2 w) { return p.to_body(w); }
 
 // Bisection for a sign change of f on [lo, hi] (f(lo) > 0 >= f(hi)).
 double bisect(const std::function<double(double)>& f, double lo, double hi) {
@@ -130,7 +130,7 @@ bool EventSearch::arc_seg_valid(const PhasePose& p, int k, int s) const {
   const auto& arc = body.arcs[static_cast<std::size_t>(k)];
   const Vec2 c = to_world(p, arc.centre);
   if (!in_seg(q, c - r2 * q.n)) return false;
-  const Vec2 dir = planar::rotate(-1.0 * q.n, -p.theta_rad);
+  const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
   return arc.contains_angle(std::atan2(dir.y, dir.x), 1e-9);
 }
 double EventSearch::gap_corner_arc(const PhasePose& p, int c, int k) const {
@@ -146,12 +146,12 @@ bool EventSearch::corner_arc_valid(const PhasePose& p, int c, int k) const {
 double EventSearch::gap_corner_link(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
   const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
-  return planar::cross(e, kb) / planar::norm(e);
+  return planar::cross(e, kb) / link_len[static_cast<std::size_t>(k)];
 }
 bool EventSearch::corner_link_valid(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
   const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
-  const double l = planar::norm(e);
+  const double l = link_len[static_cast<std::size_t>(k)];
   const double t = planar::dot(e, kb) / l;
   return t >= -1e-7 && t <= l + 1e-7;
 }
@@ -292,7 +292,7 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     // The contact runs counter-clockwise along the arc at 1 rad per rad of rotation.
     const auto& arc = body.arcs[static_cast<std::size_t>(cur_a)];
     const auto& q = geom.segs[static_cast<std::size_t>(cur_b)];
-    const Vec2 dir = planar::rotate(-1.0 * q.n, -p0.theta_rad);
+    const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p0.cos_theta, -p0.sin_theta);
     double off = arc.offset_of(std::atan2(dir.y, dir.x));
     if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
     consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
@@ -333,11 +333,33 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     return best;
   }
 
+  // Rolling: the per-pair speed bounds of the body's points (see `lipschitz` below).
+  std::vector<double> v_vertex, v_arc;
+  if (ph.motion == MotionKind::Roll) {
+    const Vec2 cr = ph.arc_centre_body;
+    for (const auto& vx : body.vertices) v_vertex.push_back((planar::norm(vx.b - cr) + r2) * (1 + 1e-9) + 1e-9);
+    for (const auto& arc : body.arcs) v_arc.push_back((planar::norm(arc.centre - cr) + r2) * (1 + 1e-9) + 1e-9);
+  }
   // Root-isolated events, window by window.
   for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
     const double w1 = std::min(limit, w0 + kWindowRad);
     const PhasePose pw = pose_at(ph, r2, w0);
     const double reach = 1.5 * body.r_max + 1.0;
+    // A bound on |d gap / d d| of one pair over the window. Generally 3 r_max + 2 (V). While
+    // rolling, the wheel turns at 1 rad/rad about the rolling contact ic, and a body point b is
+    // |R (b - c_roll) + r2 n| <= |b - c_roll| + r2 from ic for all d (c_roll: the rolling
+    // arc's centre, body frame); a fixed corner K moves in the body frame at |K - ic|, and ic
+    // moves at r2 per rad. Pruning with a smaller valid bound visits fewer intervals and finds
+    // the same first root (the same leaves are bisected).
+    auto lipschitz = [&](EvKind kind, int a, int b) {
+      if (ph.motion != MotionKind::Roll) return V;
+      double v = V;
+      if (kind == EvKind::VertexSeg) v = v_vertex[static_cast<std::size_t>(a)];
+      else if (kind == EvKind::ArcSeg || kind == EvKind::CornerArc) v = v_arc[static_cast<std::size_t>(a)];
+      else if (kind == EvKind::CornerLink)
+        v = (planar::norm(geom.corners[static_cast<std::size_t>(b)].p - pw.ic) + r2 * (w1 - w0)) * (1 + 1e-9) + 1e-9;
+      return std::min(V, v);
+    };
     auto run = [&](EvKind kind, int a, int b, int side) {
       if (is_current(kind, a, b)) return;
       std::function<double(double)> f;
@@ -358,7 +380,7 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
         f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, r2, d), b, a) ; };
         valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, r2, d), b, a); };
       }
-      const double d = first_root(f, valid, w0, w1, V);
+      const double d = first_root(f, valid, w0, w1, lipschitz(kind, a, b));
       if (d < kInf) consider({d, kind, a, b, side});
     };
     for (int s = 0; s < static_cast<int>(geom.segs.size()); ++s) {

@@ -138,26 +138,25 @@ int branch_of(const std::array<SlideConstraint, 2>& c, double theta, Vec2 hub) {
 
 PhasePose pose_at(const ClimbPhase& ph, double r2, double d) {
   PhasePose p;
+  p.theta_rad = ph.motion == MotionKind::Drop ? ph.theta_start_rad : ph.theta_start_rad - d;
+  p.cos_theta = std::cos(p.theta_rad);
+  p.sin_theta = std::sin(p.theta_rad);
   switch (ph.motion) {
     case MotionKind::Pivot:
-      p.theta_rad = ph.theta_start_rad - d;
       p.hub = ph.pivot + planar::rotate(ph.hub_start - ph.pivot, -d);
       p.ic = ph.pivot;
       break;
     case MotionKind::Roll: {
-      p.theta_rad = ph.theta_start_rad - d;
       const Vec2 c = ph.roll_centre_start + (r2 * d) * ph.roll_dir;
-      p.hub = c - planar::rotate(ph.arc_centre_body, p.theta_rad);
+      p.hub = c - planar::rotate_cs(ph.arc_centre_body, p.cos_theta, p.sin_theta);
       p.ic = c - r2 * planar::perp(ph.roll_dir);
       break;
     }
     case MotionKind::DoubleSlide:
-      p.theta_rad = ph.theta_start_rad - d;
       if (!solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, p.hub)) p.hub = ph.hub_start;
       p.ic = p.hub;
       break;
     case MotionKind::Drop:
-      p.theta_rad = ph.theta_start_rad;
       p.hub = ph.hub_start + d * ph.drop_dir;
       p.ic = p.hub;
       break;

@@ -19,6 +19,7 @@
 /// can. A sticking contact needs |F.t| <= mu F.n (friction ratio |F.t| / (mu F.n) <= 1); a
 /// sliding contact has F = N (n - sign(slip) mu t) with N >= 0. No I/O; lengths mm, forces
 /// N, torques N mm.
+#include <cmath>
 #include <array>
 #include <string>
 #include <vector>
@@ -58,6 +59,11 @@ WheelFeatures wheel_features(const Pro3Wheel& wheel);
 struct WheelPose {
   planar::Vec2 hub;
   double theta_rad = 0;
+  double cos_theta = 1, sin_theta = 0;  ///< of theta_rad, computed once (hot in gap evaluations)
+  WheelPose() = default;
+  WheelPose(planar::Vec2 h, double theta) : hub(h), theta_rad(theta), cos_theta(std::cos(theta)), sin_theta(std::sin(theta)) {}
+  /// With cosine and sine already known (they must be those of `theta`).
+  WheelPose(planar::Vec2 h, double theta, double c, double s) : hub(h), theta_rad(theta), cos_theta(c), sin_theta(s) {}
 };
 planar::Vec2 to_world(const WheelPose& p, planar::Vec2 body);
 planar::Vec2 to_body(const WheelPose& p, planar::Vec2 world);

@@ -6,6 +6,7 @@
 /// by a Lipschitz branch-and-bound that cannot skip a root, refined by bisection to 1e-13
 /// rad; phases without a closed form or a Lipschitz bound (double slides, drops, force
 /// limits) by `first_crossing`, a sampled bracket refined by bisection. No I/O.
+#include <array>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -42,8 +43,12 @@ struct EventSearch {
   int cur_a = -1, cur_b = -1, cur_side = 1;
   bool closed_form_pivots = true;
 
+  std::array<double, 3> link_len{};  ///< |link_end[k]|, the links' lengths
+
   EventSearch(const Scene& scene, bool closed_form)
-      : body(scene.wheel), geom(scene.stair), r2(scene.wheel.r2), closed_form_pivots(closed_form) {}
+      : body(scene.wheel), geom(scene.stair), r2(scene.wheel.r2), closed_form_pivots(closed_form) {
+    for (std::size_t k = 0; k < link_len.size() && k < body.link_end.size(); ++k) link_len[k] = planar::norm(body.link_end[k]);
+  }
   void set_current(EvKind kind, int a, int b, int side) { cur_kind = kind, cur_a = a, cur_b = b, cur_side = side; }
 
   /// Earliest event of a Pivot or Roll phase in (0, d_limit]; d = inf if none.

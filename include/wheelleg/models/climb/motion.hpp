@@ -92,7 +92,12 @@ struct ClimbPhase {
 struct PhasePose {
   planar::Vec2 hub;
   double theta_rad = 0;
+  double cos_theta = 1, sin_theta = 0;  ///< of theta_rad, computed once per pose (hot in event searches)
   planar::Vec2 ic;
+  /// A body-frame point in world coordinates, and back: the same arithmetic as
+  /// hub + rotate(b, theta_rad) and rotate(w - hub, -theta_rad).
+  planar::Vec2 to_world(planar::Vec2 b) const { return hub + planar::rotate_cs(b, cos_theta, sin_theta); }
+  planar::Vec2 to_body(planar::Vec2 w) const { return planar::rotate_cs(w - hub, cos_theta, -sin_theta); }
 };
 PhasePose pose_at(const ClimbPhase& ph, double r2_mm, double d);
 
