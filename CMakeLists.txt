@@ -89,6 +89,7 @@ add_library(wheelleg
   src/solvers/max_step.cpp
   src/solvers/climb_plan.cpp
   src/solvers/climb_table.cpp
+  src/solvers/pro3_setup.cpp
   src/studies/pro3_climb_studies.cpp
   src/models/planar_geometry.cpp
   src/models/pro_rim.cpp

@@ -7,7 +7,7 @@
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
-#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg::sim {

@@ -11,7 +11,7 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
-#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {

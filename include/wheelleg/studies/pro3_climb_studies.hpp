@@ -11,32 +11,12 @@
 
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/robot.hpp"
+#include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/solvers/wheelbase.hpp"
 #include "wheelleg/studies/study.hpp"
 
 namespace wheelleg {
 
-
-/// The robot's SWhegPro3 linkage; InputError when the robot file has none.
-const Pro3Linkage& require_pro3(const Robot& robot);
-
-/// The opened wheel at `extension_mm` (default: fully opened, stroke_max_mm). InputError
-/// naming `flag` when the extension lies outside the stroke or the chain is not assembled.
-Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
-                         const std::string& flag = "--extension");
-
-/// The toolkit's climb options for a robot on a stair: contact model (default friction),
-/// friction coefficient (default the robot file's; `mu` overrides it when given), the load
-/// cases of pro3_wheel_loads() on the stair's slope with the robot's wheelbase
-/// (hip_to_hip_mm), and `until_steady` (simulate until the climb settles, at most
-/// kClimbStepCap steps) unless `steps` is given. InputError naming `--friction` for a
-/// coefficient outside (0, 10].
-ClimbOptions pro3_climb_options(const Robot& robot, double tread_mm, double riser_mm,
-                                ContactModel model = ContactModel::Friction,
-                                std::optional<double> mu = std::nullopt, bool until_steady = true);
-
-/// Parses "rigid" / "friction"; anything else throws InputError naming `flag`.
-ContactModel parse_contact_model(const std::string& flag, const std::string& text);
 
 struct WheelbaseRequest {
   double tread_mm = 300, riser_mm = 160;
