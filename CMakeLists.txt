@@ -42,6 +42,7 @@ set(WHEELLEG_DATA_FILES
   data/paper/velocity_energy.json
   data/paper/gait_phases.json
   data/paper/claims.json
+  data/paper/documented_disagreements.json
   problems/stair_taxonomy.json
   problems/swhegpro_energy.json
   problems/swhegpro_max_load.json

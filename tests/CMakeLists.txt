@@ -8,6 +8,7 @@ add_executable(wheelleg_tests
   test_stair.cpp
   test_closed_forms.cpp
   test_studies.cpp
+  test_report.cpp
   test_table_writer.cpp
   test_smoothness.cpp
   test_leg_clock.cpp
@@ -26,10 +27,21 @@ add_executable(wheelleg_tests
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
 target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLUDE_DIR})
+# The one `wheelleg reproduce` run of a ctest invocation (about a minute): the report tests
+# read its output instead of each computing it again.
+set(WHEELLEG_REPRODUCE_DIR ${CMAKE_BINARY_DIR}/reproduce-fixture)
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60)
+  WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  WHEELLEG_REPRODUCE_DIR="${WHEELLEG_REPRODUCE_DIR}")
+add_test(NAME reproduce_fixture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_fixture.sh $<TARGET_FILE:wheelleg_cli> ${WHEELLEG_REPRODUCE_DIR})
+set_tests_properties(reproduce_fixture PROPERTIES
+  FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1200)
+# Unit tests; the report tests (Report.*, Builtin/ProblemRun.*) need the fixture.
+gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Report.*:Builtin/ProblemRun.*")
+gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Report.*:Builtin/ProblemRun.*"
+  PROPERTIES FIXTURES_REQUIRED reproduce)
 
 # CLI end-to-end tests: run the real binary, check exit codes, stdout and stderr.
 # One script per command family in e2e/; each prints "N passed, N failed".
@@ -47,8 +59,11 @@ set(WHEELLEG_E2E_SCRIPTS
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
     COMMAND ${CMAKE_COMMAND} -E env WHEELLEG=$<TARGET_FILE:wheelleg_cli>
+            WHEELLEG_REPRODUCE_DIR=${WHEELLEG_REPRODUCE_DIR}
             bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}.sh)
 endforeach()
+# foundation.sh checks the fixture's reproduce output rather than running it again.
+set_tests_properties(e2e_foundation PROPERTIES FIXTURES_REQUIRED reproduce)
 
 # The committed report in a real browser (headless Chromium): figures drawn, no console
 # errors, a screenshot that is not blank (issue 12).

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/studies/reproduce.hpp"
 
 namespace wheelleg::cli {
@@ -14,7 +15,7 @@ struct ReproduceOptions {
 };
 
 void run_reproduce(const ReproduceOptions& o) {
-  auto results = reproduce_to(o.out_dir);
+  auto results = reproduce_to(o.out_dir, kSwhegLogsDir, stderr_progress("reproduce"));
   const auto& s = results.at("summary");
   if (o.json) {
     print_json({{"out", o.out_dir}, {"summary", s},
@@ -25,8 +26,11 @@ void run_reproduce(const ReproduceOptions& o) {
               << " claims pass; wrote " << o.out_dir << "/results.json, " << o.out_dir << "/report.md, "
               << o.out_dir << "/report.html and " << o.out_dir << "/figures/\n";
     for (const auto& c : results.at("claims")) {
-      if (!c.at("pass").get<bool>()) std::cout << "  FAIL " << c.at("id").get<std::string>() << "\n";
+      if (!c.at("pass").get<bool>())
+        std::cout << "  FAIL " << c.at("id").get<std::string>()
+                  << (c.at("documented").get<bool>() ? " (documented)" : " (UNEXPECTED)") << "\n";
     }
+    std::cout << reproduce_verdict_line(results) << "\n";
   }
 }
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -60,7 +61,7 @@ void run_evaluate(const RimOptions& o) {
 
 void run_tradeoff(const RimOptions& o) {
   const RimSetup s = load_rim_setup(o.problem);
-  const nlohmann::json j = rim_tradeoff_json(s);
+  const nlohmann::json j = rim_tradeoff_json(s, stderr_progress("rim tradeoff"));
   if (!o.csv.empty()) {
     std::ostringstream os;
     os << "max_radius_limit_mm,objective_mm,feasible,centre_rod_mm,rod_base_x_mm,rod_base_y_mm,open_angle_deg,status\r\n";

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -63,6 +64,7 @@ void run_wheelbase(const WheelbaseOptions& o) {
   req.steps = o.steps;
   req.contact = parse_contact_model("--contact", o.contact);
   req.friction = o.friction;
+  req.progress = stderr_progress("wheelbase");
   WheelbaseStudy study;
   nlohmann::json j = wheelbase_report(robot, req, &study);
   const bool ok = j.at("status") == "ok";

@@ -180,9 +180,13 @@ WheelbaseStudy solve_wheelbase(const PeriodicTrajectory& t, const Pro3Wheel& whe
   const double n_f = std::floor((s.hi_mm - s.lo_mm) / o.step_mm + 1e-9) + 1;
   if (n_f < 2 || n_f > 1e7) throw std::invalid_argument("wheelbase sweep needs 2 .. 1e7 points");
   const auto n = static_cast<std::size_t>(n_f);
+  const int starts = std::max(1, o.starts);
+  const std::size_t units = n + static_cast<std::size_t>(starts);
   s.sweep.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     s.sweep.push_back(evaluate_wheelbase(t, s.lo_mm + o.step_mm * static_cast<double>(i), o.samples));
+    report_progress(o.progress, i + 1, units, "sweep");
+  }
   std::size_t best = 0;
   for (std::size_t i = 1; i < n; ++i)
     if (s.sweep[i].rmse_mm < s.sweep[best].rmse_mm) best = i;
@@ -192,7 +196,6 @@ WheelbaseStudy solve_wheelbase(const PeriodicTrajectory& t, const Pro3Wheel& whe
   // range) from `starts` evenly spaced seeds, since RMSE(W) has several local minima over a
   // wide range. The sweep is only a cross-check of its result (test
   // Wheelbase.SweepMinimumAndNloptOptimumAgree).
-  const int starts = std::max(1, o.starts);
   const double width = s.hi_mm - s.lo_mm;
   ObjData data{&t, o.samples};
   s.solver.algorithm = "NLopt LN_COBYLA multistart from " + std::to_string(starts) +
@@ -218,6 +221,7 @@ WheelbaseStudy solve_wheelbase(const PeriodicTrajectory& t, const Pro3Wheel& whe
       f = objective(x, x, &data);
     }
     s.solver.evaluations += opt.get_numevals();
+    report_progress(o.progress, n + static_cast<std::size_t>(i) + 1, units, "NLopt starts");
     if (f < best_f - 1e-15) {
       best_f = f;
       best_x = x[0];

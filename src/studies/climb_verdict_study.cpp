@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
@@ -53,6 +54,20 @@ Range parse_range(const io::JsonNode& n) {
   if (!(g.r0 > 0 && g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
   if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4) n.at("step_mm").fail_expected("a step giving at most 2e4 stairs");
   return g;
+}
+// "climbs_and_settles" = yes/no, with the numbers behind the verdict: where it stopped, or
+// the steady state's periodicity residual against its bound (stair_climb.hpp).
+Decision climb_decision(const ClimbResult& c) {
+  std::string note;
+  if (c.status != "ok")
+    note = "cannot_climb at step " + std::to_string(c.where_step) + " of " + std::to_string(c.stair.steps) +
+           " (hub x " + io::format_number(c.where_x_mm, 5) + " mm, jam " + c.jam + "): " + c.reason;
+  else if (!c.steady)
+    note = "reached the landing but no steady state: step-to-step drift " + io::format_number(c.drift_mm, 3) + " mm";
+  else
+    note = "steady from step " + std::to_string(c.steady_from_step) + ", periodicity residual " +
+           io::format_number(c.steady_residual_mm, 3) + " mm <= " + io::format_number(kSteadyTolerance_mm) + " mm";
+  return flag_decision("climbs_and_settles", c.verdict() == "ok", note);
 }
 }  // namespace
 
@@ -130,46 +145,50 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   };
   const auto& ref = paper_data("claims").at("swhegpro3_climbed_stairs");
   const std::string src = ref.at("source").get<std::string>();
+  const std::string verdict_reason = "the friction climb model's verdict (paper-notes section 15): the hub reaches the "
+                                     "landing and settles into a periodic gait";
   for (const auto& [id, node] : list("fully_opened")) {
     const StairRun& r = need(id, node);
-    out.claims.push_back(qualitative_claim("climb.fully_opened." + id, "the fully opened wheel climbs " + id + " and settles into a periodic gait",
-                                           "the robot climbs " + id + " (field and simulation)",
-                                           {{"verdict", r.open.verdict()}, {"reason", r.open.reason}},
-                                           r.open.verdict() == "ok", "", src));
+    out.claims.push_back(boolean_claim("climb.fully_opened." + id, "the fully opened wheel climbs " + id + " and settles into a periodic gait",
+                                       "the robot climbs " + id + " (field and simulation)", true, climb_decision(r.open),
+                                       verdict_reason, src));
   }
   for (const auto& [id, node] : list("t_aim")) {
     const StairRun& r = need(id, node);
-    out.claims.push_back(qualitative_claim("climb.t_aim." + id,
-                                           "at the paper's T_Aim extension (" + std::to_string(r.x_aim) + " mm) the wheel climbs " + id,
-                                           "the robot climbs " + id + " with the wheel shrunk to T_Aim (simulation)",
-                                           {{"verdict", r.aim.verdict()}, {"reason", r.aim.reason}},
-                                           r.aim.verdict() == "ok", "", kVerification));
+    out.claims.push_back(boolean_claim("climb.t_aim." + id,
+                                       "at the paper's T_Aim extension (" + io::format_number(r.x_aim, 5) + " mm) the wheel climbs " + id,
+                                       "the robot climbs " + id + " with the wheel shrunk to T_Aim (simulation)", true,
+                                       climb_decision(r.aim), verdict_reason, kVerification));
   }
   for (const auto& [id, node] : list("unstable")) {
     const StairRun& r = need(id, node);
-    out.claims.push_back(qualitative_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
-                                           "climbing " + id + " is not stable: the spokes are too short and miss a step",
-                                           {{"verdict", r.open.verdict()}, {"reason", r.open.reason}, {"drift_mm", r.open.drift_mm}},
-                                           r.open.verdict() != "ok", "", kSmoothness));
+    out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
+                                       "climbing " + id + " is not stable: the spokes are too short and miss a step", false,
+                                       climb_decision(r.open), verdict_reason, kSmoothness,
+                                       {{"drift_mm", r.open.drift_mm}}));
   }
   const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
   for (const auto& [id, node] : list("shrink")) {
     const StairRun& r = need(id, node);
     const PitchMetrics po = pitch_metrics(r.open, W), pa = pitch_metrics(r.aim, W);
     const bool both = po.available && pa.available && pa.delta_J_deg > 0;
-    const double ratio = both ? po.delta_J_deg / pa.delta_J_deg : 0.0;
-    nlohmann::json computed = {{"fully_opened", r.open.verdict()}, {"t_aim", r.aim.verdict()}};
+    const double ratio = both ? po.delta_J_deg / pa.delta_J_deg : std::nan("");
+    nlohmann::json details = {{"fully_opened", r.open.verdict()}, {"t_aim", r.aim.verdict()}};
     if (both) {
-      computed["delta_J_fully_opened_deg"] = po.delta_J_deg;
-      computed["delta_J_t_aim_deg"] = pa.delta_J_deg;
-      computed["ratio"] = ratio;
+      details["delta_J_fully_opened_deg"] = po.delta_J_deg;
+      details["delta_J_t_aim_deg"] = pa.delta_J_deg;
     }
-    out.claims.push_back(qualitative_claim(
+    out.claims.push_back(bound_claim(
         "climb.shrink." + id,
         "Delta-J of the body pitch (kinematic, wheelbase " + std::to_string(static_cast<int>(W)) +
-            " mm) fully opened over that at T_Aim, at least " + std::to_string(ratio_min).substr(0, 4),
-        "the optimal shrink wheel improves smoothness by more than 300 %", computed, both && ratio >= ratio_min, "",
-        kVerification));
+            " mm) fully opened over that at T_Aim, at least " + io::format_number(ratio_min),
+        "the optimal shrink wheel improves smoothness by more than 300 %",
+        Decision{"delta_J_ratio_fully_opened_to_t_aim", ratio, Comparator::AtLeast, ratio_min, 0, "",
+                 both ? "Delta-J " + io::format_number(po.delta_J_deg, 4) + " deg fully opened, " +
+                            io::format_number(pa.delta_J_deg, 4) + " deg at T_Aim"
+                      : "needs both climbs (fully opened: " + r.open.verdict() + ", T_Aim: " + r.aim.verdict() + ")"},
+        "shrink_ratio_min of the problem file: '>300 %' read as a ratio of 3 (the paper's own C1 numbers give 2.87)",
+        kVerification, details));
   }
   // Fractions of the stair ranges that climb: the quadtree verdict map of climb_table.hpp
   // (exact climbs on a lattice and wherever the verdict changes, checked on a sample).
@@ -220,12 +239,13 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   out.result["climbable_fraction"] = fr;
   const double frac_min = p.at("climbable_fraction_min").number_in(0.0, 1.0);
-  out.claims.push_back(qualitative_claim(
+  out.claims.push_back(bound_claim(
       "climb.fraction.A.fully_opened",
       "the fully opened wheel climbs at least " + std::to_string(static_cast<int>(frac_min * 100)) +
           " % of the A range (1 mm grid) and settles",
-      "A-type stairs, the most common, are climbed with outstanding performance", {{"fraction", a_fraction}},
-      a_fraction >= frac_min, "", kSmoothness));
+      "A-type stairs, the most common, are climbed with outstanding performance",
+      Decision{"climbing_fraction_of_A_range", a_fraction, Comparator::AtLeast, frac_min, 0, "", ""},
+      "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", kSmoothness));
   // The A range under every spoke reading of the robot file.
   const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
   if (ranges.has("A") && robot.pro3) {

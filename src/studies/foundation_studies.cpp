@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/closed_forms.hpp"
 #include "wheelleg/models/gait.hpp"
 #include "wheelleg/models/stair.hpp"
@@ -37,13 +38,21 @@ StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&)
         {{"id", id}, {"tread_mm", st.tread_mm}, {"riser_mm", st.riser_mm},
          {"slope_deg", slope_deg}, {"type", type}});
     if (const auto* ref = find_by_id(paper, id)) {
-      // The table prints slopes to 0.01 deg; A1 is 0.02 deg off atan(165/260) (paper-notes).
       out.claims.push_back(numeric_claim("stair.slope." + id,
                                          "slope atan(H/L) of stair " + id,
                                          ref->at("slope_deg").get<double>(), slope_deg, 0.025,
-                                         "deg", kStairTable));
-      out.claims.push_back(label_claim("stair.type." + id, "A/B/C type of stair " + id,
-                                       ref->at("type").get<std::string>(), type, kStairTable));
+                                         "deg", "the table prints slopes to 0.01 deg; A1 is 0.02 deg off atan(165/260) (paper-notes section 1)",
+                                         kStairTable));
+      // The boundary rules were chosen to keep the table's labels (paper-notes section 2),
+      // so this restates an input.
+      const std::string paper_type = ref->at("type").get<std::string>();
+      out.claims.push_back(consistency(boolean_claim(
+          "stair.type." + id, "A/B/C type of stair " + id, "type " + paper_type, true,
+          flag_decision("type_equals_paper", type == paper_type,
+                        "classified " + type + " from tread " + io::format_number(st.tread_mm) + " mm, riser " +
+                            io::format_number(st.riser_mm) + " mm under the boundary rules of paper-notes section 2"),
+          "the boundary rules put shared edges where the paper's table puts them", kStairTable,
+          {{"computed_type", type}, {"paper_type", paper_type}})));
     }
   }
   return out;
@@ -68,9 +77,9 @@ StudyOutput run_specific_resistance_study(const io::JsonNode& p, const StudyCont
     out.result["runs"].push_back(
         {{"id", id}, {"power_w", power_w}, {"velocity_m_s", v}, {"specific_resistance", sr}});
     if (const auto* ref = find_by_id(paper, id)) {
-      // Tolerance: the table's inputs are rounded to 3 decimals; that moves SR by < 0.002.
-      out.claims.push_back(numeric_claim("sr." + id, "specific resistance, " + id,
+      out.claims.push_back(numeric_claim("sr." + id, "specific resistance P / (m g v), " + id,
                                          ref->at("sr").get<double>(), sr, 0.002, "",
+                                         "the table's inputs are rounded to 3 decimals; that moves SR by < 0.002",
                                          kPowerTable));
     }
   }
@@ -91,10 +100,10 @@ StudyOutput run_max_load_study(const io::JsonNode& p, const StudyContext& ctx) {
                 {"max_load_kg", load}};
   const auto& ref = paper_data("claims").at("swhegpro_theoretical_max_load_kg");
   if (robot.name == "swhegpro") {
-    // The paper writes "approximately 26 kg"; 1 kg is the resolution of that statement.
     out.claims.push_back(numeric_claim("load.max.swhegpro",
                                        "theoretical maximum load N F / g - M of SWhegPro",
                                        ref.at("value").get<double>(), load, 1.0, "kg",
+                                       "the paper writes \"approximately 26 kg\"; 1 kg is the resolution of that statement",
                                        ref.at("source").get<std::string>()));
   }
   return out;
@@ -145,11 +154,14 @@ StudyOutput run_gait_phase_study(const io::JsonNode& p, const StudyContext&) {
     for (std::size_t k = 0; k < phases.size(); ++k) {
       row[kLegNames[k]] = phases[k];
       if (paper.contains(name)) {
-        out.claims.push_back(numeric_claim(
+        // The gait parameters of the problem file are read off the same table: a
+        // consistency check of the wave-gait formula, not a reproduction.
+        out.claims.push_back(consistency(numeric_claim(
             "gait." + name + "." + kLegNames[k],
             std::string("phase offset of leg ") + kLegNames[k] + " in the " + name + " gait",
             paper.at(name).at(kLegNames[k]).get<double>(), phases[k], 1e-9, "T_c",
-            "Table 'Phase Diagram'"));
+            "exact fractions of the cycle; 1e-9 T_c allows floating-point rounding only",
+            "Table 'Phase Diagram'")));
       }
     }
     out.result[name] = row;

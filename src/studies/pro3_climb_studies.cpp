@@ -139,6 +139,7 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
   st.tread_mm = req.tread_mm;
   st.riser_mm = req.riser_mm;
   st.steps = req.steps.value_or(kClimbStepCap);
+  report_progress(req.progress, 0, 1, "climbing the stair");
   ClimbResult climb = simulate_climb(
       wheel, st, pro3_climb_options(robot, req.tread_mm, req.riser_mm, req.contact, req.friction, !req.steps));
   nlohmann::json j = {{"robot", robot.name},
@@ -165,6 +166,7 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
   o.max_mm = req.max_mm;
   o.step_mm = req.step_mm;
   o.samples = req.samples;
+  o.progress = req.progress;
   WheelbaseStudy s = solve_wheelbase(traj, wheel, o);
   j["status"] = "ok";
   j["optimum"] = eval_json(s.optimum);
@@ -263,10 +265,10 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
   const auto worse = ref.at("swhegpro3_worse_wheelbases_mm").at("value").get<std::vector<double>>();
   const bool ok = out.result.at("status") == "ok";
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // The paper states 510 mm; our sweep resolves 1 mm, the claim allows the issue's +-5 mm.
   out.claims.push_back(numeric_claim("wheelbase.optimum." + tag,
                                      "wheelbase minimising the body-centre RMSE on the " + tag + " mm stair",
                                      paper_opt, ok ? s.optimum.wheelbase_mm : nan, 5.0, "mm",
+                                     "the paper states 510 mm, compared at 10 mm spacing (460/510/560); our sweep resolves 1 mm, the issue allows +-5 mm",
                                      kWheelbaseSource));
   if (ok) {
     PeriodicTrajectory traj(climb);
@@ -291,13 +293,16 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
       cj["cost_series"] = rows;
       comps.push_back(cj);
       const double ratio = e.rmse_mm / s.optimum.rmse_mm;
-      out.claims.push_back(qualitative_claim(
+      out.claims.push_back(bound_claim(
           "wheelbase.worse." + label(W),
           "a " + label(W) + " mm wheelbase climbs clearly worse than the optimum "
               "(RMSE at least " + label(worse_ratio) + " x the optimum's)",
           "460 mm and 560 mm climb worse than the optimal wheelbase",
-          nlohmann::json{{"rmse_mm", e.rmse_mm}, {"optimum_rmse_mm", s.optimum.rmse_mm}, {"ratio", ratio}},
-          ratio >= worse_ratio, "mm", kWheelbaseSource));
+          Decision{"rmse_ratio_to_optimum", ratio, Comparator::AtLeast, worse_ratio, 0, "",
+                   "RMSE " + io::format_number(e.rmse_mm, 4) + " mm against " + io::format_number(s.optimum.rmse_mm, 4) +
+                       " mm at " + io::format_number(s.optimum.wheelbase_mm, 4) + " mm"},
+          "clearly_worse_ratio of the problem file, fixed before computing: the paper gives no figure",
+          kWheelbaseSource, {{"rmse_mm", e.rmse_mm}, {"optimum_rmse_mm", s.optimum.rmse_mm}}));
     }
     out.result["comparisons"] = comps;
     const auto [eo, rows] = series_json(s.optimum.wheelbase_mm);
@@ -308,10 +313,11 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
     (void)eo;
   } else {
     for (double W : worse)
-      out.claims.push_back(qualitative_claim(
+      out.claims.push_back(bound_claim(
           "wheelbase.worse." + label(W), "wheelbase comparison",
-          "460 mm and 560 mm climb worse than the optimal wheelbase", out.result.at("reason"), false,
-          "mm", kWheelbaseSource));
+          "460 mm and 560 mm climb worse than the optimal wheelbase",
+          Decision{"rmse_ratio_to_optimum", nan, Comparator::AtLeast, worse_ratio, 0, "", "the 300 x 160 climb failed"},
+          "clearly_worse_ratio of the problem file", kWheelbaseSource, {{"reason", out.result.at("reason")}}));
   }
   // Spoke-riser check over the listed stairs (paper figure "Situations should be considered
   // to determine the wheel parameters").
@@ -362,12 +368,15 @@ StudyOutput run_pro3_max_step_study(const io::JsonNode& p, const StudyContext& c
                 {"resolution_mm", o.resolution_mm}};
   const auto& ref = paper_data("claims").at("swhegpro3_max_single_step_mm");
   const double paper_mm = ref.at("value").get<double>();
-  out.claims.push_back(qualitative_claim(
+  out.claims.push_back(bound_claim(
       "maxstep.swhegpro3.geometric_reach",
       "the fully opened wheel's geometry reaches the paper's highest single step (the paper "
       "blames friction and rear-wheel torque, not geometry, for failing higher)",
-      "the robot climbs a 200 mm step", {{"max_riser_mm", r.max_riser_mm}, {"paper_step_mm", paper_mm}},
-      r.status == "ok" && r.max_riser_mm >= paper_mm, "mm", ref.at("source").get<std::string>()));
+      "the robot climbs a 200 mm step",
+      Decision{"max_riser_mm", r.status == "ok" ? r.max_riser_mm : std::nan(""), Comparator::AtLeast, paper_mm, 0, "mm",
+               "rigid contact, resolution " + io::format_number(o.resolution_mm) + " mm"},
+      "the paper's 200 mm step is a lower bound on what the geometry must reach", ref.at("source").get<std::string>(),
+      {{"status", r.status}, {"first_failing_riser_mm", r.first_failing_riser_mm}}));
   // With friction and the motor's torque limit (docs/paper-notes.md §15): the paper's
   // explanation of its limit. It built the step from 2 cm foam pads and climbed 20 cm, not
   // 22 cm, so its limit lies in [200, 220) mm.
@@ -380,14 +389,15 @@ StudyOutput run_pro3_max_step_study(const io::JsonNode& p, const StudyContext& c
                             {"first_failing_riser_mm", rf.first_failing_riser_mm},
                             {"limiting_reason", rf.limiting_reason},
                             {"climbs_simulated", rf.climbs_simulated}};
-  out.claims.push_back(qualitative_claim(
+  out.claims.push_back(bound_claim(
       "maxstep.swhegpro3.friction_torque",
       "with friction and the motor's torque limit the highest single step lies in [200, 220) mm "
       "(the paper stacked 2 cm foam pads: 20 cm climbed, 22 cm not)",
       "the robot climbs a 200 mm step and no higher, for lack of friction and rear-wheel torque",
-      {{"max_riser_mm", rf.max_riser_mm}, {"limiting_reason", rf.limiting_reason}},
-      rf.status == "ok" && rf.max_riser_mm >= paper_mm && rf.max_riser_mm < paper_mm + 20.0, "mm",
-      ref.at("source").get<std::string>()));
+      Decision{"max_riser_mm", rf.status == "ok" ? rf.max_riser_mm : std::nan(""), Comparator::InRange, paper_mm, paper_mm + 20.0,
+               "mm", ""},
+      "the paper's step grew in 2 cm foam pads: 20 cm climbed, 22 cm not", ref.at("source").get<std::string>(),
+      {{"status", rf.status}, {"limiting_reason", rf.limiting_reason}, {"first_failing_riser_mm", rf.first_failing_riser_mm}}));
   return out;
 }
 

@@ -195,22 +195,22 @@ StudyOutput run_rim_mapping_study(const io::JsonNode& p, const StudyContext& ctx
     }
   }
   const double dev_deg = rad_to_deg(m.max_dev_rad);
-  Claim lin = qualitative_claim(
+  out.claims.push_back(bound_claim(
       "rim.mapping.linear_max_dev", "rod length -> rim angle is linear over the stroke (largest deviation of the exact mapping from the Ceres line fit)",
-      "the mapping is linear", dev_deg, dev_deg <= lin_tol_deg, "deg", kTransSection);
-  lin.tolerance = lin_tol_deg;  // pass = deviation <= tolerance
-  out.claims.push_back(lin);
-  // The table prints 0.1 m and 0.13 m: half a unit of the last digit is 5 mm.
+      "the mapping is linear", Decision{"max_deviation_from_line_deg", dev_deg, Comparator::AtMost, lin_tol_deg, 0, "deg", ""},
+      "linear_tolerance_deg of the problem file: the paper gives no bound for 'linear'", kTransSection));
+  const std::string half_unit = "the table prints 0.1 m and 0.13 m: half a unit of the last digit is 5 mm";
   out.claims.push_back(numeric_claim("rim.spec.rim_radius", "wheel-mode radius of the module",
-                                     robot.specs.rim_radius_mm, wheel_r, 5.0, "mm", kSpecTable));
+                                     robot.specs.rim_radius_mm, wheel_r, 5.0, "mm", half_unit, kSpecTable));
   out.claims.push_back(numeric_claim("rim.spec.max_radius", "leg-mode maximum radius at the full stroke (the 100-130 mm stroke is a robot-file assumption; see paper-notes §13)",
-                                     robot.specs.max_radius_mm, leg_r, 5.0, "mm", kSpecTable));
+                                     robot.specs.max_radius_mm, leg_r, 5.0, "mm", half_unit, kSpecTable));
   const auto& mc = paper_data("claims").at("swhegpro_module_centre_mm").at("value");
-  // 10 cm is printed to 1 cm (tolerance 5 mm), 14.1 cm to 1 mm (tolerance 0.5 mm).
   out.claims.push_back(numeric_claim("rim.module_centre.min", "lowest hub height of the S-leg turning on flat ground",
-                                     mc.at(0).get<double>(), hh.min_mm, 5.0, "mm", kTransSection));
+                                     mc.at(0).get<double>(), hh.min_mm, 5.0, "mm",
+                                     "10 cm is printed to 1 cm: half a unit is 5 mm", kTransSection));
   out.claims.push_back(numeric_claim("rim.module_centre.max", "highest hub height of the fully opened S-leg turning on flat ground (at the assumed stroke; 14.1 cm also exceeds the paper's own 13 cm maximum radius)",
-                                     mc.at(1).get<double>(), hh.max_mm, 0.5, "mm", kTransSection));
+                                     mc.at(1).get<double>(), hh.max_mm, 0.5, "mm",
+                                     "14.1 cm is printed to 1 mm: half a unit is 0.5 mm", kTransSection));
   return out;
 }
 
@@ -420,9 +420,11 @@ nlohmann::json rim_optimize_json(const RimSetup& s) {
                       {"xtol_rel", s.problem.xtol_rel}, {"starts", starts}}}};
 }
 
-nlohmann::json rim_tradeoff_json(const RimSetup& s) {
+nlohmann::json rim_tradeoff_json(const RimSetup& s, const ProgressFn& progress) {
   nlohmann::json pts = nlohmann::json::array();
   std::string algorithm;
+  const std::size_t n = s.tradeoff_limits_mm.size();
+  report_progress(progress, 0, n, "");
   for (double lim : s.tradeoff_limits_mm) {
     RimProblem pb = s.problem;
     pb.max_radius_mm = lim;
@@ -435,6 +437,7 @@ nlohmann::json rim_tradeoff_json(const RimSetup& s) {
                    {"feasible", o.evaluation.feasible}, {"design", rim_design_json(o.design)},
                    {"leg_max_radius_mm", o.evaluation.leg_max_radius_mm},
                    {"status", o.status}, {"converged", o.converged}, {"evaluations", o.evaluations}});
+    report_progress(progress, pts.size(), n, "");
   }
   return {{"points", pts}, {"reach_band_mm", s.problem.reach_band_mm},
           {"seeds", s.tradeoff_seeds}, {"algorithm", algorithm}};
@@ -449,17 +452,27 @@ StudyOutput run_rim_compliance_study(const io::JsonNode& p, const StudyContext& 
   out.result["tradeoff"] = rim_tradeoff_json(s);
   const bool converged = out.result["solver"]["converged"].get<bool>();
   const bool feas = out.result["feasible"].get<bool>() && converged;
-  out.claims.push_back(qualitative_claim("rim.optimum.feasible", "the optimised mechanism meets every constraint and the solver converged",
-                                         "the chosen parameters avoid interference", feas, feas, "", kParamSection));
+  // The optimiser meeting its own constraints: internal consistency, not a paper number.
+  out.claims.push_back(consistency(boolean_claim(
+      "rim.optimum.feasible", "the optimised mechanism meets every constraint and the solver converged",
+      "the chosen parameters avoid interference", true,
+      flag_decision("feasible_and_converged", feas,
+                    std::string("solver ") + (converged ? "converged" : "did not converge") + ", constraints " +
+                        (out.result["feasible"].get<bool>() ? "all met" : "violated")),
+      "every constraint of the compliance problem (paper-notes section 13) within the solver's tolerance",
+      kParamSection)));
   const auto& pe = out.result["paper_design_evaluation"];
   const double opt_obj = out.result["objective_mm"].get<double>();
   const double paper_obj = pe["objective_mm"].is_number() ? pe["objective_mm"].get<double>() : 0.0;
-  out.claims.push_back(qualitative_claim(
+  // The optimiser beating a feasible design of the same model is a check of the optimiser,
+  // not of the paper (the paper's design is not optimal in our model: paper-notes section 13).
+  out.claims.push_back(consistency(bound_claim(
       "rim.optimum.vs_paper", "optimised compliant arc AC is at least the paper design's (same model)",
       "the paper chooses 55 mm and B = (98.4, -21.5) mm to maximise the compliant rim AC",
-      nlohmann::json{{"optimum_mm", opt_obj}, {"paper_design_mm", paper_obj},
-                     {"paper_design_feasible", pe["feasible"]}},
-      feas && opt_obj >= paper_obj - 1e-9, "mm", kParamSection));
+      Decision{"optimum_AC_mm", feas ? opt_obj : std::nan(""), Comparator::AtLeast, paper_obj - 1e-9, 0, "mm",
+               "the paper design's AC in the same model is " + io::format_number(paper_obj) + " mm"},
+      "an optimum must be at least as good as a feasible design; 1e-9 mm allows rounding", kParamSection,
+      {{"paper_design_mm", paper_obj}, {"paper_design_feasible", pe["feasible"]}, {"feasible_and_converged", feas}})));
   return out;
 }
 

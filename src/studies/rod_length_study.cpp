@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
 
 namespace wheelleg {
@@ -90,7 +91,6 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
 
   auto stairs = p.at("stairs");
   nlohmann::json high_stairs = nlohmann::json::object();
-  bool high_all_little = true;
   std::size_t high_count = 0;
   for (std::size_t i = 0; i < stairs.size(); ++i) {
     auto s = stairs.at(i);
@@ -108,48 +108,67 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
 
     const nlohmann::json computed = {{"status", to_string(r.status)},
                                      {"extension_mm", r.extension_mm},
+                                     {"rod_length_mm", r.rod_length_mm},
                                      {"retraction_from_full_mm", retraction},
                                      {"target_T_mm", r.target_span_mm},
                                      {"T_at_max_extension_mm", iv.span_hi_mm}};
-    // The solve itself: the paper defines the optimal length as the x with T(x) = T_Aim.
-    const bool solved = r.solver.converged &&
-                        (r.status != RodStatus::Ok || std::fabs(r.residual_mm) <= 1e-9);
-    out.claims.push_back(qualitative_claim(
+    // The solve itself: the paper defines the optimal length as the x with T(x) = T_Aim. A
+    // solver meeting its own equation is a consistency check. In reach, |T(x*) - T_Aim| must
+    // vanish; out of reach, x* is clamped to the stroke end and the residual keeps its sign.
+    Decision solve;
+    if (r.status == RodStatus::Ok)
+      solve = Decision{"abs_residual_T_minus_T_Aim_mm", std::fabs(r.residual_mm), Comparator::AtMost, 1e-9, 0, "mm",
+                       r.solver.converged ? "" : "the solver did not converge"};
+    else
+      solve = Decision{"residual_T_minus_T_Aim_mm", r.residual_mm,
+                       r.status == RodStatus::BeyondMaxExtension ? Comparator::Below : Comparator::Above, 0, 0, "mm",
+                       "T_Aim out of reach (" + to_string(r.status) + "): x* clamped to " + io::format_number(r.extension_mm) + " mm"};
+    if (!r.solver.converged) solve.value = std::nan("");
+    out.claims.push_back(consistency(bound_claim(
         "rodlength.extension." + id, "optimal push-rod extension x* with T(x*) = T_Aim for stair " + id,
-        "the x with T(x) = T_Aim is the optimal push-rod length (clamped to the stroke if out of reach)",
-        {{"extension_mm", r.extension_mm}, {"rod_length_mm", r.rod_length_mm}, {"residual_mm", r.residual_mm},
-         {"status", to_string(r.status)}, {"converged", r.solver.converged}},
-        solved, "mm", kControl));
+        "the x with T(x) = T_Aim is the optimal push-rod length (clamped to the stroke if out of reach)", solve,
+        "1e-9 mm: the bisection's own tolerance on T", kControl, computed)));
     // The paper's qualitative statement for the stair's type.
+    const std::string little_reason = "10 % of the valid extension interval (" + io::format_number(little_mm) +
+                                      " mm): 'little adjustment', chosen before computing (paper-notes section 11)";
     if (type == "A") {
-      out.claims.push_back(qualitative_claim(
+      out.claims.push_back(bound_claim(
           "rodlength.status." + id, "stair " + id + " (A-type) is climbed with the wheel essentially fully opened",
-          "A-type stairs are climbed with the fully opened wheel", computed, retraction <= little_mm, "mm",
-          kVerification));
+          "A-type stairs are climbed with the fully opened wheel",
+          Decision{"retraction_from_full_mm", retraction, Comparator::AtMost, little_mm, 0, "mm", ""}, little_reason,
+          kVerification, computed));
     } else if (type == "B") {
-      out.claims.push_back(qualitative_claim(
+      out.claims.push_back(bound_claim(
           "rodlength.status." + id, "stair " + id + " (B-type): the spokes are too short even fully opened",
-          "on B1 \"the length of spokes is insufficient\" (unstable climb)", computed,
-          r.status == RodStatus::BeyondMaxExtension, "mm", kSmoothness));
+          "on B1 \"the length of spokes is insufficient\" (unstable climb)",
+          Decision{"T_at_max_extension_minus_T_Aim_mm", iv.span_hi_mm - r.target_span_mm, Comparator::Below, 0, 0, "mm",
+                   ""},
+          "the fully opened span must fall short of T_Aim", kSmoothness, computed));
     } else if (type == "C") {
-      out.claims.push_back(qualitative_claim(
+      out.claims.push_back(bound_claim(
           "rodlength.status." + id, "stair " + id + " (C-type) needs a shorter rod than fully opened",
-          "C-type stairs need the optimal shrunk wheel (a shorter rod)", computed,
-          r.status == RodStatus::Ok && retraction > little_mm, "mm", kVerification));
+          "C-type stairs need the optimal shrunk wheel (a shorter rod)",
+          Decision{"retraction_from_full_mm", r.status == RodStatus::Ok ? retraction : std::nan(""), Comparator::Above,
+                   little_mm, 0, "mm", r.status == RodStatus::Ok ? "" : "T_Aim out of reach"},
+          little_reason, kVerification, computed));
     }
     if (riser >= 135) {
       ++high_count;
       high_stairs[id] = retraction;
-      high_all_little = high_all_little && retraction <= little_mm;
     }
   }
   if (high_count > 0) {
-    out.claims.push_back(qualitative_claim(
+    double worst = 0;
+    std::string worst_id;
+    for (const auto& [sid, v] : high_stairs.items())
+      if (v.get<double>() >= worst) worst = v.get<double>(), worst_id = sid;
+    out.claims.push_back(bound_claim(
         "rodlength.little_adjustment.paper_stairs",
         "paper stairs with riser >= 135 mm: the optimal rod is within 10% of the valid interval of full extension",
         "adjusting the wheel brings little on stairs of 135 mm or higher",
-        {{"retraction_from_full_mm", high_stairs}, {"threshold_mm", little_mm}}, high_all_little, "mm",
-        kVerification));
+        Decision{"max_retraction_from_full_mm", worst, Comparator::AtMost, little_mm, 0, "mm", "largest on " + worst_id},
+        "10 % of the valid extension interval (paper-notes section 11)", kVerification,
+        {{"retraction_from_full_mm", high_stairs}}));
   }
 
   // The whole A- and B-type ranges (riser >= 135 mm) against the C-type range, on a grid.
@@ -189,11 +208,14 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
       {"c_max_retraction_at", {{"tread_mm", c_at_t}, {"riser_mm", c_at_h}}},
       {"threshold_mm", little_mm}};
   out.result["type_range_scan"] = scan;
-  out.claims.push_back(qualitative_claim(
+  out.claims.push_back(bound_claim(
       "rodlength.little_adjustment.type_ranges",
       "every A/B-type stair (riser 135-165 mm): the optimal rod is within 10% of the valid interval of full extension",
-      "adjusting the wheel brings little on stairs of 135 mm or higher", scan, ab_n > 0 && ab_max <= little_mm, "mm",
-      kVerification));
+      "adjusting the wheel brings little on stairs of 135 mm or higher",
+      Decision{"max_retraction_from_full_mm", ab_n > 0 ? ab_max : std::nan(""), Comparator::AtMost, little_mm, 0, "mm",
+               "largest at " + io::format_number(ab_at_t) + " x " + io::format_number(ab_at_h) + " mm, over " +
+                   std::to_string(ab_n) + " A/B stairs on a " + io::format_number(scan_step) + " mm grid"},
+      "10 % of the valid extension interval (paper-notes section 11)", kVerification, scan));
   return out;
 }
 

@@ -111,23 +111,25 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     if (w == paper_best) continue;
     const double g = gap_at(w);
     const std::string id = "sim.wheelbase." + std::to_string(static_cast<int>(std::lround(w)));
-    out.claims.push_back(qualitative_claim(
+    out.claims.push_back(bound_claim(
         id, "MuJoCo climb of " + std::to_string(static_cast<int>(wreq.stair.tread_mm)) + " x " +
                 std::to_string(static_cast<int>(wreq.stair.riser_mm)) + " mm: DeltaJ_bar at this wheelbase exceeds the one at " +
                 std::to_string(static_cast<int>(paper_best)) + " mm (both climbs must succeed)",
         "a " + std::to_string(static_cast<int>(w)) + " mm wheelbase is less stable than 510 mm",
-        {{"delta_J_bar_deg", num_or_null(g)}, {"delta_J_bar_at_best_deg", num_or_null(g_best)}},
-        std::isfinite(g) && std::isfinite(g_best) && g > g_best, "deg", "section 'Wheelbase Identification'"));
+        Decision{"delta_J_bar_deg", std::isfinite(g_best) ? g : NAN, Comparator::Above, g_best, 0, "deg", ""},
+        "the paper ranks the wheelbases without a margin", "section 'Wheelbase Identification'"));
   }
   double best_w = NAN, best_g = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < wheelbases.size(); ++i) {
     const double g = gap_at(wheelbases[i]);
     if (std::isfinite(g) && g < best_g) best_g = g, best_w = wheelbases[i];
   }
-  out.claims.push_back(qualitative_claim(
+  out.claims.push_back(bound_claim(
       "sim.wheelbase.most_stable", "wheelbase with the lowest simulated DeltaJ_bar over the compared and swept wheelbases",
-      "510 mm is the most stable wheelbase", {{"most_stable_mm", num_or_null(best_w)}, {"delta_J_bar_deg", num_or_null(best_g)}},
-      best_w == paper_best, "mm", "section 'Wheelbase Identification'"));
+      "510 mm is the most stable wheelbase",
+      Decision{"most_stable_wheelbase_mm", best_w, Comparator::Equals, paper_best, 0, "mm", ""},
+      "one of the swept wheelbases, compared exactly", "section 'Wheelbase Identification'",
+      {{"delta_J_bar_deg", num_or_null(best_g)}}));
 
   // ---- stairs: fully opened D_bar and DeltaJ_bar against the paper's simulated values
   const auto& cases = paper_data("claims").at("deviation_and_gap_deg");
@@ -157,9 +159,9 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     const std::string src = cases.at("source").get<std::string>() + " (" + pc + ")";
     const bool ok = pt.status == "climbed";
     Claim d = numeric_claim("sim.stair." + id + ".D_bar", "MuJoCo, fully opened: D_bar on " + id + " (the climb must succeed)",
-                            ref->at("D_bar_deg").get<double>(), ok ? pt.D_bar_deg : NAN, tol_D, "deg", src);
+                            ref->at("D_bar_deg").get<double>(), ok ? pt.D_bar_deg : NAN, tol_D, "deg", tol_reason, src);
     Claim g = numeric_claim("sim.stair." + id + ".delta_J_bar", "MuJoCo, fully opened: DeltaJ_bar on " + id + " (the climb must succeed)",
-                            ref->at("delta_J_bar_deg").get<double>(), ok ? pt.delta_J_bar_deg : NAN, tol_gap, "deg", src);
+                            ref->at("delta_J_bar_deg").get<double>(), ok ? pt.delta_J_bar_deg : NAN, tol_gap, "deg", tol_reason, src);
     d.pass = d.pass && ok && std::isfinite(pt.D_bar_deg);
     g.pass = g.pass && ok && std::isfinite(pt.delta_J_bar_deg);
     if (!std::isfinite(pt.D_bar_deg)) d.computed_value = nullptr;
@@ -181,13 +183,15 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     if (!u) p.at("unstable_stair").fail_expected("the id of one of \"stairs\"");
     // Unstable: it does not climb the flight, or it shakes more than every other stair.
     const bool unstable = u->status != "climbed" || (std::isfinite(u->delta_J_bar_deg) && u->delta_J_bar_deg > worst_other);
-    out.claims.push_back(qualitative_claim(
+    out.claims.push_back(boolean_claim(
         "sim.stair." + uid + ".unstable",
         "MuJoCo, fully opened: " + uid + " does not climb the flight, or its DeltaJ_bar exceeds every other simulated stair's",
-        "B1 is unstable: the spokes are too short", {{"status", u->status}, {"steps_climbed", u->summary["steps_climbed"]},
-                                                     {"delta_J_bar_deg", num_or_null(u->delta_J_bar_deg)},
-                                                     {"largest_other_delta_J_bar_deg", num_or_null(worst_other)}},
-        unstable, "", "section 'Parameters of the Wheels'"));
+        "B1 is unstable: the spokes are too short", true,
+        flag_decision("unstable", unstable,
+                      "status " + u->status + ", DeltaJ_bar " + (std::isfinite(u->delta_J_bar_deg) ? std::to_string(u->delta_J_bar_deg) : "none") +
+                          " deg against at most " + std::to_string(worst_other) + " deg on the other stairs"),
+        "no margin: the paper gives none", "section 'Parameters of the Wheels'",
+        {{"status", u->status}, {"steps_climbed", u->summary["steps_climbed"]}}));
   }
   // Full summaries (settings, torques, slip) of every run, for the record.
   nlohmann::json runs = nlohmann::json::object();

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/progress.hpp"
 
 namespace wheelleg {
 
@@ -76,6 +77,7 @@ struct WheelbaseSweepOptions {
   double step_mm = 1;
   int samples = 360;     ///< front-wheel samples per cycle
   int starts = 12;       ///< NLopt COBYLA runs from evenly spaced seeds over the range
+  ProgressFn progress;   ///< told after each sweep point and each NLopt start (empty = silent)
 };
 
 struct SolverReport {

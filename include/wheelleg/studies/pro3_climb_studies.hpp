@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/solvers/wheelbase.hpp"
 #include "wheelleg/studies/study.hpp"
@@ -47,6 +48,7 @@ struct WheelbaseRequest {
   ContactModel contact = ContactModel::Friction;
   std::optional<double> friction;       ///< mu override
   int samples = 360;
+  ProgressFn progress;                  ///< the climb, then each sweep point and NLopt start
 };
 
 /// Runs climb + sweep + refinement. The JSON has "status": "ok", "cannot_climb" (with

@@ -13,6 +13,7 @@
 
 #include "wheelleg/models/pro_rim.hpp"
 #include "wheelleg/models/pro_sleg.hpp"
+#include "wheelleg/progress.hpp"
 #include "wheelleg/solvers/rim_optimize.hpp"
 #include "wheelleg/studies/study.hpp"
 
@@ -58,7 +59,8 @@ nlohmann::json rim_optimize_json(const RimSetup& s);
 /// InputError "<file>: /<field>: ...".
 nlohmann::json rim_evaluate_json(const RimSetup& s, const RimDesign& d, const std::string& file);
 /// `rim tradeoff`: {"points": [{"max_radius_limit_mm", "objective_mm", "feasible", "design", "status"}]}.
-nlohmann::json rim_tradeoff_json(const RimSetup& s);
+/// `progress` is told after each limit.
+nlohmann::json rim_tradeoff_json(const RimSetup& s, const ProgressFn& progress = {});
 
 /// "rim_mapping": parameters {"rod_step_mm", "linear_tolerance_deg", "hub_height_samples"}.
 StudyOutput run_rim_mapping_study(const io::JsonNode& parameters, const StudyContext& ctx);
