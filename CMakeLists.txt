@@ -54,6 +54,12 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro_rim_mapping.json
   problems/swhegpro_rim.json
   problems/swhegpro3_sim.json
+  data/stairs/paper_stairs.json
+  data/stairs/building_codes.json
+  data/stairs/paper_abc_grid.json
+  problems/swhegpro3_design_wheelbase.json
+  problems/swhegpro3_design_spokes.json
+  problems/swhegpro_design_rim.json
 )
 set(WHEELLEG_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
 set(WHEELLEG_DATA_ABS "")
@@ -121,6 +127,10 @@ add_library(wheelleg
   src/studies/outlines.cpp
   src/io/gnuplot.cpp
   src/studies/figures.cpp
+  src/design/population.cpp
+  src/design/problem.cpp
+  src/design/optimize.cpp
+  src/design/report.cpp
   ${WHEELLEG_EMBED_CPP}
 )
 add_library(wheelleg::wheelleg ALIAS wheelleg)
@@ -161,6 +171,8 @@ add_executable(wheelleg_cli
   src/cli/cmd_export.cpp
   src/cli/cmd_export_outline.cpp
   src/cli/cmd_simulate.cpp
+  src/cli/cmd_optimize.cpp
+  src/cli/cmd_merge.cpp
 )
 set_target_properties(wheelleg_cli PROPERTIES
   OUTPUT_NAME wheelleg

@@ -9,5 +9,6 @@ add_executable(wheelleg_bench
   bench_rod_table.cpp
   bench_rim.cpp
   bench_sim.cpp
+  bench_design.cpp
 )
 target_link_libraries(wheelleg_bench PRIVATE wheelleg::wheelleg benchmark::benchmark wheelleg_warnings)

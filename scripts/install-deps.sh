@@ -11,6 +11,8 @@ packages=(
   libdxflib-dev               # DXF outlines (export outline)
   gnuplot-nox                 # report figures (reproduce), SVG terminal
   chromium                    # the report's browser test
+  slurm-wlm munge             # sharded design runs: the one-node Slurm test (tests/slurm/run.sh)
+  parallel                    # GNU parallel: the same shards on one machine (README)
 )
 
 missing=()

@@ -22,6 +22,7 @@ add_executable(wheelleg_tests
   test_rim_optimize.cpp
   test_sim.cpp
   test_outline.cpp
+  test_design.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
@@ -43,6 +44,7 @@ set(WHEELLEG_E2E_SCRIPTS
   climb
   sim
   outline
+  design
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
@@ -61,3 +63,10 @@ add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
           ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_BINARY_DIR}/consumer-test)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+
+# Issue 13: a one-node Slurm (slurm-wlm + munge) on localhost runs a 4-task job array of a small
+# population through scripts/slurm/, and the merged files must equal a serial run. Skipped
+# (exit 77, with the reason) only when Slurm cannot run on the machine.
+add_test(NAME slurm_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run.sh $<TARGET_FILE:wheelleg_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -12,6 +12,12 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/version.hpp"
 
+namespace wheelleg::cli {
+// Design optimisation (cmd_optimize.cpp, cmd_merge.cpp).
+void setup_optimize(CLI::App& app);
+void setup_merge(CLI::App& app);
+}  // namespace wheelleg::cli
+
 int main(int argc, char** argv) {
   using namespace wheelleg;
   cli::set_command_line(argc, argv);
@@ -37,6 +43,8 @@ int main(int argc, char** argv) {
   cli::setup_rim(app);
   cli::setup_export(app);
   cli::setup_simulate(app);
+  cli::setup_optimize(app);
+  cli::setup_merge(app);
 
   try {
     // Fault injection for the end-to-end test of the internal-failure path (exit 1).

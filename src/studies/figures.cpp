@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelleg/design/report.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/gnuplot.hpp"
@@ -500,6 +501,7 @@ FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_l
   set.figures.push_back(fig_rod_theta(pro, study_result(results, "rim_mapping")));
   set.figures.push_back(fig_sleg(pro));
   set.figures.push_back(fig_tradeoff(study_result(results, "rim_compliance")));
+  for (auto& f : design::design_figures(results)) set.figures.push_back(std::move(f));
   std::error_code ec;
   if (!swheg_logs_dir.empty() && std::filesystem::is_directory(swheg_logs_dir, ec)) {
     for (auto& f : fig_swheg_logs(swheg_logs_dir)) set.figures.push_back(std::move(f));

@@ -1,5 +1,6 @@
 #include <filesystem>
 
+#include "wheelleg/design/report.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/robot_io.hpp"
@@ -27,6 +28,7 @@ const std::vector<StudyInfo>& study_registry() {
       {"rim_mapping", "SWhegPro push-rod -> rim-angle mapping, linear fit, S-leg radii", &run_rim_mapping_study},
       {"rim_compliance", "SWhegPro rim-compliance maximisation (NLopt, multistart)", &run_rim_compliance_study},
       {"sim_stairs", "SWhegPro3 MuJoCo stair climbs: wheelbase, A1/A2 D_bar and DeltaJ_bar, B1", &run_sim_stairs_study},
+      {"design", "design optimisation over a stair population (NLopt global + local, Pareto front)", &design::run_design_study},
   };
   return studies;
 }

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <vector>
 
+#include "wheelleg/design/report.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -136,6 +137,7 @@ std::string render_report(const nlohmann::json& results, const FigureSet* figure
     md << "| `" << s.at("problem").get<std::string>() << "` | " << s.at("study").get<std::string>()
        << " | " << s.at("claims") << " | " << s.at("passed") << " |\n";
   }
+  md << "\n" << design::design_report_markdown(results);
   md << "\n## Claims\n\n| id | claim | paper | computed | tolerance | unit | result | where in the paper |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : results.at("claims")) {
@@ -218,6 +220,7 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
       h << (i ? ", " : "") << "<a href=\"figures/" << f.data[i].first << "\">" << f.data[i].first << "</a>";
     h << ".</figcaption>\n</figure>\n";
   }
+  h << design::design_report_html(results);
   h << "<h2>Claims</h2>\n<table>\n<tr><th>id</th><th>claim</th><th>paper</th><th>computed</th><th>tolerance</th>"
        "<th>unit</th><th>result</th><th>where in the paper</th></tr>\n";
   for (const auto& c : results.at("claims")) {
