@@ -28,11 +28,13 @@ std::string label_of(const std::string& metric) {
 
 std::string pareto_svg(const std::string& x_metric, const std::string& y_metric, const std::string& pareto_csv,
                        const std::string& marks_csv) {
-  // pareto.csv: point,epsilon,<objective>,<second>,...; marks: label,<objective>,<second>.
+  // pareto.csv: point,epsilon,<objective>,<second>,feasible,...; marks: label,<objective>,<second>.
+  // Only feasible points form the front; a point whose epsilon the budget did not meet is drawn apart.
   return io::run_gnuplot(
       gp_header(760, 440) + "set xlabel '" + label_of(x_metric) + "'\nset ylabel '" + label_of(y_metric) +
           "'\nset key below\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
-          "plot 'pareto.csv' skip 1 using 4:3 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'epsilon-constraint front', \\\n"
+          "plot 'pareto.csv' skip 1 using 4:($5 > 0 ? $3 : NaN) with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'epsilon-constraint front (feasible points)', \\\n"
+          "  'pareto.csv' skip 1 using 4:($5 > 0 ? NaN : $3) with points pt 2 ps 1.3 lc rgb '#7f7f7f' title 'best point found, epsilon not met', \\\n"
           "  'pareto_marks.csv' every ::1::1 using 3:2 with points pt 9 ps 2 lc rgb '#d62728' title 'paper design', \\\n"
           "  'pareto_marks.csv' every ::2::2 using 3:2 with points pt 5 ps 1.5 lc rgb '#2ca02c' title 'optimum'\n",
       {{"pareto.csv", pareto_csv}, {"pareto_marks.csv", marks_csv}});
@@ -146,8 +148,9 @@ std::vector<Figure> design_figures(const nlohmann::json& results) {
       const std::string m2 = r.at("pareto").at("method").get<std::string>();
       pf.title = "Design study " + stem + ": Pareto front (" + m2 + ")";
       pf.caption = "Each point is the best start of an epsilon-constraint optimisation of " + metric +
-                   "; the paper's design and the unconstrained optimum are marked. Points whose solve did not converge "
-                   "are listed with their NLopt status in the CSV.";
+                   "; the paper's design and the unconstrained optimum are marked. Only feasible points form the front; "
+                   "a point whose epsilon the evaluation budget did not meet is drawn as a grey cross. Each point's "
+                   "NLopt status is in the CSV.";
       pf.data = {{pf.name + ".csv", d.at("pareto.csv").get<std::string>()},
                  {pf.name + "_marks.csv", d.at("pareto_marks.csv").get<std::string>()}};
       const std::string second = r.at("pareto").at("metric").get<std::string>();
