@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/design/report.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -290,6 +291,7 @@ std::string render_report(const nlohmann::json& results, const FigureSet* figure
     md << "| `" << s.at("problem").get<std::string>() << "` | " << s.at("study").get<std::string>()
        << " | " << s.at("claims") << " | " << s.at("passed") << " |\n";
   }
+  md << "\n" << design::design_report_markdown(results);
   md << "\n## Claims: reproductions of the paper\n\n";
   claims_table_md(md, results, false);
   md << "\n## Consistency checks\n\n" << kConsistencyIntro << "\n\n";
@@ -403,6 +405,7 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
       h << (i ? ", " : "") << "<a href=\"figures/" << f.data[i].first << "\">" << f.data[i].first << "</a>";
     h << ".</figcaption>\n</figure>\n";
   }
+  h << design::design_report_html(results);
   h << "<h2>Claims: reproductions of the paper</h2>\n";
   claims_table_html(h, results, false);
   h << "<h2>Consistency checks</h2>\n<p>" << html_inline(kConsistencyIntro) << "</p>\n";
