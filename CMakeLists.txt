@@ -114,6 +114,7 @@ add_library(wheelleg
   src/studies/climb_verdict_study.cpp
   src/sim/mjcf_export.cpp
   src/sim/simulate.cpp
+  src/sim/hub_path.cpp
   src/studies/sim_studies.cpp
   src/io/smoothness_report.cpp
   src/models/outline.cpp

@@ -12,6 +12,7 @@
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/robot_io.hpp"
+#include "wheelleg/sim/hub_path.hpp"
 #include "wheelleg/sim/mjcf_export.hpp"
 #include "wheelleg/sim/mujoco_load.hpp"
 #include "wheelleg/sim/simulate.hpp"
@@ -246,4 +247,57 @@ TEST(Simulate, InvalidSettingsNameTheFlag) {
   req.extension_mm = -1;
   expect_input_error(run(req), "--extension");
   expect_input_error([] { sim::simulate(io::load_robot("swhegpro"), {}); }, "--robot");
+}
+
+// Hub paths (kinematics against dynamics): a staircase-shaped periodic reference, one riser
+// and one tread per cycle. The same staircase lifted by d lies exactly d from it both ways
+// (every lifted tread point is d above its tread; the riser feet are d from the lifted
+// path), so the Hausdorff distance is d; the reference itself is at distance 0.
+TEST(HubPath, DistanceToAPeriodicPathByHand) {
+  const double L = 300, H = 160, d = 5;
+  sim::PeriodicPath ref;
+  ref.period = {L, H};
+  ref.cycle = {{0, 0}, {0, H}, {L, H}};
+  auto staircase = [&](double lift, int cycles) {
+    std::vector<planar::Vec2> path;
+    for (int k = 0; k < cycles; ++k)
+      for (int i = 0; i < 30; ++i) {
+        // the riser in 10 samples, the tread in 20
+        const planar::Vec2 p = i < 10 ? planar::Vec2{0, H * i / 10.0} : planar::Vec2{L * (i - 10) / 20.0, H};
+        path.push_back({p.x + k * L, p.y + k * H + lift});
+      }
+    return path;
+  };
+  const sim::PathDifference same = sim::compare_to_periodic(staircase(0, 4), ref);
+  ASSERT_TRUE(same.available);
+  EXPECT_NEAR(same.max_mm, 0, 1e-9);
+  EXPECT_GE(same.whole_cycles, 2);
+  const sim::PathDifference lifted = sim::compare_to_periodic(staircase(d, 4), ref);
+  ASSERT_TRUE(lifted.available);
+  EXPECT_NEAR(lifted.to_reference_max_mm, d, 1e-9);
+  EXPECT_NEAR(lifted.from_reference_max_mm, d, 1e-9);
+  EXPECT_NEAR(lifted.max_mm, d, 1e-9);
+  EXPECT_GT(lifted.to_reference_mean_mm, 0);
+  EXPECT_LE(lifted.to_reference_mean_mm, d + 1e-9);
+  // Shorter than one whole cycle: nothing to compare.
+  const std::vector<planar::Vec2> one = staircase(0, 1);
+  const std::vector<planar::Vec2> short_path(one.begin(), one.begin() + 20);
+  EXPECT_FALSE(sim::compare_to_periodic(short_path, ref).available);
+  EXPECT_THROW(sim::compare_to_periodic(short_path, {{{0, 0}}, {L, H}}), std::invalid_argument);
+}
+
+// The simulated hub paths: one per module, one sample per attitude sample, and at the start
+// (body level, released 1 mm above the ground) each hub where the layout puts it, to the
+// MJCF's 10 significant digits of metres (below 1e-7 mm here).
+TEST(Simulate, HubPathsAreRecordedPerModule) {
+  sim::SimRequest req;
+  req.stair = {300, 160, 2};
+  req.duration_s = 0.5;
+  const sim::SimResult r = sim::simulate(pro3(), req);
+  ASSERT_EQ(r.hub_path_mm.size(), r.layout.wheel_names.size());
+  for (std::size_t i = 0; i < r.hub_path_mm.size(); ++i) {
+    ASSERT_EQ(r.hub_path_mm[i].size(), r.attitude.size());
+    EXPECT_NEAR(r.hub_path_mm[i][0].x, r.body_x_mm[0] + r.layout.hub_xy_mm[i].x, 1e-7);
+    EXPECT_NEAR(r.hub_path_mm[i][0].y, r.layout.initial_hub_height_mm, 1e-7);
+  }
 }

@@ -70,12 +70,21 @@ TEST(Studies, ReproduceClaimsMatchExpectations) {
       // paper-notes §14: the MuJoCo model (assumed contact, inertia, servo) does not reproduce
       // the paper's Webots numbers; one set of assumptions, nothing tuned per claim.
       "sim.wheelbase.460",                        // 460 mm shakes less than 510 mm in MuJoCo
-      "sim.wheelbase.560",                        // 560 mm shakes less than 510 mm in MuJoCo
-      "sim.wheelbase.most_stable",                // 460 mm has the lowest DeltaJ_bar of the three
+      "sim.wheelbase.most_stable",                // 430 mm has the lowest DeltaJ_bar of the 430-600 sweep
       "sim.stair.A1.D_bar",                       // A1 tips over (pitch beyond 60 deg) on the first step
       "sim.stair.A1.delta_J_bar",
-      "sim.stair.A2.D_bar",                       // -5.7 deg against the paper's 0.22 deg
-      "sim.stair.A2.delta_J_bar",                 // 3.3 deg against the paper's 6.39 deg
+      "sim.stair.A2.D_bar",                       // -6.4 deg against the paper's 0.22 deg
+      "sim.stair.A2.delta_J_bar",                 // 3.4 deg against the paper's 6.39 deg
+      "sim.stair.C1.D_bar",                       // -2.8 deg against the paper's 2.65 deg
+      "sim.stair.C2.D_bar",                       // 3.1 deg against the paper's 0.42 deg
+      "sim.stair.C2.delta_J_bar",                 // 17.1 deg against the paper's 11.78 deg
+      "sim.shrink.C1.t_aim",                      // DeltaJ_bar ratio 1.03, not >= 3: the shrink barely changes it
+      "sim.shrink.C1.clearance",                  // ratio 1.03
+      "sim.shrink.C1.pitch",                      // the pitch objective keeps the wheel fully opened: ratio 1
+      "sim.shrink.C2.t_aim",                      // ratio 1.00
+      "sim.shrink.C2.clearance",                  // no extension climbs C2 kinematically: no choice to simulate
+      "sim.shrink.C2.pitch",                      // the same
+      "sim.kinematics.verdicts",                  // A1 tips over in MuJoCo; C2 wedges kinematically but climbs in MuJoCo
       // paper-notes §15: the friction climb model.
       "climb.t_aim.C2",                           // the contact creeps along the treads and wedges at step 36
       "climb.shrink.C1",                          // Delta-J at T_Aim is larger than fully opened (ratio 0.82)

@@ -53,7 +53,13 @@ MjModelPtr load_mjcf_string(const std::string& xml) {
   const int idx = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
   char err[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
+  // The XML parser keeps a global "last model"; studies simulate on two threads.
+  static std::mutex parser;
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(parser);
+    m = mj_loadXML(name, vfs.get(), err, sizeof err);
+  }
   mj_deleteVFS(vfs.get());
   if (!m) throw std::runtime_error(std::string("MuJoCo rejected the generated model: ") + err);
   return MjModelPtr(m);
@@ -147,6 +153,7 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   for (std::size_t i = 0; i < nw; ++i) d->ctrl[actuator[i]] = r.speed_rad_s;
   r.wheels.resize(nw);
   for (std::size_t i = 0; i < nw; ++i) r.wheels[i].name = L.wheel_names[i];
+  r.hub_path_mm.resize(nw);
 
   const double dt = m->opt.timestep;
   const long stride = std::lround(1.0 / (kAttitudeRate_hz * dt));
@@ -175,7 +182,10 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
       r.time_s = static_cast<double>(step) * dt;
       body_x_max = std::max(body_x_max, bx);
       double rear_x = INFINITY, rear_z = INFINITY;
-      for (std::size_t i = 0; i < nw; ++i) rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
+      for (std::size_t i = 0; i < nw; ++i) {
+        rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
+        r.hub_path_mm[i].push_back({hub(i, 0), hub(i, 2)});
+      }
       int climbed = 0;
       for (int k = 1; k <= steps; ++k)
         if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <map>
 #include <functional>
-#include <thread>
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/models/stair.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
+#include "wheelleg/studies/parallel.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
 
@@ -19,20 +19,6 @@ namespace wheelleg {
 namespace {
 constexpr const char* kSmoothness = "section 'Moving Smoothness' (SWhegPro3 Performance)";
 constexpr const char* kVerification = "section 'Verification of Transformation Controlling Method'";
-
-// f(i) for i in [0, n) on both cores; results in index order (deterministic).
-template <typename R, typename F>
-std::vector<R> parallel_map(std::size_t n, F&& f) {
-  std::vector<R> out(n);
-  const unsigned nth = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < nth; ++w)
-    pool.emplace_back([&, w] {
-      for (std::size_t i = w; i < n; i += nth) out[i] = f(i);
-    });
-  for (auto& t : pool) t.join();
-  return out;
-}
 
 struct Range {
   double t0, t1, r0, r1, step;

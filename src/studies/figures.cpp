@@ -360,7 +360,7 @@ Figure fig_wheelbase(const nlohmann::json& wb, const nlohmann::json& sim) {
   }
   std::string mj = "wheelbase_mm,J_mean_deg,delta_J_bar_deg,status\n";
   for (const auto& p : sim.at("wheelbase").at("curve"))
-    if (p.at("J_mean_deg").is_number())
+    if (p.at("J_mean_deg").is_number() && p.at("delta_J_bar_deg").is_number())
       mj += f6(p.at("wheelbase_mm").get<double>()) + "," + f6(p.at("J_mean_deg").get<double>()) + "," +
             f6(p.at("delta_J_bar_deg").get<double>()) + "," + p.at("status").get<std::string>() + "\n";
   Figure fig;
@@ -369,7 +369,9 @@ Figure fig_wheelbase(const nlohmann::json& wb, const nlohmann::json& sim) {
               fixed(wb.at("riser_mm").get<double>(), 0) + " mm stair";
   fig.caption = "Kinematic RMSE of the body centre over one steady cycle (1 mm sweep), the paper's 460, 510 and 560 mm "
                 "(510 interpolated on the sweep) and the NLopt optimum; on the right axis the MuJoCo climb's "
-                "Delta-J-bar at the same wheelbases.";
+                "Delta-J-bar (dynamic J range per spoke cycle while every hub is on the flight) at the paper's three "
+                "wheelbases and on the simulated sweep (" + std::to_string(sim.at("wheelbase").at("curve").size()) +
+                " wheelbases; runs without a whole cycle on the flight are left out).";
   fig.data = {{fig.name + ".csv", csv}, {fig.name + "_marks.csv", mk}, {fig.name + "_mujoco.csv", mj}};
   fig.svg = io::run_gnuplot(
       gp_header(760, 480) +

@@ -3,9 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <tuple>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
+#include "wheelleg/sim/hub_path.hpp"
 #include "wheelleg/sim/simulate.hpp"
+#include "wheelleg/solvers/climb_plan.hpp"
+#include "wheelleg/studies/parallel.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/units.hpp"
 
 namespace wheelleg {
 
@@ -16,7 +25,8 @@ struct SimPoint {
   std::string status;
   double delta_J_bar_deg = NAN;    ///< NaN without a whole cycle on the flight
   double D_bar_deg = NAN;
-  double delta_J_sem_deg = NAN;    ///< standard error of the per-cycle gaps
+  std::vector<std::vector<planar::Vec2>> window_hubs;  ///< per wheel, over the smoothness window,
+                                                       ///< kinematic frame (x from the first riser)
 };
 
 SimPoint run_point(const Robot& robot, const sim::SimRequest& req) {
@@ -29,7 +39,93 @@ SimPoint run_point(const Robot& robot, const sim::SimRequest& req) {
     p.delta_J_bar_deg = s["cycles"]["delta_J_bar_deg"].get<double>();
     p.D_bar_deg = s["deviation"]["D_bar_deg"].get<double>();
   }
+  if (!r.layout.riser_x_mm.empty())
+    for (const auto& path : r.hub_path_mm) {
+      std::vector<planar::Vec2> w;
+      for (std::size_t i = r.window_from; i < r.window_to; ++i) w.push_back({path[i].x - r.layout.riser_x_mm.front(), path[i].y});
+      p.window_hubs.push_back(std::move(w));
+    }
   return p;
+}
+
+/// One simulation, canonical: every optional setting filled in, so equal runs share one key.
+struct SimJob {
+  double tread_mm, riser_mm, extension_mm, wheelbase_mm;
+  bool operator<(const SimJob& o) const {
+    return std::tie(tread_mm, riser_mm, extension_mm, wheelbase_mm) < std::tie(o.tread_mm, o.riser_mm, o.extension_mm, o.wheelbase_mm);
+  }
+};
+
+/// The runs of the study, each listed once (equal jobs share an index).
+class SimBatch {
+ public:
+  std::size_t add(const SimJob& j) {
+    auto it = index_.find(j);
+    if (it != index_.end()) return it->second;
+    jobs_.push_back(j);
+    points_.emplace_back();
+    return index_[j] = jobs_.size() - 1;
+  }
+  /// Jobs not simulated yet.
+  std::vector<std::size_t> pending() const {
+    std::vector<std::size_t> v;
+    for (std::size_t i = 0; i < jobs_.size(); ++i)
+      if (!points_[i]) v.push_back(i);
+    return v;
+  }
+  SimPoint simulate(std::size_t i, const Robot& robot, sim::SimRequest q) const {
+    q.stair.tread_mm = jobs_[i].tread_mm;
+    q.stair.riser_mm = jobs_[i].riser_mm;
+    q.extension_mm = jobs_[i].extension_mm;
+    q.wheelbase_mm = jobs_[i].wheelbase_mm;
+    return run_point(robot, q);
+  }
+  void set(std::size_t i, SimPoint p) { points_[i] = std::move(p); }
+  const SimPoint& at(std::size_t i) const { return points_.at(i).value(); }
+  std::size_t size() const { return jobs_.size(); }
+
+ private:
+  std::vector<SimJob> jobs_;
+  std::map<SimJob, std::size_t> index_;
+  std::vector<std::optional<SimPoint>> points_;
+};
+
+RodObjective objective_of(const io::JsonNode& n) {
+  const std::string text = n.string();
+  for (RodObjective o : {RodObjective::TAim, RodObjective::Clearance, RodObjective::Pitch})
+    if (to_string(o) == text) return o;
+  n.fail_expected("a rod-length objective: t-aim, clearance or pitch");
+}
+
+/// The kinematic climb of a stair beside the dynamic one (models/stair_climb.hpp, friction).
+struct KinematicClimb {
+  std::string verdict, reason, jam;
+  int where_step = 0;
+  double drift_mm = 0;
+  std::optional<sim::PeriodicPath> steady;  ///< one steady cycle, when the climb settles
+};
+
+/// Output step of the steady cycle handed to the path comparison, rad (0.5 deg).
+constexpr double kCycleStep_rad = 0.5 * kPi / 180.0;
+
+KinematicClimb kinematic_climb(const Robot& robot, double tread_mm, double riser_mm, double extension_mm) {
+  const ClimbResult c = climb_at(robot, tread_mm, riser_mm, extension_mm);
+  KinematicClimb k;
+  k.verdict = c.verdict();
+  k.reason = c.reason;
+  k.jam = c.jam;
+  k.where_step = c.where_step;
+  k.drift_mm = c.drift_mm;
+  if (c.steady) {
+    const int spokes = robot.pro3 ? robot.pro3->spoke_count : 3;
+    const double pitch = 2 * kPi / spokes;
+    const int n = static_cast<int>(std::lround(pitch / kCycleStep_rad));
+    sim::PeriodicPath ref;
+    ref.period = {tread_mm, riser_mm};
+    for (int i = 0; i <= n; ++i) ref.cycle.push_back(c.hub_at(c.steady_phi_start_rad + pitch * i / n));
+    k.steady = ref;
+  }
+  return k;
 }
 
 nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -48,60 +144,174 @@ nlohmann::json row(const SimPoint& p) {
 }  // namespace
 
 // Paper, "Wheelbase Identification" (Webots J for 460/510/560 mm), "Moving Smoothness"
-// (A1/A2 simulated D_bar and DeltaJ_bar), "Parameters of the Wheels" (B1): redone in MuJoCo.
+// (A1/A2 simulated D_bar and DeltaJ_bar), "Parameters of the Wheels" (B1), "Verification of
+// Transformation Controlling Method" (C1/C2, the shrink): redone in MuJoCo, and the dynamic
+// hub paths against the kinematic climb (section "Wheelbase Identification", no slippage).
 StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx) {
-  p.only_keys({"steps", "duration_s", "speed_rad_s", "wheelbase", "stairs", "tolerance", "unstable_stair"});
+  p.only_keys({"steps", "duration_s", "speed_rad_s", "wheelbase", "stairs", "tolerance", "unstable_stair", "shrink",
+               "kinematics"});
   const Robot robot = study_robot(ctx, "swhegpro3");
+  sim::require_dynamics(robot);
+  const double open_mm = require_pro3(robot).stroke_max_mm;
+  const double robot_wb = robot.specs.hip_to_hip_mm;
   sim::SimRequest base;
   base.stair.steps = p.at("steps").integer_in(1, sim::kMaxStairSteps);
   base.duration_s = p.at("duration_s").number_in(1.0, sim::kMaxDuration_s);
   if (p.has("speed_rad_s")) base.speed_rad_s = p.at("speed_rad_s").positive();
+  const int steps = base.stair.steps;
   const auto tol = p.at("tolerance");
   tol.only_keys({"D_bar_deg", "delta_J_bar_deg", "reason"});
   const double tol_D = tol.at("D_bar_deg").positive(), tol_gap = tol.at("delta_J_bar_deg").positive();
   const std::string tol_reason = tol.at("reason").string();
+  auto stair_ok = [](const io::JsonNode& n, double L, double H) {
+    if (L > 1e4 || H > 1e3) n.fail_expected("a stair with tread at most 10000 mm and riser at most 1000 mm");
+  };
 
   StudyOutput out;
   out.result["robot"] = robot.name;
   out.result["mujoco_version"] = sim::mujoco_version_string();
-  out.result["steps"] = base.stair.steps;
+  out.result["steps"] = steps;
   out.result["tolerance"] = {{"D_bar_deg", tol_D}, {"delta_J_bar_deg", tol_gap}, {"reason", tol_reason}};
+  SimBatch batch;
 
-  // ---- wheelbase comparison on one stair
+  // ---- parse everything and list the runs (each simulated once, below)
   const auto wb = p.at("wheelbase");
   wb.only_keys({"tread_mm", "riser_mm", "compare_mm", "sweep_mm", "paper_best_mm"});
-  sim::SimRequest wreq = base;
-  wreq.stair.tread_mm = wb.at("tread_mm").positive();
-  wreq.stair.riser_mm = wb.at("riser_mm").positive();
+  const double wb_L = wb.at("tread_mm").positive(), wb_H = wb.at("riser_mm").positive();
+  stair_ok(wb, wb_L, wb_H);
   const double paper_best = wb.at("paper_best_mm").positive();
   std::vector<double> wheelbases;
   for (const char* key : {"compare_mm", "sweep_mm"}) {
     if (!wb.has(key)) continue;
     const auto list = wb.at(key);
+    if (list.size() > 100) list.fail_expected("at most 100 wheelbases");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const double w = list.at(i).positive();
-      bool seen = false;
-      for (double v : wheelbases) seen = seen || v == w;
-      if (!seen) wheelbases.push_back(w);
+      const double w = list.at(i).number_in(1.0, kMaxLength_mm);
+      if (std::find(wheelbases.begin(), wheelbases.end(), w) == wheelbases.end()) wheelbases.push_back(w);
     }
   }
   std::sort(wheelbases.begin(), wheelbases.end());
+  std::vector<std::size_t> wjob;
+  for (double w : wheelbases) wjob.push_back(batch.add({wb_L, wb_H, open_mm, w}));
+
+  struct Stair {
+    std::string id, paper_case;
+    double L = 0, H = 0;
+    std::size_t job = 0;
+    io::JsonNode node;
+  };
+  std::vector<Stair> stairs;
+  const auto sl = p.at("stairs");
+  if (sl.size() > 50) sl.fail_expected("at most 50 stairs");
+  for (std::size_t i = 0; i < sl.size(); ++i) {
+    const auto e = sl.at(i);
+    e.only_keys({"id", "tread_mm", "riser_mm", "paper_case"});
+    Stair st{e.at("id").string(), e.has("paper_case") ? e.at("paper_case").string() : "", e.at("tread_mm").positive(),
+             e.at("riser_mm").positive(), 0, e};
+    stair_ok(e, st.L, st.H);
+    st.job = batch.add({st.L, st.H, open_mm, robot_wb});
+    stairs.push_back(st);
+  }
+  auto stair_named = [&](const std::string& id, const io::JsonNode& where) -> const Stair& {
+    for (const auto& st : stairs)
+      if (st.id == id) return st;
+    where.fail_expected("the id of one of \"stairs\"");
+  };
+
+  // Shrink (C1, C2): each rod-length objective's extension (kinematic choice) against fully opened.
+  struct ShrinkCase {
+    const Stair* stair = nullptr;
+    RodObjective objective = RodObjective::TAim;
+  };
+  std::vector<ShrinkCase> shrink;
+  double ratio_min = 0;
+  std::string ratio_reason;
+  if (p.has("shrink")) {
+    const auto sh = p.at("shrink");
+    sh.only_keys({"stairs", "objectives", "ratio_min"});
+    ratio_min = sh.at("ratio_min").number_in(1.0, 100.0);
+    const auto ss = sh.at("stairs"), os = sh.at("objectives");
+    if (ss.size() * os.size() > 20) sh.fail_expected("at most 20 stair-objective pairs");
+    for (std::size_t i = 0; i < ss.size(); ++i)
+      for (std::size_t j = 0; j < os.size(); ++j)
+        shrink.push_back({&stair_named(ss.at(i).string(), ss.at(i)), objective_of(os.at(j))});
+  }
+
+  // Kinematics against dynamics: the paper's stairs and a small grid, fully opened.
+  struct Compare {
+    std::string id;
+    double L = 0, H = 0;
+    std::size_t job = 0;
+  };
+  std::vector<Compare> compare;
+  if (p.has("kinematics")) {
+    const auto km = p.at("kinematics");
+    km.only_keys({"grid"});
+    for (const auto& st : stairs) compare.push_back({st.id, st.L, st.H, st.job});
+    const auto g = km.at("grid");
+    g.only_keys({"tread_mm", "riser_mm"});
+    const auto ts = g.at("tread_mm"), rs = g.at("riser_mm");
+    if (ts.size() * rs.size() > 36) g.fail_expected("at most 36 grid stairs");
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      for (std::size_t j = 0; j < rs.size(); ++j) {
+        const double L = ts.at(i).positive(), H = rs.at(j).positive();
+        stair_ok(g, L, H);
+        bool listed = false;
+        for (const auto& c : compare) listed = listed || (c.L == L && c.H == H);
+        if (!listed)
+          compare.push_back({io::format_number(L) + "x" + io::format_number(H), L, H, batch.add({L, H, open_mm, robot_wb})});
+      }
+  }
+
+  // ---- phase 1 (both cores, each task taken when a core is free): the objectives'
+  // extensions (the slowest tasks, first), every simulation listed so far, the comparison climbs
+  struct Task {
+    std::optional<ExtensionChoice> choice;
+    std::optional<SimPoint> sim;
+    std::optional<KinematicClimb> kin;
+  };
+  const std::vector<std::size_t> sims1 = batch.pending();
+  const std::size_t n_choice = shrink.size(), n_sim = sims1.size();
+  auto tasks = parallel_map<Task>(n_choice + n_sim + compare.size(), [&](std::size_t t) {
+    Task r;
+    if (t < n_choice) r.choice = choose_extension(robot, shrink[t].stair->L, shrink[t].stair->H, shrink[t].objective);
+    else if (t < n_choice + n_sim) r.sim = batch.simulate(sims1[t - n_choice], robot, base);
+    else r.kin = kinematic_climb(robot, compare[t - n_choice - n_sim].L, compare[t - n_choice - n_sim].H, open_mm);
+    return r;
+  });
+  std::vector<ExtensionChoice> choices;
+  std::vector<KinematicClimb> kin;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (t < n_choice) choices.push_back(std::move(*tasks[t].choice));
+    else if (t < n_choice + n_sim) batch.set(sims1[t - n_choice], std::move(*tasks[t].sim));
+    else kin.push_back(std::move(*tasks[t].kin));
+  }
+  // ---- phase 2: the simulations at the objectives' extensions (fully opened ones are reused)
+  std::vector<std::optional<std::size_t>> shrink_job(shrink.size());
+  for (std::size_t i = 0; i < shrink.size(); ++i)
+    if (choices[i].status != "no_climbing_extension")
+      shrink_job[i] = batch.add({shrink[i].stair->L, shrink[i].stair->H, choices[i].extension_mm, robot_wb});
+  const std::vector<std::size_t> sims2 = batch.pending();
+  auto points2 = parallel_map<SimPoint>(sims2.size(), [&](std::size_t i) { return batch.simulate(sims2[i], robot, base); });
+  for (std::size_t i = 0; i < sims2.size(); ++i) batch.set(sims2[i], std::move(points2[i]));
+  out.result["simulations"] = batch.size();
+
+  // ---- wheelbase comparison on one stair
   nlohmann::json curve = nlohmann::json::array();
-  std::vector<SimPoint> wpoints;
-  for (double w : wheelbases) {
-    sim::SimRequest q = wreq;
-    q.wheelbase_mm = w;
-    wpoints.push_back(run_point(robot, q));
-    nlohmann::json r = row(wpoints.back());
-    r["wheelbase_mm"] = w;
+  for (std::size_t i = 0; i < wheelbases.size(); ++i) {
+    nlohmann::json r = row(batch.at(wjob[i]));
+    r["wheelbase_mm"] = wheelbases[i];
     curve.push_back(r);
   }
-  out.result["wheelbase"] = {{"tread_mm", wreq.stair.tread_mm}, {"riser_mm", wreq.stair.riser_mm},
+  out.result["wheelbase"] = {{"tread_mm", wb_L}, {"riser_mm", wb_H},
                              {"metric", "delta_J_bar_deg (mean per-cycle J range while every hub is on the flight)"},
                              {"curve", curve}};
   auto gap_at = [&](double w) -> double {
     for (std::size_t i = 0; i < wheelbases.size(); ++i)
-      if (wheelbases[i] == w) return wpoints[i].status == "climbed" ? wpoints[i].delta_J_bar_deg : NAN;
+      if (wheelbases[i] == w) {
+        const SimPoint& pt = batch.at(wjob[i]);
+        return pt.status == "climbed" ? pt.delta_J_bar_deg : NAN;
+      }
     return NAN;
   };
   const double g_best = gap_at(paper_best);
@@ -112,17 +322,17 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     const double g = gap_at(w);
     const std::string id = "sim.wheelbase." + std::to_string(static_cast<int>(std::lround(w)));
     out.claims.push_back(qualitative_claim(
-        id, "MuJoCo climb of " + std::to_string(static_cast<int>(wreq.stair.tread_mm)) + " x " +
-                std::to_string(static_cast<int>(wreq.stair.riser_mm)) + " mm: DeltaJ_bar at this wheelbase exceeds the one at " +
-                std::to_string(static_cast<int>(paper_best)) + " mm (both climbs must succeed)",
+        id, "MuJoCo climb of " + std::to_string(static_cast<int>(wb_L)) + " x " + std::to_string(static_cast<int>(wb_H)) +
+                " mm: DeltaJ_bar at this wheelbase exceeds the one at " + std::to_string(static_cast<int>(paper_best)) +
+                " mm (both climbs must succeed)",
         "a " + std::to_string(static_cast<int>(w)) + " mm wheelbase is less stable than 510 mm",
         {{"delta_J_bar_deg", num_or_null(g)}, {"delta_J_bar_at_best_deg", num_or_null(g_best)}},
         std::isfinite(g) && std::isfinite(g_best) && g > g_best, "deg", "section 'Wheelbase Identification'"));
   }
   double best_w = NAN, best_g = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < wheelbases.size(); ++i) {
-    const double g = gap_at(wheelbases[i]);
-    if (std::isfinite(g) && g < best_g) best_g = g, best_w = wheelbases[i];
+  for (double w : wheelbases) {
+    const double g = gap_at(w);
+    if (std::isfinite(g) && g < best_g) best_g = g, best_w = w;
   }
   out.claims.push_back(qualitative_claim(
       "sim.wheelbase.most_stable", "wheelbase with the lowest simulated DeltaJ_bar over the compared and swept wheelbases",
@@ -131,34 +341,25 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
 
   // ---- stairs: fully opened D_bar and DeltaJ_bar against the paper's simulated values
   const auto& cases = paper_data("claims").at("deviation_and_gap_deg");
-  const auto stairs = p.at("stairs");
   nlohmann::json srows = nlohmann::json::array();
-  std::vector<std::pair<std::string, SimPoint>> spoints;
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    const auto e = stairs.at(i);
-    e.only_keys({"id", "tread_mm", "riser_mm", "paper_case"});
-    sim::SimRequest q = base;
-    q.stair.tread_mm = e.at("tread_mm").positive();
-    q.stair.riser_mm = e.at("riser_mm").positive();
-    const std::string id = e.at("id").string();
-    spoints.emplace_back(id, run_point(robot, q));
-    const SimPoint& pt = spoints.back().second;
+  for (const auto& st : stairs) {
+    const SimPoint& pt = batch.at(st.job);
     nlohmann::json r = row(pt);
-    r["id"] = id;
-    r["tread_mm"] = q.stair.tread_mm;
-    r["riser_mm"] = q.stair.riser_mm;
+    r["id"] = st.id;
+    r["tread_mm"] = st.L;
+    r["riser_mm"] = st.H;
     srows.push_back(r);
-    if (!e.has("paper_case")) continue;
-    const std::string pc = e.at("paper_case").string();
+    if (st.paper_case.empty()) continue;
     const nlohmann::json* ref = nullptr;
     for (const auto& c : cases.at("cases"))
-      if (c.at("id") == pc) ref = &c;
-    if (!ref) e.at("paper_case").fail_expected("a case id of data/paper/claims.json deviation_and_gap_deg");
-    const std::string src = cases.at("source").get<std::string>() + " (" + pc + ")";
+      if (c.at("id") == st.paper_case) ref = &c;
+    if (!ref) st.node.at("paper_case").fail_expected("a case id of data/paper/claims.json deviation_and_gap_deg");
+    const std::string src = cases.at("source").get<std::string>() + " (" + st.paper_case + ")";
     const bool ok = pt.status == "climbed";
-    Claim d = numeric_claim("sim.stair." + id + ".D_bar", "MuJoCo, fully opened: D_bar on " + id + " (the climb must succeed)",
+    Claim d = numeric_claim("sim.stair." + st.id + ".D_bar", "MuJoCo, fully opened: D_bar on " + st.id + " (the climb must succeed)",
                             ref->at("D_bar_deg").get<double>(), ok ? pt.D_bar_deg : NAN, tol_D, "deg", src);
-    Claim g = numeric_claim("sim.stair." + id + ".delta_J_bar", "MuJoCo, fully opened: DeltaJ_bar on " + id + " (the climb must succeed)",
+    Claim g = numeric_claim("sim.stair." + st.id + ".delta_J_bar",
+                            "MuJoCo, fully opened: DeltaJ_bar on " + st.id + " (the climb must succeed)",
                             ref->at("delta_J_bar_deg").get<double>(), ok ? pt.delta_J_bar_deg : NAN, tol_gap, "deg", src);
     d.pass = d.pass && ok && std::isfinite(pt.D_bar_deg);
     g.pass = g.pass && ok && std::isfinite(pt.delta_J_bar_deg);
@@ -169,31 +370,167 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   out.result["stairs"] = srows;
 
-  // ---- the stair the paper finds unstable (spokes too short)
+  // ---- the stair the paper finds unstable (spokes too short), against the stairs the paper
+  // climbs fully opened (data/paper/claims.json swhegpro3_climbed_stairs)
   if (p.has("unstable_stair")) {
-    const std::string uid = p.at("unstable_stair").string();
-    const SimPoint* u = nullptr;
+    const Stair& u_st = stair_named(p.at("unstable_stair").string(), p.at("unstable_stair"));
+    const SimPoint& u = batch.at(u_st.job);
     double worst_other = -INFINITY;
-    for (const auto& [id, pt] : spoints) {
-      if (id == uid) u = &pt;
-      else if (std::isfinite(pt.delta_J_bar_deg)) worst_other = std::max(worst_other, pt.delta_J_bar_deg);
-    }
-    if (!u) p.at("unstable_stair").fail_expected("the id of one of \"stairs\"");
-    // Unstable: it does not climb the flight, or it shakes more than every other stair.
-    const bool unstable = u->status != "climbed" || (std::isfinite(u->delta_J_bar_deg) && u->delta_J_bar_deg > worst_other);
+    std::vector<std::string> others;
+    for (const auto& id : paper_data("claims").at("swhegpro3_climbed_stairs").at("value").at("fully_opened"))
+      for (const auto& st : stairs)
+        if (st.id == id.get<std::string>() && st.id != u_st.id) {
+          others.push_back(st.id);
+          const SimPoint& o = batch.at(st.job);
+          if (std::isfinite(o.delta_J_bar_deg)) worst_other = std::max(worst_other, o.delta_J_bar_deg);
+        }
+    std::string names;
+    for (const auto& o : others) names += (names.empty() ? "" : ", ") + o;
+    // Unstable: it does not climb the flight, or it shakes more than those stairs.
+    const bool unstable = u.status != "climbed" || (std::isfinite(u.delta_J_bar_deg) && u.delta_J_bar_deg > worst_other);
     out.claims.push_back(qualitative_claim(
-        "sim.stair." + uid + ".unstable",
-        "MuJoCo, fully opened: " + uid + " does not climb the flight, or its DeltaJ_bar exceeds every other simulated stair's",
-        "B1 is unstable: the spokes are too short", {{"status", u->status}, {"steps_climbed", u->summary["steps_climbed"]},
-                                                     {"delta_J_bar_deg", num_or_null(u->delta_J_bar_deg)},
+        "sim.stair." + u_st.id + ".unstable",
+        "MuJoCo, fully opened: " + u_st.id + " does not climb the flight, or its DeltaJ_bar exceeds that of every stair the paper "
+        "climbs fully opened (" + names + ")",
+        "B1 is unstable: the spokes are too short", {{"status", u.status}, {"steps_climbed", u.summary["steps_climbed"]},
+                                                     {"delta_J_bar_deg", num_or_null(u.delta_J_bar_deg)},
                                                      {"largest_other_delta_J_bar_deg", num_or_null(worst_other)}},
         unstable, "", "section 'Parameters of the Wheels'"));
   }
+
+  // ---- the shrink: DeltaJ_bar fully opened over DeltaJ_bar at each objective's extension
+  nlohmann::json shrows = nlohmann::json::array();
+  for (std::size_t i = 0; i < shrink.size(); ++i) {
+    const Stair& st = *shrink[i].stair;
+    const ExtensionChoice& ch = choices[i];
+    const SimPoint& open = batch.at(st.job);
+    const std::string obj = to_string(shrink[i].objective);
+    nlohmann::json r = {{"stair", st.id}, {"objective", obj}, {"choice_status", ch.status},
+                        {"kinematic_verdict", ch.climb.status}, {"fully_opened", row(open)}};
+    double ratio = NAN;
+    bool pass = false;
+    if (shrink_job[i]) {
+      const SimPoint& sp = batch.at(*shrink_job[i]);
+      r["extension_mm"] = ch.extension_mm;
+      r["shrunk"] = row(sp);
+      if (open.status == "climbed" && sp.status == "climbed" && std::isfinite(open.delta_J_bar_deg) &&
+          std::isfinite(sp.delta_J_bar_deg) && sp.delta_J_bar_deg > 0)
+        ratio = open.delta_J_bar_deg / sp.delta_J_bar_deg;
+      pass = std::isfinite(ratio) && ratio >= ratio_min;
+    } else {
+      r["extension_mm"] = nullptr;
+      r["shrunk"] = nullptr;
+    }
+    r["ratio"] = num_or_null(ratio);
+    shrows.push_back(r);
+    std::string id_obj = obj;
+    std::replace(id_obj.begin(), id_obj.end(), '-', '_');
+    out.claims.push_back(qualitative_claim(
+        "sim.shrink." + st.id + "." + id_obj,
+        "MuJoCo: DeltaJ_bar fully opened over DeltaJ_bar at the `rod-length --objective " + obj + "` extension on " + st.id +
+            ", at least " + io::format_number(ratio_min) + " (both climbs must succeed)",
+        "the optimal shrink wheel improves smoothness by more than 300 %",
+        {{"extension_mm", shrink_job[i] ? nlohmann::json(ch.extension_mm) : nlohmann::json(nullptr)},
+         {"status_fully_opened", open.status},
+         {"status_shrunk", shrink_job[i] ? nlohmann::json(batch.at(*shrink_job[i]).status) : nlohmann::json(ch.status)},
+         {"delta_J_bar_fully_opened_deg", num_or_null(open.delta_J_bar_deg)},
+         {"delta_J_bar_shrunk_deg", shrink_job[i] ? num_or_null(batch.at(*shrink_job[i]).delta_J_bar_deg) : nlohmann::json(nullptr)},
+         {"ratio", num_or_null(ratio)}},
+        pass, "", "section 'Verification of Transformation Controlling Method'"));
+  }
+  if (!shrink.empty()) out.result["shrink"] = {{"ratio_min", ratio_min}, {"runs", shrows}};
+
+  // ---- kinematics against dynamics
+  if (!compare.empty()) {
+    // Hub paths where both climb and the kinematic climb settles (both cores).
+    const auto hub_paths = parallel_map<nlohmann::json>(compare.size(), [&](std::size_t i) -> nlohmann::json {
+      const SimPoint& d = batch.at(compare[i].job);
+      const KinematicClimb& k = kin[i];
+      if (!k.steady || d.status != "climbed") return nullptr;
+      nlohmann::json wheels = nlohmann::json::array();
+      double worst = NAN, worst_aligned = NAN;
+      for (std::size_t w = 0; w < d.window_hubs.size(); ++w) {
+        const sim::PathDifference pd = sim::compare_to_periodic(d.window_hubs[w], *k.steady);
+        if (!pd.available) continue;
+        const std::string name = d.summary["wheels"][w]["name"].get<std::string>();
+        nlohmann::json wj = {{"wheel", name}, {"max_mm", pd.max_mm}, {"to_kinematic_max_mm", pd.to_reference_max_mm},
+                             {"from_kinematic_max_mm", pd.from_reference_max_mm}, {"to_kinematic_mean_mm", pd.to_reference_mean_mm},
+                             {"whole_cycles", pd.whole_cycles}, {"samples", pd.samples}};
+        if (!(pd.max_mm <= worst)) worst = pd.max_mm;
+        // The right wheels mirror the left ones: the alignment once per axle.
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_left") == 0) {
+          const sim::AlignedDifference a = sim::compare_aligned(d.window_hubs[w], *k.steady, 0.5 * compare[i].L);
+          wj["aligned"] = {{"shift_mm", a.shift_mm}, {"max_mm", a.difference.max_mm},
+                           {"to_kinematic_mean_mm", a.difference.to_reference_mean_mm}};
+          if (a.difference.available && !(a.difference.max_mm <= worst_aligned)) worst_aligned = a.difference.max_mm;
+        }
+        wheels.push_back(wj);
+      }
+      return {{"max_mm", num_or_null(worst)}, {"aligned_max_mm", num_or_null(worst_aligned)}, {"wheels", wheels}};
+    });
+    nlohmann::json rows = nlohmann::json::array();
+    std::vector<std::string> disagree, paper_disagree;
+    double largest = NAN, largest_aligned = NAN;
+    std::string largest_at;
+    for (std::size_t i = 0; i < compare.size(); ++i) {
+      const SimPoint& d = batch.at(compare[i].job);
+      const KinematicClimb& k = kin[i];
+      // The kinematic climb runs until it settles; it climbs this flight when it settles, or
+      // when it stops only beyond the flight's last step.
+      const bool k_climbs = k.verdict != "cannot_climb" || k.where_step > steps;
+      const bool d_climbs = d.status == "climbed";
+      nlohmann::json r = {{"id", compare[i].id},
+                          {"tread_mm", compare[i].L},
+                          {"riser_mm", compare[i].H},
+                          {"kinematic", {{"verdict", k.verdict}, {"climbs_flight", k_climbs}, {"reason", k.reason}, {"jam", k.jam},
+                                         {"where_step", k.where_step}, {"drift_mm", k.drift_mm}}},
+                          {"dynamic", {{"status", d.status}, {"reason", d.summary["reason"]}, {"steps_climbed", d.summary["steps_climbed"]},
+                                       {"climbs_flight", d_climbs}}},
+                          {"agree", k_climbs == d_climbs}};
+      if (k_climbs != d_climbs) {
+        disagree.push_back(compare[i].id);
+        for (const auto& st : stairs)
+          if (st.id == compare[i].id) paper_disagree.push_back(st.id);
+      }
+      nlohmann::json hp = nullptr;
+      if (k_climbs && d_climbs && k.steady) {
+        hp = hub_paths[i];
+        const nlohmann::json& worst = hp["max_mm"];
+        if (worst.is_number() && !(worst.get<double>() <= largest)) largest = worst.get<double>(), largest_at = compare[i].id;
+        const nlohmann::json& wa = hp["aligned_max_mm"];
+        if (wa.is_number() && !(wa.get<double>() <= largest_aligned)) largest_aligned = wa.get<double>();
+      }
+      r["hub_path"] = hp;
+      rows.push_back(r);
+    }
+    out.result["kinematics_vs_dynamics"] = {
+        {"note", "Fully opened, wheelbase " + io::format_number(robot_wb) + " mm, " + std::to_string(steps) +
+                     " steps. hub_path: Hausdorff distance between each simulated hub's path while every hub is on the "
+                     "flight and the kinematic steady path (one 120 deg cycle and its copies shifted by (L, H)), mm; "
+                     "aligned: the same after shifting the simulated path along the stair by the shift (within half a "
+                     "tread) that minimises its mean distance, i.e. the shape difference without the footfall difference."},
+        {"stairs", rows},
+        {"largest_hub_path_difference_mm", num_or_null(largest)},
+        {"largest_at", largest_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(largest_at)},
+        {"largest_aligned_hub_path_difference_mm", num_or_null(largest_aligned)},
+        {"verdict_disagreements", disagree}};
+    std::string names;
+    for (const auto& st : stairs) names += (names.empty() ? "" : ", ") + st.id;
+    out.claims.push_back(qualitative_claim(
+        "sim.kinematics.verdicts", "the kinematic climb (friction contact model, fully opened) and the MuJoCo climb agree on "
+        "whether the robot climbs each of " + names,
+        "the kinematic design is verified in the physics simulator", {{"disagreements", paper_disagree}},
+        paper_disagree.empty(), "", "section 'Wheelbase Identification' and 'Moving Smoothness'"));
+  }
+
   // Full summaries (settings, torques, slip) of every run, for the record.
   nlohmann::json runs = nlohmann::json::object();
   for (std::size_t i = 0; i < wheelbases.size(); ++i)
-    runs["wheelbase_" + std::to_string(static_cast<int>(std::lround(wheelbases[i])))] = wpoints[i].summary;
-  for (const auto& [id, pt] : spoints) runs["stair_" + id] = pt.summary;
+    runs["wheelbase_" + std::to_string(static_cast<int>(std::lround(wheelbases[i])))] = batch.at(wjob[i]).summary;
+  for (const auto& st : stairs) runs["stair_" + st.id] = batch.at(st.job).summary;
+  for (std::size_t i = 0; i < shrink.size(); ++i)
+    if (shrink_job[i]) runs["shrink_" + shrink[i].stair->id + "_" + to_string(shrink[i].objective)] = batch.at(*shrink_job[i]).summary;
+  for (std::size_t i = stairs.size(); i < compare.size(); ++i) runs["grid_" + compare[i].id] = batch.at(compare[i].job).summary;
   out.result["runs"] = runs;
   return out;
 }

@@ -63,6 +63,11 @@ expect_exit 2 "--riser" simulate --tread 300
 expect_exit 2 "--extension" simulate --tread 300 --riser 160 --extension 80
 expect_exit 2 "--extension" simulate --tread 300 --riser 160 --extension inf
 expect_exit 2 "--wheelbase" simulate --tread 300 --riser 160 --wheelbase 300 --log "$E2E_TMP/bad.csv"
+expect_exit 2 "--wheelbase" simulate --tread 300 --riser 160 --wheelbase nan
+expect_exit 2 "--wheelbase" simulate --tread 300 --riser 160 --wheelbase inf
+expect_exit 2 "--duration" simulate --tread 300 --riser 160 --duration inf
+expect_exit 2 "--riser" simulate --tread 300 --riser -inf
+expect_exit 2 "--extension" simulate --tread 300 --riser 160 --extension nan
 expect_exit 2 "--robot" simulate --tread 300 --riser 160 --robot swhegpro
 expect_exit 2 "no-such-dir" simulate --tread 300 --riser 160 --steps 1 --duration 1 --log "$E2E_TMP/no-such-dir/x.csv"
 expect_true "no log left by a failed run" test ! -e "$E2E_TMP/bad.csv"

@@ -23,6 +23,8 @@ using MjDataPtr = std::unique_ptr<mjData_, MjDataDeleter>;
 /// Compiles an MJCF document. Throws std::runtime_error with MuJoCo's message when it is
 /// rejected. Installs, once, MuJoCo warning/error handlers that never print to stdout: warnings
 /// are counted in mjData (d->warning), a fatal MuJoCo error prints to stderr and exits 1.
+/// Thread-safe: parsing is serialised (MuJoCo's XML parser keeps a global last model);
+/// models and data of different runs are independent.
 MjModelPtr load_mjcf_string(const std::string& xml);
 
 /// Fresh simulation data for `m` (MuJoCo's defaults: qpos0, zero velocities).

@@ -67,6 +67,9 @@ struct SimResult {
   std::vector<AttitudeSample> attitude;   ///< 100 Hz from t = 0
   std::vector<double> body_x_mm, body_z_mm;  ///< body frame origin (hub-line midpoint), per sample
   std::vector<double> front_wheel_angle_rad; ///< first module's hinge angle, per sample
+  /// Hub centre of each module (layout.wheel_names order) per sample: world (x, z), mm,
+  /// i.e. the kinematic model's planar frame once x is taken from the first riser.
+  std::vector<std::vector<planar::Vec2>> hub_path_mm;
   std::size_t window_from = 0, window_to = 0;  ///< samples with every hub on the flight
   std::size_t period_samples = 0;         ///< one spoke pitch at the measured wheel speed
   std::vector<WheelStats> wheels;
