@@ -7,6 +7,10 @@ include(CMakePackageConfigHelpers)
 option(WHEELLEG_WERROR "Treat the project's own warnings as errors" OFF)
 option(WHEELLEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHEELLEG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Precompiled headers: the header-only libraries (nlohmann-json in the library, GoogleTest in
+# the tests) are parsed once per target instead of once per translation unit. Off for tools
+# that cannot use GCC's .gch files (e.g. some analyzers).
+option(WHEELLEG_PCH "Precompile the heavy third-party headers" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -124,6 +128,9 @@ add_library(wheelleg
   ${WHEELLEG_EMBED_CPP}
 )
 add_library(wheelleg::wheelleg ALIAS wheelleg)
+if(WHEELLEG_PCH)
+  target_precompile_headers(wheelleg PRIVATE cmake/pch/library.hpp)
+endif()
 set_target_properties(wheelleg PROPERTIES EXPORT_NAME wheelleg POSITION_INDEPENDENT_CODE ON)
 target_compile_features(wheelleg PUBLIC cxx_std_17)
 target_include_directories(wheelleg PUBLIC
@@ -143,6 +150,8 @@ target_link_libraries(wheelleg PRIVATE ${WHEELLEG_DXFLIB_LIBRARY})
 add_executable(wheelleg_cli
   src/cli/main.cpp
   src/cli/common.cpp
+  src/cli/messages.cpp
+  src/cli/cmd_problems.cpp
   src/cli/cmd_stair.cpp
   src/cli/cmd_specific_resistance.cpp
   src/cli/cmd_max_load.cpp
@@ -166,6 +175,13 @@ set_target_properties(wheelleg_cli PROPERTIES
   OUTPUT_NAME wheelleg
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(wheelleg_cli PRIVATE wheelleg::wheelleg CLI11::CLI11 wheelleg_warnings)
+# The sources stay one file per subcommand, but are compiled in two unity batches: CLI11 and
+# nlohmann-json are header-only, and every unit compiled (not just parsed) their inline code
+# again, about 14 s of CPU per unit for 20 units. Two batches keep both cores busy.
+option(WHEELLEG_UNITY_CLI "Compile the command-line sources in two unity batches" ON)
+if(WHEELLEG_UNITY_CLI)
+  set_target_properties(wheelleg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 11)
+endif()
 
 # ---------------------------------------------------------------- install / export
 install(TARGETS wheelleg EXPORT wheelleg-targets

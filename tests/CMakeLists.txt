@@ -22,6 +22,7 @@ add_executable(wheelleg_tests
   test_rim_optimize.cpp
   test_sim.cpp
   test_outline.cpp
+  test_robot_schema.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
@@ -29,6 +30,9 @@ target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLU
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+if(WHEELLEG_PCH)
+  target_precompile_headers(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/tests.hpp)
+endif()
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60)
 
 # CLI end-to-end tests: run the real binary, check exit codes, stdout and stderr.
@@ -43,6 +47,9 @@ set(WHEELLEG_E2E_SCRIPTS
   climb
   sim
   outline
+  formats
+  messages
+  tutorial
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}

@@ -46,15 +46,22 @@ std::string expect_input_error(const RodTableSpec& s) {
   }
   return "(no error)";
 }
-// Brute force: every cell midpoint against the bracketed solve.
-double brute_force_error(const RodTableSpec& s) {
+// Brute force: every cell on an n x n lattice (edges and corners included) against the
+// bracketed solve; a lower bound of the true maximum that tightens as n grows.
+double brute_force_error(const RodTableSpec& s, int n = 41) {
   double worst = 0;
-  for (std::size_t i = 0; i + 1 < s.tread.count; ++i)
-    for (std::size_t j = 0; j + 1 < s.riser.count; ++j) {
-      const double interp = 0.25 * (exact(s.tread.at(i), s.riser.at(j)) + exact(s.tread.at(i + 1), s.riser.at(j)) +
-                                    exact(s.tread.at(i), s.riser.at(j + 1)) + exact(s.tread.at(i + 1), s.riser.at(j + 1)));
-      const double mid = exact(s.tread.at(i) + 0.5 * s.tread.step_mm, s.riser.at(j) + 0.5 * s.riser.step_mm);
-      worst = std::max(worst, std::fabs(interp - mid));
+  const std::size_t ci = s.tread.count > 1 ? s.tread.count - 1 : 1, cj = s.riser.count > 1 ? s.riser.count - 1 : 1;
+  for (std::size_t i = 0; i < ci; ++i)
+    for (std::size_t j = 0; j < cj; ++j) {
+      const double t0 = s.tread.at(i), r0 = s.riser.at(j);
+      const double dt = s.tread.count > 1 ? s.tread.step_mm : 0, dr = s.riser.count > 1 ? s.riser.step_mm : 0;
+      const double c00 = exact(t0, r0), c10 = exact(t0 + dt, r0), c01 = exact(t0, r0 + dr), c11 = exact(t0 + dt, r0 + dr);
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          const double u = a / (n - 1.0), v = b / (n - 1.0);
+          const double interp = (1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + (1 - u) * v * c01 + u * v * c11;
+          worst = std::max(worst, std::fabs(interp - exact(t0 + u * dt, r0 + v * dr)));
+        }
     }
   return worst;
 }
@@ -86,7 +93,21 @@ TEST(RodTable, BilinearErrorMatchesBruteForce) {
   const RodTableSpec s = spec(240, 15, 15, 60, 9, 13);  // crosses the reach boundary
   const BilinearError e = rod_table_bilinear_error(inverse(), s);
   EXPECT_EQ(e.cells, 14u * 12u);
-  EXPECT_NEAR(e.max_mm, brute_force_error(s), 1e-9);
+  // The stated figure is the maximum over whole cells: never below a dense evaluation, and
+  // not above it by more than what the 41 x 41 lattice can miss between its points.
+  const double brute = brute_force_error(s);
+  EXPECT_GE(e.max_mm, brute - 1e-12);
+  EXPECT_LE(e.max_mm, brute * 1.01 + 1e-12);
+  // It exceeds the error at the cell midpoints alone (the former figure) somewhere.
+  double mid_only = 0;
+  for (std::size_t i = 0; i + 1 < s.tread.count; ++i)
+    for (std::size_t j = 0; j + 1 < s.riser.count; ++j) {
+      const double interp = 0.25 * (exact(s.tread.at(i), s.riser.at(j)) + exact(s.tread.at(i + 1), s.riser.at(j)) +
+                                    exact(s.tread.at(i), s.riser.at(j + 1)) + exact(s.tread.at(i + 1), s.riser.at(j + 1)));
+      mid_only = std::max(mid_only, std::fabs(interp - exact(s.tread.at(i) + 0.5 * s.tread.step_mm,
+                                                             s.riser.at(j) + 0.5 * s.riser.step_mm)));
+    }
+  EXPECT_GE(e.max_mm, mid_only);
   EXPECT_GT(e.max_mm, 0.0);
   EXPECT_LE(e.max_reachable_mm, e.max_mm);
   // Halving the steps cuts the error in the reachable cells roughly fourfold (O(h^2)).
@@ -101,16 +122,22 @@ TEST(RodTable, BilinearErrorAcrossBlocksAndDegenerateAxes) {
   // More riser points than one block of the streamed evaluation.
   const RodTableSpec s = spec(250, 20, 2, 60, 100.0 / static_cast<double>(kRodTableErrorBlock + 10),
                               kRodTableErrorBlock + 11);
-  EXPECT_NEAR(rod_table_bilinear_error(inverse(), s).max_mm, brute_force_error(s), 1e-9);
+  const double brute = brute_force_error(s, 9);
+  EXPECT_GE(rod_table_bilinear_error(inverse(), s).max_mm, brute - 1e-12);
+  EXPECT_LE(rod_table_bilinear_error(inverse(), s).max_mm, brute * 1.05 + 1e-12);
   // One tread: linear interpolation along the riser.
   const RodTableSpec line = spec(280, 1, 1, 60, 10, 9);
   const BilinearError el = rod_table_bilinear_error(inverse(), line);
   EXPECT_EQ(el.cells, 8u);
   double worst = 0;
   for (std::size_t j = 0; j + 1 < 9; ++j)
-    worst = std::max(worst, std::fabs(0.5 * (exact(280, line.riser.at(j)) + exact(280, line.riser.at(j + 1))) -
-                                      exact(280, line.riser.at(j) + 5)));
-  EXPECT_NEAR(el.max_mm, worst, 1e-9);
+    for (int k = 1; k < 1000; ++k) {
+      const double u = k / 1000.0;
+      worst = std::max(worst, std::fabs((1 - u) * exact(280, line.riser.at(j)) + u * exact(280, line.riser.at(j + 1)) -
+                                        exact(280, line.riser.at(j) + 10 * u)));
+    }
+  EXPECT_GE(el.max_mm, worst - 1e-12);
+  EXPECT_LE(el.max_mm, worst * 1.001 + 1e-12);
   EXPECT_EQ(rod_table_bilinear_error(inverse(), spec(280, 1, 1, 60, 1, 1)).cells, 0u);
 }
 

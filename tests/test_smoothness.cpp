@@ -69,7 +69,8 @@ TEST(AttitudeLog, ErrorsNameLineAndColumn) {
 }
 
 // The real SWheg logs stay in ../shared; a fresh clone without them skips.
-TEST(AttitudeLog, RealSwhegLogs) {
+// The name carries the skip reason: ctest prints only the name and "***Skipped".
+TEST(AttitudeLog, RealSwhegLogs_SkippedWhenSharedSwhegLogsFolderIsAbsent) {
   const std::string dir = std::string(WHEELLEG_SHARED_DIR) + "/data/swheg-logs";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent (fresh clone): skipping the real-log checks";
   const std::pair<const char*, std::size_t> files[] = {

@@ -159,3 +159,40 @@ TEST(Studies, FiguresAreDeterministicAndDrawn) {
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("http://www.w3.org/1999/xlink\" href"), std::string::npos);
 }
+
+TEST(Studies, PaperVerdictsOnlyForThePapersOwnInputs) {
+  const std::string path = "problems/stair_taxonomy.json";
+  auto doc = io::parse_json_text(builtin_file_or_throw(path), path);
+  // The built-in problem asks, and its inputs are the paper's: graded.
+  const StudyOutput builtin = run_problem(doc, path, "", "");
+  EXPECT_TRUE(builtin.compared_with_paper);
+  EXPECT_FALSE(builtin.claims.empty());
+  EXPECT_EQ(paper_problem_like(doc), "stair_taxonomy");
+  // A user's copy with another stair keeps asking, but the paper's numbers are not its own.
+  auto mine = doc;
+  mine["parameters"]["stairs"][0]["tread_mm"] = 280;
+  mine["parameters"]["stairs"][0]["riser_mm"] = 170;
+  const StudyOutput copy = run_problem(mine, "mine.json", "", "");
+  EXPECT_FALSE(copy.compared_with_paper);
+  EXPECT_TRUE(copy.claims.empty());
+  EXPECT_NE(copy.paper_comparison.find("not applicable"), std::string::npos) << copy.paper_comparison;
+  EXPECT_FALSE(copy.result.empty());
+  // The same inputs without the request: results, no verdicts.
+  auto unasked = doc;
+  unasked.erase("compare_with_paper");
+  const StudyOutput quiet = run_problem(unasked, "mine.json", "", "");
+  EXPECT_TRUE(quiet.claims.empty());
+  EXPECT_NE(quiet.paper_comparison.find("not requested"), std::string::npos);
+  EXPECT_EQ(quiet.result.dump(), builtin.result.dump());
+}
+
+TEST(Studies, BuiltinProblemsListed) {
+  const auto list = builtin_problems();
+  EXPECT_EQ(list.size(), builtin_files_under("problems/").size());
+  for (const auto& p : list) {
+    EXPECT_FALSE(p.name.empty());
+    EXPECT_EQ(p.name.find('/'), std::string::npos) << p.name;
+    EXPECT_TRUE(p.compare_with_paper) << p.name << ": every built-in problem is a paper problem";
+    EXPECT_FALSE(p.description.empty()) << p.name;
+  }
+}

@@ -59,12 +59,13 @@ void run_climb(const ClimbOptionsCli& o) {
 void setup_climb(CLI::App& app) {
   auto opt = std::make_shared<ClimbOptionsCli>();
   auto* sub = app.add_subcommand("climb", "SWhegPro3 wheel climbing a stair without slip: trajectory CSV");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
-  sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
-  sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kPositiveFinite);
-  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing (default: until the climb is steady, at most 150 steps)")->check(CLI::Range(1, 1000));
-  sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kStairTreadMm);
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
+  add_extension_option(*sub, opt->extension_mm);
+  sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kWheelbaseMm);
+  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing (default: until the climb is steady, at most 150 steps)")
+      ->check(whole_number_in(1, kMaxClimbSteps));
+  add_contact_option(*sub, opt->contact, "Contact model");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);

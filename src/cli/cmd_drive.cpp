@@ -50,8 +50,8 @@ void setup_drive(CLI::App& app) {
   auto opt = std::make_shared<DriveOptions>();
   auto* sub = app.add_subcommand("drive", "Wheeled-mode joint speeds and turning radius (differential drive)");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--v", opt->v_m_s, "Forward speed, m/s")->required()->check(kFinite);
-  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(kFinite);
+  sub->add_option("--v", opt->v_m_s, "Forward speed, m/s")->required()->check(number_in("a speed", -100, 100, "m/s", true));
+  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(number_in("a yaw rate", -1000, 1000, "rad/s", true));
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_drive(*opt); });
 }

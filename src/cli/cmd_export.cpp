@@ -57,9 +57,9 @@ void run_export_mjcf(const ExportMjcfOptions& o) {
     print_json(j);
     return;
   }
-  std::cout << "wrote " << o.output << ": " << robot.name << ", wheelbase " << io::format_number(model.layout.wheelbase_mm)
-            << " mm, extension " << io::format_number(model.layout.extension_mm) << " mm, spoke outline within "
-            << io::format_number(model.layout.chain.max_deviation_mm, 3) << " mm\n";
+  std::cout << "wrote " << o.output << ": " << robot.name << ", wheelbase " << text_mm(model.layout.wheelbase_mm)
+            << " mm, extension " << text_mm(model.layout.extension_mm) << " mm, spoke outline within "
+            << text_mm(model.layout.chain.max_deviation_mm) << " mm\n";
 }
 }  // namespace
 
@@ -69,9 +69,9 @@ void setup_export(CLI::App& app) {
   auto opt = std::make_shared<ExportMjcfOptions>();
   auto* sub = ex->add_subcommand("mjcf", "One self-contained MuJoCo MJCF file of the robot, optionally with a staircase");
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
+  add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: the robot's hip_to_hip_mm)")
-      ->check(kPositiveFinite);
+      ->check(kWheelbaseMm);
   sub->add_option("--stair", opt->stair, "Staircase TREAD:RISER:STEPS (mm, mm, 0-20 steps)");
   sub->add_option("-o,--output", opt->output, "MJCF file to write (atomically)")->required();
   add_json_flag(*sub, opt->json);

@@ -36,7 +36,7 @@ void run_export_outline(const ExportOutlineOptions& o) {
   }
   std::cout << "wrote " << o.output << ": " << robot.name << " outline, " << outline.configuration << ", "
             << outline.arcs.size() << " arcs and " << outline.segments.size() << " segments, largest radius "
-            << io::format_number(outline.max_radius_mm()) << " mm\n";
+            << text_mm(outline.max_radius_mm()) << " mm\n";
 }
 }  // namespace
 
@@ -45,13 +45,12 @@ void setup_export_outline(CLI::App& export_app) {
   auto* sub = export_app.add_subcommand(
       "outline", "The exact wheel outline for CAD (arcs as arcs, mm, hub at the origin): SVG, DXF or CSV");
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("--extension", opt->extension_mm, "SWhegPro3 push-rod extension x, mm (default: fully opened)")
-      ->check(kFinite);
+  add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--rod", opt->rod_mm, "SWhegPro push-rod length of both half-rims, mm (default: closed)")
-      ->check(kPositiveFinite);
+      ->check(kLengthMm);
   sub->add_option("--format", opt->format, "svg, dxf or csv")
       ->required()
-      ->check(CLI::IsMember({"svg", "dxf", "csv"}));
+      ->check(one_of({"svg", "dxf", "csv"}));
   sub->add_option("-o,--output", opt->output, "File to write (atomically)")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_outline(*opt); });

@@ -80,7 +80,9 @@ void run_gait(const GaitOptions& o) {
   std::array<double, 6> offsets_s{};
   for (std::size_t k = 0; k < 6; ++k) offsets_s[k] = phases[k] * o.period_s;
   const double n = std::round(o.period_s * o.rate_hz);
-  if (n < 2 || n > 1e7) throw InputError("--rate-hz: one period must hold between 2 and 1e7 samples");
+  if (n < 2 || n > static_cast<double>(kMaxGaitSamples))
+    throw InputError("--rate-hz: one period must hold between 2 and " + std::to_string(kMaxGaitSamples) +
+                     " samples (the limit), got " + io::format_number(n, 10));
   const auto samples = static_cast<std::size_t>(n);
 
   if (o.json) {
@@ -108,16 +110,16 @@ void setup_gait(CLI::App& app) {
   auto opt = std::make_shared<GaitOptions>();
   auto* sub = app.add_subcommand("gait", "Clock-driven leg trajectories of a legged gait (table for firmware)");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--gait", opt->gait, "Gait")->check(CLI::IsMember({"tripod", "ripple"}))->capture_default_str();
+  sub->add_option("--gait", opt->gait, "Gait")->check(one_of({"tripod", "ripple"}))->capture_default_str();
   sub->add_option("--mode", opt->mode, "Leg mode: rhex (one leg per turn) or swheg (two S-leg halves)")
-      ->check(CLI::IsMember({"rhex", "swheg"}))->capture_default_str();
-  sub->add_option("--period-s", opt->period_s, "Gait period T_c, s")->required()->check(kPositiveFinite);
-  sub->add_option("--stance-s", opt->stance_s, "Stance time t_s, s (0 < t_s < T_c)")->required()->check(kPositiveFinite);
-  sub->add_option("--theta-s-deg", opt->theta_s_deg, "Touchdown angle theta_s, deg (0 = straight down)")->required()->check(kFinite);
-  sub->add_option("--theta-f-deg", opt->theta_f_deg, "Lift-off angle theta_f, deg")->required()->check(kFinite);
-  sub->add_option("--rate-hz", opt->rate_hz, "Table sample rate")->check(kPositiveFinite)->capture_default_str();
-  sub->add_option("--format", opt->format, "csv, json, c-header or ros2-yaml")
-      ->check(CLI::IsMember({"csv", "json", "c-header", "ros2-yaml"}))->capture_default_str();
+      ->check(one_of({"rhex", "swheg"}))->capture_default_str();
+  sub->add_option("--period-s", opt->period_s, "Gait period T_c, s")->required()->check(number_in("a period", 0, 3600, "s"));
+  sub->add_option("--stance-s", opt->stance_s, "Stance time t_s, s (0 < t_s < T_c)")->required()->check(number_in("a stance time", 0, 3600, "s"));
+  sub->add_option("--theta-s-deg", opt->theta_s_deg, "Touchdown angle theta_s, deg (0 = straight down)")->required()->check(number_in("an angle", -360, 360, "deg", true));
+  sub->add_option("--theta-f-deg", opt->theta_f_deg, "Lift-off angle theta_f, deg")->required()->check(number_in("an angle", -360, 360, "deg", true));
+  sub->add_option("--rate-hz", opt->rate_hz, "Table sample rate, Hz (one period holds at most " + std::to_string(kMaxGaitSamples) + " samples)")
+      ->check(number_in("a sample rate", 0, 100000, "Hz"))->capture_default_str();
+  add_table_format_option(*sub, opt->format);
   sub->add_option("-o,--output", opt->output, "Output file (default: stdout), written atomically");
   sub->add_flag("--json", opt->json, "Print a JSON summary (duty factor, speeds, legs in stance) instead of the table");
   sub->callback([opt]() { run_gait(*opt); });

@@ -67,21 +67,20 @@ void run_plan(const PlanOptions& o) {
     print_json(j);
     return;
   }
-  using io::format_number;
-  std::cout << "stair " << format_number(o.tread_mm) << " x " << format_number(o.riser_mm) << " mm: type "
-            << j.at("type").get<std::string>() << ", slope " << format_number(j.at("slope_deg").get<double>(), 4)
+  std::cout << "stair " << text_mm(o.tread_mm) << " x " << text_mm(o.riser_mm) << " mm: type "
+            << j.at("type").get<std::string>() << ", slope " << text_deg(j.at("slope_deg").get<double>())
             << " deg\n";
   for (const auto& e : j.at("extensions")) {
     std::cout << "  " << e.at("objective").get<std::string>() << ": extension "
-              << format_number(e.at("extension_mm").get<double>(), 6) << " mm (" << e.at("status").get<std::string>()
+              << text_mm(e.at("extension_mm").get<double>()) << " mm (" << e.at("status").get<std::string>()
               << "), climb " << e.at("climb").at("status").get<std::string>();
     if (e.at("pitch").at("available").get<bool>())
-      std::cout << ", pitch RMSE " << format_number(e.at("pitch").at("pitch_rmse_deg").get<double>(), 4)
-                << " deg, Delta-J " << format_number(e.at("pitch").at("delta_J_deg").get<double>(), 4) << " deg";
+      std::cout << ", pitch RMSE " << text_deg(e.at("pitch").at("pitch_rmse_deg").get<double>())
+                << " deg, Delta-J " << text_deg(e.at("pitch").at("delta_J_deg").get<double>()) << " deg";
     std::cout << "\n";
   }
   if (wj.at("status") == "ok")
-    std::cout << "  wheelbase optimum " << format_number(wj.at("optimum").at("wheelbase_mm").get<double>(), 6)
+    std::cout << "  wheelbase optimum " << text_mm(wj.at("optimum").at("wheelbase_mm").get<double>())
               << " mm at the t-aim extension\n";
   else
     std::cout << "  wheelbase: " << wj.at("status").get<std::string>() << "\n";
@@ -93,8 +92,8 @@ void setup_plan(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "plan", "SWhegPro3 settings for one stair: extension per objective with its climb verdict and pitch, and the wheelbase optimum");
   sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm, at most 2000")->required()->check(kStairTreadMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
-  sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
+  add_contact_option(*sub, opt->contact, "Contact model");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);

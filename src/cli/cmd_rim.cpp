@@ -22,8 +22,8 @@ struct RimOptions {
 
 void print_constraints(const nlohmann::json& cs) {
   for (const auto& c : cs) {
-    std::cout << "  " << c["name"].get<std::string>() << " = " << io::format_number(c["value"].get<double>())
-              << " (" << c["sense"].get<std::string>() << " " << io::format_number(c["limit"].get<double>()) << ")"
+    std::cout << "  " << c["name"].get<std::string>() << " = " << text_number(c["value"].get<double>())
+              << " (" << c["sense"].get<std::string>() << " " << text_number(c["limit"].get<double>()) << ")"
               << (c["satisfied"].get<bool>() ? "" : " VIOLATED") << (c["active"].get<bool>() ? " active" : "") << "\n";
   }
 }
@@ -32,12 +32,12 @@ void run_optimize(const RimOptions& o) {
   const RimSetup s = load_rim_setup(o.problem);
   const nlohmann::json j = rim_optimize_json(s);
   if (o.json) return print_json(j);
-  std::cout << "optimum: compliant arc AC " << io::format_number(j["objective_mm"].get<double>()) << " mm, "
+  std::cout << "optimum: compliant arc AC " << text_mm(j["objective_mm"].get<double>()) << " mm, "
             << (j["feasible"].get<bool>() ? "feasible" : "INFEASIBLE") << "\n  design " << j["design"].dump() << "\n";
   print_constraints(j["constraints"]);
   const auto& p = j["paper_design_evaluation"];
   std::cout << "paper design: compliant arc AC "
-            << (p["objective_mm"].is_number() ? io::format_number(p["objective_mm"].get<double>()) : "n/a") << " mm, "
+            << (p["objective_mm"].is_number() ? text_mm(p["objective_mm"].get<double>()) : "n/a") << " mm, "
             << (p["feasible"].get<bool>() ? "feasible" : "infeasible") << "\n";
   print_constraints(p["constraints"]);
   const auto& sv = j["solver"];
@@ -53,7 +53,7 @@ void run_evaluate(const RimOptions& o) {
   const RimDesign d = parse_rim_design(root);
   const nlohmann::json j = rim_evaluate_json(s, d, o.design);
   if (o.json) return print_json(j);
-  std::cout << "compliant arc AC " << io::format_number(j["objective_mm"].get<double>()) << " mm, "
+  std::cout << "compliant arc AC " << text_mm(j["objective_mm"].get<double>()) << " mm, "
             << (j["feasible"].get<bool>() ? "feasible" : "infeasible") << "\n";
   print_constraints(j["constraints"]);
 }
@@ -77,8 +77,8 @@ void run_tradeoff(const RimOptions& o) {
   }
   if (o.json) return print_json(j);
   for (const auto& p : j["points"]) {
-    std::cout << "max radius " << io::format_number(p["max_radius_limit_mm"].get<double>()) << " mm: compliant arc "
-              << io::format_number(p["objective_mm"].get<double>()) << " mm, "
+    std::cout << "max radius " << text_mm(p["max_radius_limit_mm"].get<double>()) << " mm: compliant arc "
+              << text_mm(p["objective_mm"].get<double>()) << " mm, "
               << (p["feasible"].get<bool>() ? "feasible" : "infeasible") << ", " << p["status"].get<std::string>() << "\n";
   }
 }

@@ -32,7 +32,8 @@ double parse_rod(const std::string& text) {
   std::istringstream is(text);
   double v = 0;
   is >> v;
-  if (is.fail() || !is.eof() || !std::isfinite(v) || v <= 0)
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) || is.fail() || !is.eof() ||
+      !std::isfinite(v) || v <= 0 || v > kMaxLength_mm)
     throw InputError("--rod: expected a finite positive push-rod length in mm, got " + text);
   return v;
 }
@@ -42,16 +43,16 @@ void print_point(const nlohmann::json& j, bool json) {
     print_json(j);
     return;
   }
-  std::cout << "rod " << io::format_number(j["rod_mm"].get<double>()) << " mm: theta_trans "
-            << io::format_number(j["theta_trans_deg"].get<double>(), 6) << " deg, joint A ("
-            << io::format_number(j["joint_mm"][0].get<double>()) << ", "
-            << io::format_number(j["joint_mm"][1].get<double>()) << ") mm, "
+  std::cout << "rod " << text_mm(j["rod_mm"].get<double>()) << " mm: theta_trans "
+            << text_deg(j["theta_trans_deg"].get<double>()) << " deg, joint A ("
+            << text_mm(j["joint_mm"][0].get<double>()) << ", "
+            << text_mm(j["joint_mm"][1].get<double>()) << ") mm, "
             << j["status"].get<std::string>() << "\n";
 }
 
 void write_table(const RimAngleOptions& o, const Robot& robot) {
   const auto fmt = io::parse_table_format("--format", o.format);
-  const GridRange g = parse_grid_range("--rod", o.rod);
+  const GridRange g = parse_grid_range("--rod", o.rod, kMaxRimTableRows);
   const RimTriangle t = rim_triangle(robot);
   const auto range = assemblable_range(t);
   if (g.lo <= 0) throw InputError("--rod: expected positive push-rod lengths, got " + o.rod);
@@ -134,10 +135,11 @@ void setup_rim_angle(CLI::App& app) {
   add_robot_option(*sub, opt->robot, "swhegpro");
   sub->add_option("--rod", opt->rod, "Push-rod length, mm (with --table: LO:HI:STEP)");
   sub->add_option("--angle", opt->angle_deg, "Target opening theta_trans, deg: prints the rod length")
-      ->check(kFinite)
+      ->check(number_in("an angle", -360, 360, "deg", true))
       ->each([opt](const std::string&) { opt->has_angle = true; });
   sub->add_flag("--table", opt->table, "Write a table over --rod LO:HI:STEP");
-  sub->add_option("--format", opt->format, "Table format: csv, json, c-header, ros2-yaml")->capture_default_str();
+  add_table_format_option(*sub, opt->format);
+  sub->footer("Limits: at most " + std::to_string(kMaxRimTableRows) + " table rows (docs/formats.md, \"Limits\").");
   sub->add_option("-o,--output", opt->out, "Table output file (written atomically; CSV also writes FILE.meta.json)");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_rim_angle(*opt); });

@@ -32,7 +32,6 @@ void run_rod_length(const RodLengthOptions& o) {
   const Pro3Interval iv = robot_pro3_interval(robot, "--robot");
   const RodLengthResult r = solve_rod_length(*robot.pro3, iv, o.tread_mm, o.riser_mm);
   const ExtensionChoice ch = choose_extension(robot, o.tread_mm, o.riser_mm, objective, model, o.friction);
-  using io::format_number;
   if (o.json) {
     nlohmann::json j = objective == RodObjective::TAim ? rod_length_to_json(r) : nlohmann::json::object();
     if (objective != RodObjective::TAim) {
@@ -50,17 +49,17 @@ void run_rod_length(const RodLengthOptions& o) {
     print_json(j);
     return;
   }
-  std::cout << "stair " << format_number(o.tread_mm) << " x " << format_number(o.riser_mm) << " mm, objective "
-            << to_string(objective) << ": extension " << format_number(ch.extension_mm, 9) << " mm, status "
+  std::cout << "stair " << text_mm(o.tread_mm) << " x " << text_mm(o.riser_mm) << " mm, objective "
+            << to_string(objective) << ": extension " << text_mm(ch.extension_mm) << " mm, status "
             << ch.status << "; climb " << ch.climb.status;
   if (!ch.climb.reason.empty()) std::cout << " (" << ch.climb.reason << ")";
-  std::cout << ", riser contacts " << ch.climb.riser_contacts << ", slip " << format_number(ch.climb.slip_mm, 3)
-            << " mm, least riser clearance " << format_number(ch.climb.least_clearance_mm, 3) << " mm\n";
+  std::cout << ", riser contacts " << ch.climb.riser_contacts << ", slip " << text_mm(ch.climb.slip_mm)
+            << " mm, least riser clearance " << text_mm(ch.climb.least_clearance_mm) << " mm\n";
   if (objective == RodObjective::TAim)
-    std::cout << "  T_Aim " << format_number(r.target_span_mm) << " mm, rod " << format_number(r.rod_length_mm, 9)
-              << " mm, residual " << format_number(r.residual_mm, 3) << " mm; dx/dtread "
-              << format_number(r.d_extension_d_tread) << ", dx/driser " << format_number(r.d_extension_d_riser)
-              << " mm/mm; valid extension [" << format_number(iv.lo_mm) << ", " << format_number(iv.hi_mm) << "] mm; ";
+    std::cout << "  T_Aim " << text_mm(r.target_span_mm) << " mm, rod " << text_mm(r.rod_length_mm)
+              << " mm, residual " << text_mm(r.residual_mm) << " mm; dx/dtread "
+              << text_number(r.d_extension_d_tread) << ", dx/driser " << text_number(r.d_extension_d_riser)
+              << " mm/mm; valid extension " << extension_range_text(robot) << "; ";
   else
     std::cout << "  ";
   std::cout << ch.solver.algorithm << ": " << ch.solver.evaluations << " evaluations, "
@@ -71,13 +70,15 @@ void run_rod_length(const RodLengthOptions& o) {
 void setup_rod_length(CLI::App& app) {
   auto opt = std::make_shared<RodLengthOptions>();
   auto* sub = app.add_subcommand("rod-length", "SWhegPro3 push-rod extension for one stair, and whether the wheel climbs there");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L_s), mm")->required()->check(kLengthMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H_s), mm")->required()->check(kLengthMm);
+  sub->footer([] { return extension_range_note(); });
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L_s), mm")->required()->check(kStairTreadMm);
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H_s), mm")->required()->check(kStairRiserMm);
   sub->add_option("--objective", opt->objective,
                   "t-aim (the paper's T(x) = T_Aim), clearance (largest least spoke-riser clearance among the "
                   "extensions that climb) or pitch (smallest body-pitch RMSE over a steady cycle)")
+      ->check(one_of({"t-aim", "clearance", "pitch"}))
       ->capture_default_str();
-  sub->add_option("--contact", opt->contact, "Contact model of the climb check: friction (default) or rigid")->capture_default_str();
+  add_contact_option(*sub, opt->contact, "Contact model of the climb check");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);

@@ -25,7 +25,11 @@ void run_run(const RunOptions& o) {
     claims.push_back(claim_to_json(c));
     passed += c.pass ? 1 : 0;
   }
-  nlohmann::json doc = {{"problem", o.problem}, {"result", out.result}, {"claims", claims}};
+  nlohmann::json doc = {{"problem", o.problem},
+                        {"result", out.result},
+                        {"compared_with_paper", out.compared_with_paper},
+                        {"paper_comparison", out.paper_comparison},
+                        {"claims", claims}};
   if (!o.out_dir.empty()) {
     io::write_file_atomic(o.out_dir + "/result.json", io::dump_json(doc));
   }
@@ -36,9 +40,10 @@ void run_run(const RunOptions& o) {
     if (!out.claims.empty()) std::cout << ", " << passed << " of " << out.claims.size() << " paper claims pass";
     if (!o.out_dir.empty()) std::cout << "; wrote " << o.out_dir << "/result.json";
     std::cout << "\n";
+    if (!out.compared_with_paper) std::cout << "  paper comparison: " << out.paper_comparison << "\n";
     for (const auto& c : out.claims) {
       std::cout << "  " << (c.pass ? "pass " : "FAIL ") << c.id << ": computed "
-                << c.computed_value.dump() << ", paper " << c.paper_value.dump() << "\n";
+                << text_json(c.computed_value) << ", paper " << text_json(c.paper_value) << "\n";
     }
   }
 }
@@ -48,7 +53,8 @@ void setup_run(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   auto* sub = app.add_subcommand("run", "Run one study described by a problem file");
   sub->add_option("problem", opt->problem,
-                  "Problem file (JSON), or the name of a built-in problem")->required();
+                  "Problem file (JSON), or the name of a built-in problem (`wheelleg problems` lists them; "
+                  "names work from any directory)")->required();
   sub->add_option("--out", opt->out_dir, "Folder to write result.json (and study files) into");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_run(*opt); });

@@ -51,15 +51,15 @@ void setup_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Dynamic stair climb in MuJoCo at a constant commanded wheel speed");
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm, at most 10000")->required()->check(kLengthMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm, at most 1000")->required()->check(kLengthMm);
-  sub->add_option("--steps", opt->steps, "Stair steps (risers), 1 to 20")->check(CLI::Range(1, sim::kMaxStairSteps))->capture_default_str();
-  sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
-  sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: hip_to_hip_mm)")->check(kPositiveFinite);
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(number_in("a stair tread", 0, 10000, "mm"));
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
+  sub->add_option("--steps", opt->steps, "Stair steps (risers), 1 to 20")->check(whole_number_in(1, sim::kMaxStairSteps))->capture_default_str();
+  add_extension_option(*sub, opt->extension_mm);
+  sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: hip_to_hip_mm)")->check(kWheelbaseMm);
   sub->add_option("--speed", opt->speed_rad_s, "Commanded wheel speed, rad/s (default: the robot file's; at most the motors' no-load speed)")
-      ->check(kPositiveFinite);
+      ->check(number_in("a wheel speed", 0, 1000, "rad/s"));
   sub->add_option("--duration", opt->duration_s, "Longest simulated time, s (default 60, at most 120); the run ends at its status")
-      ->check(kPositiveFinite);
+      ->check(number_in("a duration", 0, 120, "s"));
   sub->add_option("--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz (written atomically)");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_simulate(*opt); });

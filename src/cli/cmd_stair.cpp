@@ -24,8 +24,8 @@ void run_stair(const StairOptions& o) {
     print_json({{"tread_mm", s.tread_mm}, {"riser_mm", s.riser_mm}, {"slope_deg", slope_deg},
                 {"type", type}});
   } else {
-    std::cout << "stair " << io::format_number(s.tread_mm) << " x " << io::format_number(s.riser_mm)
-              << " mm: slope " << io::format_number(slope_deg, 4) << " deg, type " << type << "\n";
+    std::cout << "stair " << text_mm(s.tread_mm) << " x " << text_mm(s.riser_mm)
+              << " mm: slope " << text_deg(slope_deg) << " deg, type " << type << "\n";
   }
 }
 }  // namespace
@@ -33,8 +33,8 @@ void run_stair(const StairOptions& o) {
 void setup_stair(CLI::App& app) {
   auto opt = std::make_shared<StairOptions>();
   auto* sub = app.add_subcommand("stair", "Slope and A/B/C type of a stair");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kStairTreadMm);
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_stair(*opt); });
 }

@@ -32,6 +32,8 @@ constexpr std::size_t kMinSweepPoints = 50;
 void run_wheelbase(const WheelbaseOptions& o) {
   const Robot robot = load_robot_option(o.robot);
   const Pro3Wheel wheel = pro3_wheel_for(robot, o.extension_mm);
+  if (o.min_mm && o.max_mm && !(*o.max_mm > *o.min_mm))
+    throw InputError("--max: " + text_mm(*o.max_mm) + " mm must be above --min " + text_mm(*o.min_mm) + " mm");
   // Range checks, naming the flags (the library's defaults fill what is not given).
   const double bound = wheelbase_lower_bound_mm(wheel);
   const double lo = o.min_mm.value_or(bound);
@@ -46,13 +48,15 @@ void run_wheelbase(const WheelbaseOptions& o) {
   // The study's own step is 1 mm; a range too short for 50 points at 1 mm gets a finer one.
   const double step = o.step_mm.value_or(std::min(1.0, (hi - lo) / static_cast<double>(kMinSweepPoints - 1)));
   const double n = std::floor((hi - lo) / step + 1e-9) + 1;
+  // Fewer than 50 points is the user's choice when they set the step: a warning, not a refusal.
   if (n < static_cast<double>(kMinSweepPoints))
-    throw InputError("--step: " + io::format_number(step) + " mm gives " +
-                     io::format_number(n) + " sweep points over [" + io::format_number(lo) +
-                     ", " + io::format_number(hi) + "] mm; at least 50 are needed");
-  if (n > 1e6)
-    throw InputError(std::string(o.step_mm ? "--step" : "--max") + ": too many sweep points (" + io::format_number(n) +
-                     " over [" + io::format_number(lo) + ", " + io::format_number(hi) + "] mm; at most 1e6)");
+    std::cerr << "wheelleg: warning: --step: " << text_mm(step) << " mm gives " << io::format_number(n)
+              << " sweep points over [" << text_mm(lo) << ", " << text_mm(hi)
+              << "] mm (fewer than 50: the optimum is located more coarsely)\n";
+  if (n > static_cast<double>(kMaxSweepPoints))
+    throw InputError(std::string(o.step_mm ? "--step" : "--max") + ": " + io::format_number(n) + " sweep points over [" +
+                     text_mm(lo) + ", " + text_mm(hi) + "] mm, more than the limit of " +
+                     std::to_string(kMaxSweepPoints) + " (a larger --step or a shorter --min/--max range)");
   WheelbaseRequest req;
   req.tread_mm = o.tread_mm;
   req.riser_mm = o.riser_mm;
@@ -75,11 +79,11 @@ void run_wheelbase(const WheelbaseOptions& o) {
     std::cout << j.at("status").get<std::string>() << ": " << j.at("reason").get<std::string>() << "\n";
     return;
   }
-  std::cout << "optimum wheelbase " << io::format_number(study.optimum.wheelbase_mm, 6)
-            << " mm: RMSE " << io::format_number(study.optimum.rmse_mm, 4) << " mm, pitch RMSE "
-            << io::format_number(study.optimum.pitch_rmse_deg, 4) << " deg (" << study.sweep.size()
-            << " sweep points over [" << io::format_number(study.lo_mm) << ", "
-            << io::format_number(study.hi_mm) << "] mm; " << study.solver.status << ", "
+  std::cout << "optimum wheelbase " << text_mm(study.optimum.wheelbase_mm)
+            << " mm: RMSE " << text_mm(study.optimum.rmse_mm) << " mm, pitch RMSE "
+            << text_deg(study.optimum.pitch_rmse_deg) << " deg (" << study.sweep.size()
+            << " sweep points over [" << text_mm(study.lo_mm) << ", "
+            << text_mm(study.hi_mm) << "] mm; " << study.solver.status << ", "
             << study.solver.evaluations << " evaluations)\n";
 }
 }  // namespace
@@ -88,14 +92,18 @@ void setup_wheelbase(CLI::App& app) {
   auto opt = std::make_shared<WheelbaseOptions>();
   auto* sub = app.add_subcommand("wheelbase",
                                  "SWhegPro3 wheelbase minimising the body-centre RMSE while climbing a stair");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
-  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
-  sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
-  sub->add_option("--min", opt->min_mm, "Smallest wheelbase, mm (default: two maximum wheel radii)")->check(kPositiveFinite);
-  sub->add_option("--max", opt->max_mm, "Largest wheelbase, mm (default: min + sqrt(L^2 + H^2))")->check(kPositiveFinite);
-  sub->add_option("--step", opt->step_mm, "Sweep step, mm (default: 1, finer when the range holds fewer than 50 points)")->check(kPositiveFinite);
-  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps (default: until the climb is steady, at most 150)")->check(CLI::Range(1, 1000));
-  sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kStairTreadMm);
+  sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
+  add_extension_option(*sub, opt->extension_mm);
+  sub->add_option("--min", opt->min_mm, "Smallest wheelbase, mm (default: two maximum wheel radii)")->check(kWheelbaseMm);
+  sub->add_option("--max", opt->max_mm, "Largest wheelbase, mm (default: min + sqrt(L^2 + H^2))")->check(kWheelbaseMm);
+  sub->add_option("--step", opt->step_mm,
+                  "Sweep step, mm (default: 1, finer when the range holds fewer than 50 points; at most " +
+                      std::to_string(kMaxSweepPoints) + " points)")
+      ->check(number_in("a sweep step", 0, 1000, "mm"));
+  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps (default: until the climb is steady, at most 150)")
+      ->check(whole_number_in(1, kMaxClimbSteps));
+  add_contact_option(*sub, opt->contact, "Contact model");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);

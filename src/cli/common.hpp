@@ -2,7 +2,10 @@
 // Shared CLI plumbing: option helpers, validators and output. Subcommands live in
 // cmd_*.cpp, one file each, with an options struct, a setup function and a run function
 // that only calls the library (the CLI11 subcom_in_files pattern).
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -25,8 +28,69 @@ inline constexpr double kMaxStairTread_mm = 2000;
 /// A stair tread: finite, 0 < v <= kMaxStairTread_mm.
 extern const CLI::Validator kStairTreadMm;
 
+/// A stair riser: finite, 0 < v <= kMaxStairRiser_mm. A riser above a metre is no stair.
+inline constexpr double kMaxStairRiser_mm = 1000;
+extern const CLI::Validator kStairRiserMm;
+/// A wheelbase: finite, 0 < v <= kMaxWheelbase_mm (3 m: several body lengths of either robot).
+inline constexpr double kMaxWheelbase_mm = 3000;
+extern const CLI::Validator kWheelbaseMm;
+/// A number in (lo, hi] (or [lo, hi] when `lo_closed`), in `unit`: "expected <what> in (lo, hi]
+/// unit, got X". The help shows the range.
+CLI::Validator number_in(const std::string& what, double lo, double hi, const std::string& unit, bool lo_closed = false);
+/// A whole number in [lo, hi]; the help shows the range.
+CLI::Validator whole_number_in(long lo, long hi);
+/// One of `choices`; the help lists them ({a,b,c}).
+CLI::Validator one_of(const std::vector<std::string>& choices);
+
+// ---- limits of the loops a command line can ask for (docs/formats.md, "Limits") --------
+/// Wheelbase sweep points (wheelbase --min/--max/--step).
+inline constexpr std::size_t kMaxSweepPoints = 20000;
+/// Cells of a rod-table grid (tread points x riser points) without climb verdicts.
+inline constexpr std::size_t kMaxRodTableCells = 1000000;
+/// Rows of a rim-angle table.
+inline constexpr std::size_t kMaxRimTableRows = 100000;
+/// Samples of a gait table (one period at --rate-hz).
+inline constexpr std::size_t kMaxGaitSamples = 1000000;
+/// Stair steps of one climb (climb/wheelbase --steps).
+inline constexpr long kMaxClimbSteps = 1000;
+
+// ---- text output ------------------------------------------------------------------------
+/// Text output rounds lengths to 0.001 mm and angles to 0.01 deg (what the models support);
+/// `wheelleg --full-precision ...` prints every digit. --json always keeps full precision.
+void set_full_precision(bool full);
+/// A length for text output, mm: "46.862".
+std::string text_mm(double v_mm);
+/// An angle for text output, deg: "12.35".
+std::string text_deg(double v_deg);
+/// Any other number for text output: 4 significant digits ("0.6237").
+std::string text_number(double v);
+/// A JSON value for text output: numbers through text_number, the rest as JSON.
+std::string text_json(const nlohmann::json& v);
+
+/// The closest of `candidates` to `given` (prefix or small edit distance), or "".
+std::string closest_name(const std::string& given, const std::vector<std::string>& candidates);
+/// Checks the words of the command line against `app` before CLI11 parses them: unknown
+/// subcommands and options (with the closest valid name), a flag given twice, a missing
+/// value, `--flag=` with nothing after it, values with a leading or trailing space.
+/// Throws InputError naming the subcommand or flag.
+void check_command_line(const CLI::App& app, int argc, char** argv);
+/// A message naming the flag and what was expected, for a CLI11 error that
+/// check_command_line let through.
+std::string explain_parse_error(const CLI::App& app, const CLI::ParseError& e);
+
 /// Adds `--robot NAME|FILE` with a default of `default_robot`.
 CLI::Option* add_robot_option(CLI::App& sub, std::string& target, const std::string& default_robot);
+/// Adds `--extension MM` (SWhegPro3 push-rod extension); the help states the valid range.
+CLI::Option* add_extension_option(CLI::App& sub, std::optional<double>& target);
+/// The valid push-rod extension range of `robot`, "[lo, hi] mm": the one fact that rod-length,
+/// climb, wheelbase, their --help and the extension checks all show.
+std::string extension_range_text(const Robot& robot);
+/// "Valid extension (built-in swhegpro3): [lo, hi] mm ..." for --help footers.
+std::string extension_range_note();
+/// Adds `--contact friction|rigid`.
+CLI::Option* add_contact_option(CLI::App& sub, std::string& target, const std::string& what);
+/// Adds `--format csv|json|c-header|ros2-yaml` (table formats); the help lists the choices.
+CLI::Option* add_table_format_option(CLI::App& sub, std::string& target);
 /// Adds `--json`.
 CLI::Option* add_json_flag(CLI::App& sub, bool& target);
 
@@ -45,13 +109,15 @@ void print_json(const nlohmann::json& j);
 void set_command_line(int argc, char** argv);
 const std::string& command_line();
 
-/// A LO:HI:STEP range given to a flag; bad text, LO > HI or STEP <= 0 throw InputError naming `flag`.
+/// A LO:HI:STEP range given to a flag. Throws InputError naming `flag` for bad text (spaces
+/// included), LO > HI, STEP <= 0, more than `max_points` points, and a range whose points do
+/// not land on HI: then the message offers the nearest ranges that do.
 struct GridRange {
   double lo = 0, hi = 0, step = 0;
-  std::size_t count = 0;   ///< floor((hi - lo) / step + 1e-9) + 1 points, from lo
-  double at(std::size_t i) const { return lo + step * static_cast<double>(i); }
+  std::size_t count = 0;   ///< (hi - lo) / step + 1 points, from lo; the last is hi
+  double at(std::size_t i) const { return i + 1 == count ? hi : lo + step * static_cast<double>(i); }
 };
-GridRange parse_grid_range(const std::string& flag, const std::string& text);
+GridRange parse_grid_range(const std::string& flag, const std::string& text, std::size_t max_points);
 
 // Subcommand setup functions, one per cmd_*.cpp.
 void setup_stair(CLI::App& app);
@@ -73,5 +139,6 @@ void setup_export(CLI::App& app);
 /// `export outline`, added under the `export` subcommand (cmd_export_outline.cpp).
 void setup_export_outline(CLI::App& export_app);
 void setup_simulate(CLI::App& app);
+void setup_problems(CLI::App& app);
 
 }  // namespace wheelleg::cli

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +20,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("wheelleg ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough(false);
+  // A global switch, accepted anywhere on the line and removed before parsing.
+  app.add_flag("--full-precision",
+               "Print every digit in text output (default: 0.001 mm, 0.01 deg; --json always keeps full precision)");
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::string(argv[i]) == "--full-precision") {
+      cli::set_full_precision(true);
+      continue;
+    }
+    args.push_back(argv[i]);
+  }
+  const int nargs = static_cast<int>(args.size());
 
   cli::setup_stair(app);
   cli::setup_specific_resistance(app);
@@ -37,15 +50,17 @@ int main(int argc, char** argv) {
   cli::setup_rim(app);
   cli::setup_export(app);
   cli::setup_simulate(app);
+  cli::setup_problems(app);
 
   try {
     // Fault injection for the end-to-end test of the internal-failure path (exit 1).
     if (const char* fault = std::getenv("WHEELLEG_FAULT_INJECT"); fault && std::string(fault) == "internal")
       app.parse_complete_callback([] { throw std::logic_error("injected internal fault"); });
-    app.parse(argc, argv);
+    cli::check_command_line(app, nargs, args.data());
+    app.parse(nargs, args.data());
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "wheelleg: " << e.what() << "\n";
+    std::cerr << "wheelleg: " << cli::explain_parse_error(app, e) << "\n";
     return kExitInput;
   } catch (const InputError& e) {
     std::cerr << "wheelleg: " << e.what() << "\n";

@@ -73,6 +73,12 @@ CycleGaps mean_cycle_gap(const std::vector<double>& J, std::size_t period) {
 
 std::optional<std::size_t> estimate_period_samples(const std::vector<double>& x, std::size_t min_lag,
                                                    std::size_t max_lag) {
+  const auto e = estimate_period(x, min_lag, max_lag);
+  if (!e) return std::nullopt;
+  return e->period_samples;
+}
+
+std::optional<PeriodEstimate> estimate_period(const std::vector<double>& x, std::size_t min_lag, std::size_t max_lag) {
   const std::size_t n = x.size();
   if (n < 4 || min_lag < 1) return std::nullopt;
   max_lag = std::min(max_lag, n / 2);
@@ -99,7 +105,7 @@ std::optional<std::size_t> estimate_period_samples(const std::vector<double>& x,
     }
   }
   for (std::size_t k : peaks)
-    if (ac[k] >= 0.9 * best_v) return k;
+    if (ac[k] >= 0.9 * best_v) return PeriodEstimate{k, std::min(1.0, ac[k])};
   return std::nullopt;
 }
 

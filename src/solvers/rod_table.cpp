@@ -65,6 +65,60 @@ void validate_rod_table_spec(const RodTableSpec& spec) {
                      " x " + std::to_string(spec.riser.count) + " points, more than the limit of 1e8 cells");
 }
 
+namespace {
+/// One cell of the grid: corner values and the map from (u, v) in [0, 1]^2 to the stair.
+struct Cell {
+  const SpanInverse* inv;
+  double t0, dt, r0, dr;
+  double c00, c10, c01, c11;  // values at (t0, r0), (t0 + dt, r0), (t0, r0 + dr), (t0 + dt, r0 + dr)
+};
+/// |bilinear interpolant - exact solve| at (u, v); `ok` = the exact solve has status ok.
+double cell_error(const Cell& c, double u, double v, bool& ok) {
+  RodStatus st;
+  const double f = c.inv->extension_for_stair(c.t0 + u * c.dt, c.r0 + v * c.dr, st);
+  ok = st == RodStatus::Ok;
+  const double b = (1 - u) * (1 - v) * c.c00 + u * (1 - v) * c.c10 + (1 - u) * v * c.c01 + u * v * c.c11;
+  return std::fabs(b - f);
+}
+/// The largest error over the whole cell: a (kLattice + 1)^2 lattice (edges, edge midpoints,
+/// interior; the corners are exact) and a compass search from the largest lattice value,
+/// halving its step down to 1e-4 of the cell. `reach` collects the error at points whose
+/// exact solve is ok, when `corners_ok`.
+void cell_max(const Cell& c, bool corners_ok, BilinearError& err) {
+  constexpr int kLattice = 4;
+  const bool along_t = c.dt != 0, along_r = c.dr != 0;
+  double best = -1, bu = 0.5, bv = 0.5;
+  auto visit = [&](double u, double v) {
+    bool ok = false;
+    const double e = cell_error(c, u, v, ok);
+    if (corners_ok && ok && e > err.max_reachable_mm) err.max_reachable_mm = e;
+    if (e > best) best = e, bu = u, bv = v;
+    return e;
+  };
+  for (int a = 0; a <= (along_t ? kLattice : 0); ++a)
+    for (int b = 0; b <= (along_r ? kLattice : 0); ++b) {
+      const bool corner = (!along_t || a == 0 || a == kLattice) && (!along_r || b == 0 || b == kLattice);
+      if (corner) continue;
+      visit(along_t ? double(a) / kLattice : 0.0, along_r ? double(b) / kLattice : 0.0);
+    }
+  for (double h = 0.5 / kLattice; h >= 1e-4; ) {
+    bool moved = false;
+    const double u0 = bu, v0 = bv;
+    for (int du = -1; du <= 1; ++du)
+      for (int dv = -1; dv <= 1; ++dv) {
+        if ((du == 0 && dv == 0) || (!along_t && du != 0) || (!along_r && dv != 0)) continue;
+        const double u = std::clamp(u0 + du * h, 0.0, 1.0), v = std::clamp(v0 + dv * h, 0.0, 1.0);
+        const double before = best;
+        visit(u, v);
+        moved = moved || best > before;
+      }
+    if (!moved) h *= 0.5;
+  }
+  ++err.cells;
+  if (best > err.max_mm) err.max_mm = best, err.at_tread_mm = c.t0 + bu * c.dt, err.at_riser_mm = c.r0 + bv * c.dr;
+}
+}  // namespace
+
 BilinearError rod_table_bilinear_error(const SpanInverse& inv, const RodTableSpec& spec) {
   BilinearError err;
   const std::size_t nt = spec.tread.count, nr = spec.riser.count;
@@ -88,19 +142,16 @@ BilinearError rod_table_bilinear_error(const SpanInverse& inv, const RodTableSpe
       }
       const std::vector<double>& lower = nt > 1 ? prev : cur;
       const std::vector<char>& lower_ok = nt > 1 ? prev_ok : cur_ok;
-      const double mt = nt > 1 ? spec.tread.origin_mm + spec.tread.step_mm * (static_cast<double>(i) - 0.5) : t;
       const std::size_t ncell = nr > 1 ? npts - 1 : 1;
       for (std::size_t q = 0; q < ncell; ++q) {
         const std::size_t q1 = nr > 1 ? q + 1 : q;
-        const double mr = nr > 1 ? spec.riser.origin_mm + spec.riser.step_mm * (static_cast<double>(j0 + q) + 0.5)
-                                 : spec.riser.at(0);
-        const double exact = inv.extension_for_stair(mt, mr, st);
-        const double interp = 0.25 * (lower[q] + lower[q1] + cur[q] + cur[q1]);
-        const double e = std::fabs(interp - exact);
-        ++err.cells;
-        if (e > err.max_mm) err.max_mm = e, err.at_tread_mm = mt, err.at_riser_mm = mr;
-        const bool all_ok = st == RodStatus::Ok && lower_ok[q] && lower_ok[q1] && cur_ok[q] && cur_ok[q1];
-        if (all_ok && e > err.max_reachable_mm) err.max_reachable_mm = e;
+        Cell c{&inv,
+               nt > 1 ? spec.tread.at(i - 1) : t,
+               nt > 1 ? spec.tread.step_mm : 0.0,
+               spec.riser.at(j0 + q),
+               nr > 1 ? spec.riser.step_mm : 0.0,
+               lower[q], cur[q], lower[q1], cur[q1]};
+        cell_max(c, lower_ok[q] && lower_ok[q1] && cur_ok[q] && cur_ok[q1], err);
       }
       std::swap(prev, cur), std::swap(prev_ok, cur_ok);
     }

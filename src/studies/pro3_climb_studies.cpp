@@ -1,5 +1,6 @@
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,7 @@
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/solvers/max_step.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -51,15 +53,55 @@ const Pro3Linkage& require_pro3(const Robot& robot) {
   return *robot.pro3;
 }
 
+ExtensionRange valid_extension_range(const Robot& robot) {
+  const Pro3Linkage& k = require_pro3(robot);
+  const Pro3Interval iv = robot_pro3_interval(robot, "--robot");
+  auto wheel_ok = [&](double x) {
+    try {
+      (void)make_pro3_wheel(k, x);
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
+  };
+  ExtensionRange r{iv.lo_mm, iv.hi_mm};
+  if (!wheel_ok(r.hi_mm)) throw InputError("--robot: robot \"" + robot.name + "\": no wheel at the fully opened extension");
+  if (!wheel_ok(r.lo_mm)) {
+    double a = r.lo_mm, b = r.hi_mm;
+    for (int i = 0; i < 60; ++i) {
+      const double m = 0.5 * (a + b);
+      (wheel_ok(m) ? b : a) = m;
+    }
+    r.lo_mm = std::min(r.hi_mm, std::ceil(b * 1000.0 - 1e-9) / 1000.0);
+    if (!wheel_ok(r.lo_mm)) r.lo_mm = b;
+  }
+  return r;
+}
+
+std::string extension_range_text(const ExtensionRange& r) {
+  auto mm = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    std::string s = buf;
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+    return s == "-0" ? std::string("0") : s;
+  };
+  return "[" + mm(r.lo_mm) + ", " + mm(r.hi_mm) + "] mm";
+}
+
 Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
                          const std::string& flag) {
   const Pro3Linkage& k = require_pro3(robot);
   const double x = extension_mm.value_or(k.stroke_max_mm);
-  if (!std::isfinite(x) || x < k.stroke_min_mm || x > k.stroke_max_mm) {
-    std::ostringstream os;
-    os << flag << ": expected an extension in the push-rod stroke (" << k.stroke_min_mm
-       << ", " << k.stroke_max_mm << "] mm, got " << x;
-    throw InputError(os.str());
+  if (extension_mm) {
+    const ExtensionRange r = valid_extension_range(robot);
+    if (!std::isfinite(x) || x < r.lo_mm || x > r.hi_mm) {
+      std::ostringstream os;
+      os << flag << ": " << x << " mm is outside the valid extension range " << extension_range_text(r)
+         << " of robot \"" << robot.name << "\"";
+      throw InputError(os.str());
+    }
   }
   try {
     return make_pro3_wheel(k, x);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include "wheelleg/errors.hpp"
@@ -31,6 +32,32 @@ const std::vector<StudyInfo>& study_registry() {
   return studies;
 }
 
+std::string paper_problem_like(const nlohmann::json& doc) {
+  if (!doc.is_object()) return "";
+  for (const auto& path : builtin_files_under("problems/")) {
+    const auto b = io::parse_json_text(builtin_file_or_throw(path), path);
+    if (b.value("compare_with_paper", false) && b.value("study", "") == doc.value("study", "") &&
+        b.value("robot", "") == doc.value("robot", "") && b.value("parameters", nlohmann::json()) == doc.value("parameters", nlohmann::json()))
+      return path.substr(std::string("problems/").size(), path.size() - std::string("problems/.json").size());
+  }
+  return "";
+}
+
+std::vector<BuiltinProblem> builtin_problems() {
+  std::vector<BuiltinProblem> list;
+  for (const auto& path : builtin_files_under("problems/")) {
+    const auto b = io::parse_json_text(builtin_file_or_throw(path), path);
+    BuiltinProblem p;
+    p.name = path.substr(std::string("problems/").size(), path.size() - std::string("problems/.json").size());
+    p.study = b.value("study", "");
+    p.robot = b.value("robot", "");
+    p.compare_with_paper = b.value("compare_with_paper", false);
+    p.description = b.value("description", "");
+    list.push_back(p);
+  }
+  return list;
+}
+
 Robot study_robot(const StudyContext& ctx, const std::string& default_name) {
   if (ctx.robot) return *ctx.robot;
   return io::load_robot(default_name);
@@ -39,7 +66,7 @@ Robot study_robot(const StudyContext& ctx, const std::string& default_name) {
 StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
                         const std::string& base_dir, const std::string& out_dir) {
   io::JsonNode root(doc, file);
-  root.only_keys({"schema", "study", "description", "robot", "parameters"});
+  root.only_keys({"schema", "study", "description", "robot", "compare_with_paper", "parameters"});
   root.at("schema").string_of({"wheelleg.problem/1"});
   if (root.has("description")) root.at("description").string();
   const std::string type = root.at("study").string();
@@ -67,7 +94,22 @@ StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
       root.at("robot").fail(e.what());
     }
   }
-  return info->run(root.at("parameters"), ctx);
+  StudyOutput out = info->run(root.at("parameters"), ctx);
+  // Paper verdicts only where the paper's numbers belong: the problem asks for them, and its
+  // study, robot and parameters are those of a built-in paper problem.
+  const bool asked = root.has("compare_with_paper") && root.at("compare_with_paper").boolean();
+  if (!asked) {
+    out.claims.clear();
+    out.paper_comparison = "not requested (the problem file has no \"compare_with_paper\": true)";
+  } else if (const std::string paper = paper_problem_like(doc); paper.empty()) {
+    out.claims.clear();
+    out.paper_comparison = "not applicable: the study, robot or parameters differ from every built-in paper "
+                           "problem, and the paper's numbers belong to those inputs";
+  } else {
+    out.compared_with_paper = true;
+    out.paper_comparison = "compared with the paper (inputs of the built-in problem " + paper + ")";
+  }
+  return out;
 }
 
 StudyOutput run_problem_file(const std::string& path_or_name, const std::string& out_dir) {
@@ -82,8 +124,17 @@ StudyOutput run_problem_file(const std::string& path_or_name, const std::string&
   if (auto text = builtin_file(builtin)) {
     return run_problem(io::parse_json_text(*text, builtin), builtin, "", out_dir);
   }
-  throw InputError("PROBLEM: \"" + path_or_name +
-                   "\" is neither a readable file nor a built-in problem name");
+  std::vector<std::string> names;
+  for (const auto& p : builtin_problems()) names.push_back(p.name);
+  // "problems/swhegpro_energy.json" typed outside the repository: the built-in of that name.
+  const std::string stem = std::filesystem::path(path_or_name).stem().string();
+  std::string hint;
+  if (std::find(names.begin(), names.end(), stem) != names.end() && stem != path_or_name)
+    hint = "; the built-in problem \"" + stem + "\" runs from any directory as `wheelleg run " + stem + "`";
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("PROBLEM: \"" + path_or_name + "\" is neither a readable file nor a built-in problem name" +
+                   (hint.empty() ? " (built-in problems: " + known + "; `wheelleg problems` lists them)" : hint));
 }
 
 }  // namespace wheelleg

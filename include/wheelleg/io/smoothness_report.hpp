@@ -26,8 +26,10 @@ struct SmoothnessRequest {
 
 /// {"status": "ok" | "no_whole_cycle", "samples", "rate_hz", "yaw_reference",
 ///  "J": {"mean_deg", "rms_deg", "min_deg", "max_deg"},
-///  "cycles": {"period_samples", "period_s", "period_source", "count", "delta_J_bar_deg" (null
-///  without a whole cycle)}, and with a slope "deviation": {"slope_deg", "D_bar_deg",
+///  "cycles": {"period_samples", "period_s", "period_source", "period_confidence" (the
+///  autocorrelation at the estimated lag; null for a given period), "count", "delta_J_bar_deg"
+///  (null without a whole cycle)}, "warnings": [text: fewer than three cycles, a weak period, the
+///  halves of the window disagreeing about the period], and with a slope "deviation": {"slope_deg", "D_bar_deg",
 ///  "D_bar_pct" (null for S = 0)}}. Angles in degrees. Throws std::invalid_argument when
 /// `window` is empty.
 nlohmann::json smoothness_report_json(const std::vector<AttitudeSample>& window, const SmoothnessRequest& req);

@@ -56,4 +56,13 @@ CycleGaps mean_cycle_gap(const std::vector<double>& J, std::size_t period_sample
 std::optional<std::size_t> estimate_period_samples(const std::vector<double>& x, std::size_t min_lag,
                                                    std::size_t max_lag);
 
+/// The estimate with its confidence: the normalised (unbiased) autocorrelation of the series
+/// at the chosen lag, in (0, 1]; near 1 the series repeats itself closely with that period,
+/// below about 0.5 the "period" is weak and the cycle metrics depend on the window.
+struct PeriodEstimate {
+  std::size_t period_samples = 0;
+  double autocorrelation = 0;
+};
+std::optional<PeriodEstimate> estimate_period(const std::vector<double>& x, std::size_t min_lag, std::size_t max_lag);
+
 }  // namespace wheelleg

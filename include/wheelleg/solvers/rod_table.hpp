@@ -44,15 +44,19 @@ struct RodTableSpec {
 /// of the grid > 0, and at most kRodTableMaxCells points. Throws InputError naming the flag.
 void validate_rod_table_spec(const RodTableSpec& spec);
 
-/// The maximum bilinear interpolation error of extension_mm over the grid: at the midpoint
-/// of every cell, |average of the four corner values - exact solve at the midpoint|. An axis
-/// with one point degenerates to linear interpolation along the other; a 1 x 1 grid has no
-/// cell (cells = 0, error 0). `max_reachable_mm` is the same maximum over the cells whose
-/// corners and midpoint all have status "ok" (the clamp at the edge of reach makes a kink
-/// that interpolation smooths over).
+/// The maximum bilinear interpolation error of extension_mm over the grid:
+/// max over every cell and every point (u, v) of the whole cell (edges, corners, interior) of
+/// |bilinear interpolant of the four corner values - exact solve at the point|. Each cell is
+/// sampled on a 5 x 5 lattice (edge midpoints and quarter points included) and the largest
+/// value is refined by a compass search down to 1e-4 of the cell size; the test checks the
+/// figure against a 41 x 41 evaluation of every cell. An axis with one point degenerates to
+/// linear interpolation along the other; a 1 x 1 grid has no cell (cells = 0, error 0).
+/// `max_reachable_mm` is the same maximum over the points with status "ok" in the cells whose
+/// four corners have status "ok" (the clamp at the edge of reach makes a kink that
+/// interpolation smooths over).
 struct BilinearError {
   double max_mm = 0;
-  double at_tread_mm = 0, at_riser_mm = 0;  ///< midpoint where max_mm occurs
+  double at_tread_mm = 0, at_riser_mm = 0;  ///< point where max_mm occurs
   double max_reachable_mm = 0;
   std::size_t cells = 0;
 };

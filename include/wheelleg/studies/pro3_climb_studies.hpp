@@ -20,8 +20,19 @@ namespace wheelleg {
 /// The robot's SWhegPro3 linkage; InputError when the robot file has none.
 const Pro3Linkage& require_pro3(const Robot& robot);
 
+/// The valid push-rod extension range of the robot's wheel, mm: the assembled interval of the
+/// linkage (robot_pro3_interval) without its singular end, where the spoke roots meet at the
+/// hub and the shape is no wheel (make_pro3_wheel refuses it); that end is found by bisection
+/// and rounded up to 0.001 mm. The one range every command states and checks (--extension).
+struct ExtensionRange {
+  double lo_mm = 0, hi_mm = 0;
+};
+ExtensionRange valid_extension_range(const Robot& robot);
+/// "[lo, hi] mm" with 0.001 mm, as every command prints the range.
+std::string extension_range_text(const ExtensionRange& r);
+
 /// The opened wheel at `extension_mm` (default: fully opened, stroke_max_mm). InputError
-/// naming `flag` when the extension lies outside the stroke or the chain is not assembled.
+/// naming `flag` and the valid extension range when the extension lies outside it.
 Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
                          const std::string& flag = "--extension");
 

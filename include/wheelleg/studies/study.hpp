@@ -4,7 +4,13 @@
 ///
 ///   {"schema": "wheelleg.problem/1", "study": "<type>", "description": "...",
 ///    "robot": "<builtin name or path relative to the problem file>",   (optional)
+///    "compare_with_paper": true,                                        (optional, default false)
 ///    "parameters": { ...study-specific... }}
+///
+/// Paper verdicts (claims) are kept only when the file asks for them with
+/// "compare_with_paper": true AND its study, robot and parameters equal those of a built-in
+/// paper problem: the paper's numbers belong to the paper's inputs. A user's copy with another
+/// stair gets its results and no verdicts (StudyOutput::paper_comparison says why).
 ///
 /// `wheelleg run FILE` runs one; `wheelleg reproduce` runs every built-in problem and
 /// collects the claims. To add a study: write its runner, add it to study_registry()
@@ -31,7 +37,23 @@ struct StudyOutput {
   nlohmann::json result = nlohmann::json::object();  ///< the study's computed result
   std::vector<Claim> claims;                         ///< paper comparisons, may be empty
   std::vector<std::string> files_written;            ///< extra files, relative to out_dir
+  bool compared_with_paper = false;                  ///< claims kept (see run_problem)
+  std::string paper_comparison;                      ///< why claims were kept or dropped
 };
+
+/// One built-in problem (problems/*.json embedded in the library).
+struct BuiltinProblem {
+  std::string name;         ///< "swhegpro_energy": `wheelleg run NAME` from any directory
+  std::string study;        ///< study type
+  std::string robot;        ///< built-in robot name, "" when the study picks its default
+  bool compare_with_paper = false;
+  std::string description;
+};
+/// Every built-in problem, sorted by name.
+std::vector<BuiltinProblem> builtin_problems();
+/// The name of the built-in paper problem whose study, robot and parameters equal `doc`'s,
+/// or "" when there is none.
+std::string paper_problem_like(const nlohmann::json& doc);
 
 /// A runner validates its "parameters" node (InputError with the JSON path on bad input)
 /// and computes. It must be deterministic.
@@ -46,7 +68,7 @@ struct StudyInfo {
 /// Every study type the tool knows.
 const std::vector<StudyInfo>& study_registry();
 
-/// Runs a parsed problem document. `file` labels errors; relative robot paths resolve
+/// Runs a parsed problem document (claims filtered as described at the top). `file` labels errors; relative robot paths resolve
 /// against `base_dir`.
 StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
                         const std::string& base_dir, const std::string& out_dir);
