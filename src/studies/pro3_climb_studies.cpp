@@ -94,19 +94,17 @@ Pro3Wheel pro3_wheel_for(const Robot& robot, std::optional<double> extension_mm,
                          const std::string& flag) {
   const Pro3Linkage& k = require_pro3(robot);
   const double x = extension_mm.value_or(k.stroke_max_mm);
-  if (extension_mm) {
-    const ExtensionRange r = valid_extension_range(robot);
-    if (!std::isfinite(x) || x < r.lo_mm || x > r.hi_mm) {
-      std::ostringstream os;
-      os << flag << ": " << x << " mm is outside the valid extension range " << extension_range_text(r)
-         << " of robot \"" << robot.name << "\"";
-      throw InputError(os.str());
-    }
-  }
+  auto outside = [&]() {
+    std::ostringstream os;
+    os << flag << ": " << x << " mm is outside the valid extension range "
+       << extension_range_text(valid_extension_range(robot)) << " of robot \"" << robot.name << "\"";
+    return InputError(os.str());
+  };
+  if (!std::isfinite(x) || x < k.stroke_min_mm || x > k.stroke_max_mm) throw outside();
   try {
     return make_pro3_wheel(k, x);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(flag + ": " + e.what());
+  } catch (const std::invalid_argument&) {
+    throw outside();
   }
 }
 

@@ -328,7 +328,7 @@ RimSetup load_rim_setup(const std::string& path) {
   }
   const nlohmann::json doc = io::parse_json_text(text, file);
   io::JsonNode root(doc, file);
-  root.only_keys({"schema", "study", "description", "robot", "parameters"});
+  root.only_keys({"schema", "study", "description", "robot", "compare_with_paper", "parameters"});
   root.at("schema").string_of({"wheelleg.problem/1"});
   root.at("study").string_of({"rim_compliance"});
   std::string robot_name = "swhegpro";

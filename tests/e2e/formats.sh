@@ -3,7 +3,7 @@
 # extracts the CSV column headers and the top-level JSON keys it writes, and fails for every
 # one that docs/formats.md does not name in backticks (`name`).
 source "$(dirname "$0")/lib.sh"
-DOC="$(dirname "$0")/../../docs/formats.md"
+DOC="$(cd "$(dirname "$0")/../.." && pwd)/docs/formats.md"
 [[ -f $DOC ]] || { echo "missing $DOC"; exit 1; }
 T="$E2E_TMP/work"
 mkdir -p "$T"

@@ -38,11 +38,13 @@ expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
 expect_json 'd["status"] == "no_steady_state" and "differs" in d["reason"]'
 
 # Bad input: exit 2, stdout empty, stderr names the flag.
-expect_exit 2 "--min/--max" wheelbase --tread 300 --riser 160 --min 600 --max 500
-expect_exit 2 "--min/--max" wheelbase --tread 300 --riser 160 --min 600 --max 600
+expect_exit 2 "--max: 500 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 500
+expect_exit 2 "--max: 600 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 600
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step 0
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step -1
-expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step 100
+# Fewer than 50 points with a step the user set: a warning (issue 10), not a refusal.
+expect_ok wheelbase --tread 300 --riser 160 --step 100
+expect_true "a coarse step warns" grep -q "warning: --step" "$E2E_ERR"
 expect_exit 2 "--min" wheelbase --tread 300 --riser 160 --min 100
 expect_exit 2 "--tread" wheelbase --tread nan --riser 160
 expect_exit 2 "--riser" wheelbase --tread 300 --riser inf
