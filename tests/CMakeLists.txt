@@ -24,6 +24,7 @@ add_executable(wheelleg_tests
   test_sim.cpp
   test_outline.cpp
   test_design.cpp
+  test_robot_schema.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
@@ -40,6 +41,9 @@ add_test(NAME reproduce_fixture
 set_tests_properties(reproduce_fixture PROPERTIES
   FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1200)
 # Unit tests; the report tests (Report.*, Builtin/ProblemRun.*) need the fixture.
+if(WHEELLEG_PCH)
+  target_precompile_headers(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/tests.hpp)
+endif()
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Report.*:Builtin/ProblemRun.*")
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Report.*:Builtin/ProblemRun.*"
   PROPERTIES FIXTURES_REQUIRED reproduce)
@@ -57,6 +61,9 @@ set(WHEELLEG_E2E_SCRIPTS
   sim
   outline
   design
+  formats
+  messages
+  tutorial
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}

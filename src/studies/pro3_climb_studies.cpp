@@ -1,5 +1,6 @@
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,7 @@
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/solvers/max_step.hpp"
+#include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
