@@ -7,6 +7,11 @@ include(CMakePackageConfigHelpers)
 option(WHEELLEG_WERROR "Treat the project's own warnings as errors" OFF)
 option(WHEELLEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHEELLEG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# make sanitize / make fuzz: one clang build serves both. The library, CLI and tests carry
+# AddressSanitizer + UBSan (no recovery) and libstdc++ assertions; with WHEELLEG_BUILD_FUZZ
+# they also carry libFuzzer's coverage instrumentation (fuzzer-no-link) and fuzz/ is built.
+option(WHEELLEG_SANITIZE "Build with -fsanitize=address,undefined and -D_GLIBCXX_ASSERTIONS" OFF)
+option(WHEELLEG_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; needs WHEELLEG_SANITIZE)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -31,6 +36,24 @@ add_library(wheelleg_warnings INTERFACE)
 target_compile_options(wheelleg_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   $<$<BOOL:${WHEELLEG_WERROR}>:-Werror>)
+
+# ---------------------------------------------------------------- sanitizers
+add_library(wheelleg_sanitize INTERFACE)
+if(WHEELLEG_SANITIZE)
+  set(WHEELLEG_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  if(WHEELLEG_BUILD_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "WHEELLEG_BUILD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+    endif()
+    list(APPEND WHEELLEG_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  target_compile_options(wheelleg_sanitize INTERFACE ${WHEELLEG_SANITIZE_FLAGS}
+    -fno-omit-frame-pointer $<$<CXX_COMPILER_ID:Clang>:-gline-tables-only>)
+  target_compile_definitions(wheelleg_sanitize INTERFACE _GLIBCXX_ASSERTIONS)
+  target_link_options(wheelleg_sanitize INTERFACE ${WHEELLEG_SANITIZE_FLAGS})
+elseif(WHEELLEG_BUILD_FUZZ)
+  message(FATAL_ERROR "WHEELLEG_BUILD_FUZZ needs WHEELLEG_SANITIZE=ON")
+endif()
 
 # ---------------------------------------------------------------- built-in data
 # Robot files, paper tables and problem files are embedded into the library at build
@@ -133,6 +156,8 @@ target_include_directories(wheelleg PUBLIC
 target_link_libraries(wheelleg
   PUBLIC Threads::Threads Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json ${WHEELLEG_NLOPT_TARGET}
   PRIVATE mujoco::mujoco $<BUILD_INTERFACE:wheelleg_warnings>)
+# Sanitizer flags reach everything linked against the library in this build tree.
+target_link_libraries(wheelleg PUBLIC $<BUILD_INTERFACE:wheelleg_sanitize>)
 # dxflib (Debian libdxflib-dev): DXF outlines. No CMake package; found by path, used by target.
 find_path(WHEELLEG_DXFLIB_INCLUDE_DIR dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
 find_library(WHEELLEG_DXFLIB_LIBRARY dxflib REQUIRED)
@@ -196,4 +221,7 @@ if(WHEELLEG_BUILD_TESTS)
 endif()
 if(WHEELLEG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WHEELLEG_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

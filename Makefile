@@ -1,14 +1,20 @@
 # wheelleg: the two set-up commands of the README.
 #   make reproduce   install deps if needed, build (Release), write reports/
 #   make test        install deps if needed, build, run the whole ctest suite
+# Hardening checks (issue 9), one clang build in $(SANITIZE_DIR) serving both:
+#   make sanitize    build with ASan + UBSan (no recovery) + libstdc++ assertions, run ctest
+#   make fuzz        build the libFuzzer targets, run each for FUZZ_SECONDS (or FUZZ_RUNS inputs)
 BUILD_DIR ?= build
+SANITIZE_DIR ?= build-sanitize
+FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?=
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DWHEELLEG_WERROR=ON
 endif
 
-.PHONY: all deps configure build reproduce test bench clean
+.PHONY: all deps configure build reproduce test bench clean sanitize-build sanitize fuzz
 
 all: build
 
@@ -30,5 +36,17 @@ test: build
 bench: build
 	$(BUILD_DIR)/bench/wheelleg_bench
 
+# No benchmarks here: only what the suite and the fuzzers need.
+sanitize-build: deps
+	@CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DWHEELLEG_SANITIZE=ON \
+	  -DWHEELLEG_BUILD_FUZZ=ON -DWHEELLEG_BUILD_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+
+sanitize: sanitize-build
+	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
+
+fuzz: sanitize-build
+	@bash scripts/run-fuzz.sh $(SANITIZE_DIR) "$(FUZZ_SECONDS)" "$(FUZZ_RUNS)"
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

@@ -11,6 +11,7 @@ packages=(
   libdxflib-dev               # DXF outlines (export outline)
   gnuplot-nox                 # report figures (reproduce), SVG terminal
   chromium                    # the report's browser test
+  clang libclang-rt-14-dev    # make sanitize / make fuzz: clang, ASan/UBSan runtimes, libFuzzer
 )
 
 missing=()

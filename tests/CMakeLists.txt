@@ -22,12 +22,18 @@ add_executable(wheelleg_tests
   test_rim_optimize.cpp
   test_sim.cpp
   test_outline.cpp
+  test_hardening.cpp
+  # The fuzz harness (replayed on the committed corpora) calls the CLI's range parser.
+  ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
 target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLUDE_DIR})
+target_include_directories(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(wheelleg_tests PRIVATE CLI11::CLI11)
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WHEELLEG_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/fuzz/corpus"
   WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60)
 
@@ -43,12 +49,25 @@ set(WHEELLEG_E2E_SCRIPTS
   climb
   sim
   outline
+  determinism
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
     COMMAND ${CMAKE_COMMAND} -E env WHEELLEG=$<TARGET_FILE:wheelleg_cli>
             bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}.sh)
 endforeach()
+
+# Bad-input suite (issue 9): over a thousand generated cases, each with a fixed time bound;
+# the bound is scaled in the sanitizer build, which runs several times slower.
+if(WHEELLEG_SANITIZE)
+  set(WHEELLEG_BADINPUT_SCALE 4)
+else()
+  set(WHEELLEG_BADINPUT_SCALE 1)
+endif()
+add_test(NAME badinput
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput/run.py --wheelleg $<TARGET_FILE:wheelleg_cli>
+          --source ${PROJECT_SOURCE_DIR} --jobs 2 --timeout-scale ${WHEELLEG_BADINPUT_SCALE})
+set_tests_properties(badinput PROPERTIES TIMEOUT 3600)
 
 # The committed report in a real browser (headless Chromium): figures drawn, no console
 # errors, a screenshot that is not blank (issue 12).
@@ -57,7 +76,16 @@ add_test(NAME browser_report
 set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
 
 # Install into a temporary prefix, then configure and build a tiny consumer against it.
+# A sanitizer build installs an instrumented library: the consumer is built with the same
+# compiler and sanitizer flags.
+set(WHEELLEG_CONSUMER_ARGS -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(WHEELLEG_SANITIZE)
+  list(JOIN WHEELLEG_SANITIZE_FLAGS " " WHEELLEG_SANITIZE_FLAGS_STR)
+  list(APPEND WHEELLEG_CONSUMER_ARGS "-DCMAKE_CXX_FLAGS=${WHEELLEG_SANITIZE_FLAGS_STR}"
+       "-DCMAKE_EXE_LINKER_FLAGS=${WHEELLEG_SANITIZE_FLAGS_STR}")
+endif()
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
-          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_BINARY_DIR}/consumer-test)
+          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_BINARY_DIR}/consumer-test
+          ${WHEELLEG_CONSUMER_ARGS})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)

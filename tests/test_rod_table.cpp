@@ -76,10 +76,10 @@ TEST(RodTable, SpecValidationNamesTheFlag) {
   EXPECT_NE(expect_input_error(spec(240, 0, 3, 100, 1, 3)).find("--tread"), std::string::npos);
   EXPECT_NE(expect_input_error(spec(240, 1, 3, 100, -1, 3)).find("--riser"), std::string::npos);
   EXPECT_NE(expect_input_error(spec(240, 1, 3, NAN, 1, 3)).find("--riser"), std::string::npos);
-  const std::string big = expect_input_error(spec(240, 1e-3, 20001, 100, 1e-3, 5001));
-  EXPECT_NE(big.find("1e8"), std::string::npos) << big;
+  const std::string big = expect_input_error(spec(240, 1e-3, 1001, 100, 1e-3, 1000));
+  EXPECT_NE(big.find("1e6"), std::string::npos) << big;
   EXPECT_NE(big.find("--tread"), std::string::npos);
-  EXPECT_EQ(expect_input_error(spec(240, 1, 10000, 100, 1, 10000)), "(no error)");  // exactly 1e8
+  EXPECT_EQ(expect_input_error(spec(240, 1, 1000, 100, 1, 1000)), "(no error)");  // exactly 1e6
 }
 
 TEST(RodTable, BilinearErrorMatchesBruteForce) {

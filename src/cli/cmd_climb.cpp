@@ -59,7 +59,7 @@ void run_climb(const ClimbOptionsCli& o) {
 void setup_climb(CLI::App& app) {
   auto opt = std::make_shared<ClimbOptionsCli>();
   auto* sub = app.add_subcommand("climb", "SWhegPro3 wheel climbing a stair without slip: trajectory CSV");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm, at most 2000")->required()->check(kStairTreadMm);
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
   sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kPositiveFinite);

@@ -49,12 +49,19 @@ void print_point(const nlohmann::json& j, bool json) {
             << j["status"].get<std::string>() << "\n";
 }
 
+/// Most rows a rim-angle table may have (a 1e-4 mm step over a 100 mm rod range).
+constexpr std::size_t kMaxRimAngleRows = 1'000'000;
+
 void write_table(const RimAngleOptions& o, const Robot& robot) {
   const auto fmt = io::parse_table_format("--format", o.format);
   const GridRange g = parse_grid_range("--rod", o.rod);
   const RimTriangle t = rim_triangle(robot);
   const auto range = assemblable_range(t);
   if (g.lo <= 0) throw InputError("--rod: expected positive push-rod lengths, got " + o.rod);
+  // Checked before any row is computed (each row costs an interpolation check of 10 points).
+  if (g.count > kMaxRimAngleRows)
+    throw InputError("--rod: " + std::to_string(g.count) + " rows, more than the limit of " +
+                     std::to_string(kMaxRimAngleRows) + " for a table");
   const double last = g.at(g.count - 1);
   if (g.lo < range.min_mm - 1e-9 || last > range.max_mm + 1e-9)
     throw InputError("--rod: the range " + o.rod + " leaves the rod lengths the triangle can assemble (" +
@@ -132,7 +139,7 @@ void setup_rim_angle(CLI::App& app) {
   auto opt = std::make_shared<RimAngleOptions>();
   auto* sub = app.add_subcommand("rim-angle", "SWhegPro push-rod length <-> rim opening angle theta_trans");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--rod", opt->rod, "Push-rod length, mm (with --table: LO:HI:STEP)");
+  sub->add_option("--rod", opt->rod, "Push-rod length, mm (with --table: LO:HI:STEP, at most 1000000 rows)");
   sub->add_option("--angle", opt->angle_deg, "Target opening theta_trans, deg: prints the rod length")
       ->check(kFinite)
       ->each([opt](const std::string&) { opt->has_angle = true; });

@@ -1,6 +1,7 @@
 // wheelleg run PROBLEM.json [--out DIR] [--json]
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "common.hpp"
 #include "wheelleg/io/atomic_file.hpp"
@@ -17,8 +18,10 @@ struct RunOptions {
 };
 
 void run_run(const RunOptions& o) {
-  if (!o.out_dir.empty()) io::ensure_directory(o.out_dir);
-  StudyOutput out = run_problem_file(o.problem, o.out_dir);
+  // The folder appears only when the study has succeeded: everything is staged beside it.
+  std::optional<io::StagedFolder> stage;
+  if (!o.out_dir.empty()) stage.emplace(o.out_dir);
+  StudyOutput out = run_problem_file(o.problem, stage ? stage->path() : "");
   nlohmann::json claims = nlohmann::json::array();
   int passed = 0;
   for (const auto& c : out.claims) {
@@ -27,7 +30,8 @@ void run_run(const RunOptions& o) {
   }
   nlohmann::json doc = {{"problem", o.problem}, {"result", out.result}, {"claims", claims}};
   if (!o.out_dir.empty()) {
-    io::write_file_atomic(o.out_dir + "/result.json", io::dump_json(doc));
+    io::write_file_atomic(stage->path() + "/result.json", io::dump_json(doc));
+    stage->commit();
   }
   if (o.json) {
     print_json(doc);

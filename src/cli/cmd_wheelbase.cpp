@@ -28,6 +28,8 @@ struct WheelbaseOptions {
 };
 
 constexpr std::size_t kMinSweepPoints = 50;
+// Each sweep point is a full climb (milliseconds each): 5000 points is about a minute.
+constexpr double kMaxSweepPoints = 5000;
 
 void run_wheelbase(const WheelbaseOptions& o) {
   const Robot robot = load_robot_option(o.robot);
@@ -50,9 +52,10 @@ void run_wheelbase(const WheelbaseOptions& o) {
     throw InputError("--step: " + io::format_number(step) + " mm gives " +
                      io::format_number(n) + " sweep points over [" + io::format_number(lo) +
                      ", " + io::format_number(hi) + "] mm; at least 50 are needed");
-  if (n > 1e6)
+  if (n > kMaxSweepPoints)
     throw InputError(std::string(o.step_mm ? "--step" : "--max") + ": too many sweep points (" + io::format_number(n) +
-                     " over [" + io::format_number(lo) + ", " + io::format_number(hi) + "] mm; at most 1e6)");
+                     " over [" + io::format_number(lo) + ", " + io::format_number(hi) + "] mm; at most " +
+                     io::format_number(kMaxSweepPoints) + ")");
   WheelbaseRequest req;
   req.tread_mm = o.tread_mm;
   req.riser_mm = o.riser_mm;
@@ -88,11 +91,11 @@ void setup_wheelbase(CLI::App& app) {
   auto opt = std::make_shared<WheelbaseOptions>();
   auto* sub = app.add_subcommand("wheelbase",
                                  "SWhegPro3 wheelbase minimising the body-centre RMSE while climbing a stair");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(kLengthMm);
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm, at most 2000")->required()->check(kStairTreadMm);
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kLengthMm);
   sub->add_option("--extension", opt->extension_mm, "Push-rod extension x, mm (default: fully opened)")->check(kFinite);
   sub->add_option("--min", opt->min_mm, "Smallest wheelbase, mm (default: two maximum wheel radii)")->check(kPositiveFinite);
-  sub->add_option("--max", opt->max_mm, "Largest wheelbase, mm (default: min + sqrt(L^2 + H^2))")->check(kPositiveFinite);
+  sub->add_option("--max", opt->max_mm, "Largest wheelbase, mm (default: min + sqrt(L^2 + H^2)); at most 5000 sweep points")->check(kPositiveFinite);
   sub->add_option("--step", opt->step_mm, "Sweep step, mm (default: 1, finer when the range holds fewer than 50 points)")->check(kPositiveFinite);
   sub->add_option("--steps", opt->steps, "Simulate exactly this many steps (default: until the climb is steady, at most 150)")->check(CLI::Range(1, 1000));
   sub->add_option("--contact", opt->contact, "Contact model: friction (default) or rigid")->capture_default_str();

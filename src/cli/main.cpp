@@ -10,10 +10,24 @@
 
 #include "common.hpp"
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/atomic_file.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace wheelleg;
+  // Temporary output files and staged output folders are removed on SIGINT/SIGTERM/SIGHUP.
+  io::install_output_cleanup_handlers();
+  // Every argument must be UTF-8: values reach JSON output (file names, the command line).
+  for (int i = 1; i < argc; ++i) {
+    if (io::valid_utf8(argv[i])) continue;
+    const std::string arg = argv[i];
+    std::string flag = arg.rfind("--", 0) == 0 ? arg.substr(0, arg.find('=')) : "";
+    if (flag.empty() && i > 1 && argv[i - 1][0] == '-') flag = argv[i - 1];
+    std::cerr << "wheelleg: " << (io::valid_utf8(flag) && !flag.empty() ? flag : "argument " + std::to_string(i))
+              << ": not valid UTF-8\n";
+    return kExitInput;
+  }
   cli::set_command_line(argc, argv);
   CLI::App app{"wheelleg: design optimisation for wheel-leg transformable robots (SWhegPro, SWhegPro3)"};
   app.set_version_flag("--version", std::string("wheelleg ") + kVersion);

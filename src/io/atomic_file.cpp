@@ -1,17 +1,150 @@
 #include "wheelleg/io/atomic_file.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <random>
+#include <mutex>
+
 #include <unistd.h>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 
 namespace wheelleg::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// ---- registry of live temporary paths, read by the signal handler ----------------------
+// Each slot holds a heap copy of "<kind><path>" (kind 'f' file, 'd' folder) or nullptr.
+// Registration and release take a mutex; the handler only loads the pointers.
+std::atomic<char*> g_slots[kMaxLiveTempPaths];
+std::mutex g_slots_mutex;
+std::size_t g_next_slot = 0;
+
+extern "C" void remove_live_temp_paths(int sig) {
+  for (auto& s : g_slots) {
+    const char* p = s.load(std::memory_order_acquire);
+    if (p && p[0] == 'f') ::unlink(p + 1);
+  }
+  // Folders: remove the empty ones, repeating until nothing changes (deepest go first).
+  for (int pass = 0; pass < 64; ++pass) {
+    bool removed = false;
+    for (auto& s : g_slots) {
+      const char* p = s.load(std::memory_order_acquire);
+      if (p && p[0] == 'd' && ::rmdir(p + 1) == 0) removed = true;
+    }
+    if (!removed) break;
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+// ---- live stages, so files written inside one stay guarded until it is committed --------
+std::mutex g_stages_mutex;
+std::vector<StagedFolder*> g_stages;
+
+bool path_inside(const std::string& path, const std::string& folder) {
+  return path.size() > folder.size() + 1 && path.compare(0, folder.size(), folder) == 0 &&
+         path[folder.size()] == '/';
+}
+
+void require_utf8(const std::string& path) {
+  if (!valid_utf8(path)) throw InputError(path + ": file name is not valid UTF-8");
+}
+
+// Moves everything in `from` into the existing folder `to` (one rename per file).
+void merge_into(const fs::path& from, const fs::path& to, const std::string& target) {
+  for (const auto& e : fs::directory_iterator(from)) {
+    const fs::path dest = to / e.path().filename();
+    std::error_code ec;
+    const auto st = fs::symlink_status(dest, ec);
+    if (e.is_directory() && !e.is_symlink()) {
+      if (!fs::exists(st)) {
+        fs::rename(e.path(), dest, ec);
+      } else if (fs::is_directory(st)) {
+        merge_into(e.path(), dest, target);
+        continue;
+      } else {
+        throw InputError(target + ": " + dest.string() + " exists and is not a folder");
+      }
+    } else {
+      if (fs::exists(st) && !fs::is_regular_file(st))
+        throw InputError(target + ": " + dest.string() + " exists and is not a regular file");
+      fs::rename(e.path(), dest, ec);
+    }
+    if (ec) throw InputError(target + ": cannot move " + dest.string() + " into place: " + ec.message());
+  }
+}
+
+}  // namespace
+
+// ---- TempPathGuard -----------------------------------------------------------------------
+
+TempPathGuard::TempPathGuard(const std::string& path, bool is_folder) {
+  char* copy = new char[path.size() + 2];
+  copy[0] = is_folder ? 'd' : 'f';
+  std::memcpy(copy + 1, path.c_str(), path.size() + 1);
+  std::lock_guard<std::mutex> lock(g_slots_mutex);
+  for (std::size_t n = 0; n < kMaxLiveTempPaths; ++n) {
+    const std::size_t i = (g_next_slot + n) % kMaxLiveTempPaths;
+    if (g_slots[i].load(std::memory_order_relaxed) == nullptr) {
+      g_slots[i].store(copy, std::memory_order_release);
+      g_next_slot = i + 1;
+      slot_ = static_cast<long>(i);
+      return;
+    }
+  }
+  delete[] copy;
+  throw InputError(path + ": more than " + std::to_string(kMaxLiveTempPaths) +
+                   " temporary output paths at once");
+}
+
+TempPathGuard::~TempPathGuard() { release(); }
+
+TempPathGuard::TempPathGuard(TempPathGuard&& other) noexcept : slot_(other.slot_) { other.slot_ = -1; }
+
+TempPathGuard& TempPathGuard::operator=(TempPathGuard&& other) noexcept {
+  if (this != &other) {
+    release();
+    slot_ = other.slot_;
+    other.slot_ = -1;
+  }
+  return *this;
+}
+
+void TempPathGuard::release() {
+  if (slot_ < 0) return;
+  char* p = g_slots[static_cast<std::size_t>(slot_)].exchange(nullptr, std::memory_order_acq_rel);
+  delete[] p;
+  slot_ = -1;
+}
+
+void install_output_cleanup_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction sa {};
+    sa.sa_handler = remove_live_temp_paths;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&sa.sa_mask, sig);
+    sa.sa_flags = 0;
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      // A signal ignored by the parent (nohup) stays ignored.
+      if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+      ::sigaction(sig, &sa, nullptr);
+    }
+  });
+}
+
+// ---- AtomicFile ------------------------------------------------------------------------
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  require_utf8(path_);
   fs::path target(path_);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
@@ -23,6 +156,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     throw InputError(path_ + ": exists and is not a regular file");
   tmp_path_ = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid())))
                   .string();
+  guard_ = TempPathGuard(tmp_path_, false);
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(path_ + ": cannot create file for writing");
 }
@@ -42,6 +176,9 @@ void AtomicFile::commit() {
     committed_ = true;
     throw InputError(path_ + ": write failed");
   }
+  // Inside a stage the finished file stays guarded until the stage is committed; guard it
+  // before the rename, so no signal can find it unguarded.
+  StagedFolder::adopt(path_, false);
   std::error_code ec;
   fs::rename(tmp_path_, path_, ec);
   committed_ = true;
@@ -49,6 +186,7 @@ void AtomicFile::commit() {
     std::remove(tmp_path_.c_str());
     throw InputError(path_ + ": cannot rename into place: " + ec.message());
   }
+  guard_.release();
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
@@ -58,9 +196,84 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 }
 
 void ensure_directory(const std::string& dir) {
+  require_utf8(dir);
+  // Guard the folders a stage will own before creating them (deepest last: the handler
+  // removes empty folders until nothing changes).
+  std::vector<std::string> chain;
+  for (fs::path p(dir); !p.empty() && p != p.parent_path(); p = p.parent_path()) chain.push_back(p.string());
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) StagedFolder::adopt(*it, true);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw InputError(dir + ": cannot create output folder");
+}
+
+// ---- StagedFolder ----------------------------------------------------------------------
+
+void StagedFolder::check_target(const std::string& target) {
+  if (target.empty()) throw InputError("output folder: empty name");
+  require_utf8(target);
+  std::error_code ec;
+  const auto st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_directory(st)) throw InputError(target + ": exists and is not a folder");
+}
+
+StagedFolder::StagedFolder(std::string target) : target_(std::move(target)) {
+  check_target(target_);
+  while (target_.size() > 1 && target_.back() == '/') target_.pop_back();
+  std::error_code ec;
+  // Stage in the nearest existing ancestor, so commit() is a rename on one file system.
+  fs::path parent = fs::path(target_).parent_path();
+  while (!parent.empty() && !fs::is_directory(parent, ec)) parent = parent.parent_path();
+  static std::atomic<unsigned> counter{0};
+  const std::string name = "." + fs::path(target_).filename().string() + ".stage." + std::to_string(::getpid()) +
+                           "." + std::to_string(counter++);
+  stage_ = parent.empty() ? name : (parent / name).string();
+  guards_.emplace_back(stage_, true);
+  if (!fs::create_directory(stage_, ec) || ec)
+    throw InputError(target_ + ": cannot create output folder (" + (ec ? ec.message() : "exists") + ")");
+  std::lock_guard<std::mutex> lock(g_stages_mutex);
+  g_stages.push_back(this);
+}
+
+StagedFolder::~StagedFolder() {
+  {
+    std::lock_guard<std::mutex> lock(g_stages_mutex);
+    g_stages.erase(std::remove(g_stages.begin(), g_stages.end(), this), g_stages.end());
+  }
+  if (!done_) {
+    std::error_code ec;
+    fs::remove_all(stage_, ec);
+  }
+}
+
+void StagedFolder::adopt(const std::string& path, bool is_folder) {
+  std::lock_guard<std::mutex> lock(g_stages_mutex);
+  for (StagedFolder* s : g_stages) {
+    if (path_inside(path, s->stage_)) {
+      s->guards_.emplace_back(path, is_folder);
+      return;
+    }
+  }
+}
+
+void StagedFolder::commit() {
+  {
+    std::lock_guard<std::mutex> lock(g_stages_mutex);
+    g_stages.erase(std::remove(g_stages.begin(), g_stages.end(), this), g_stages.end());
+  }
+  std::error_code ec;
+  const fs::path parent = fs::path(target_).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw InputError(target_ + ": cannot create output folder: " + ec.message());
+  if (fs::is_directory(target_, ec)) {
+    merge_into(stage_, target_, target_);
+    fs::remove_all(stage_, ec);
+  } else {
+    fs::rename(stage_, target_, ec);
+    if (ec) throw InputError(target_ + ": cannot move the output folder into place: " + ec.message());
+  }
+  done_ = true;
+  for (auto& g : guards_) g.release();
 }
 
 }  // namespace wheelleg::io

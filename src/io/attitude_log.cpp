@@ -1,12 +1,12 @@
 #include "wheelleg/io/attitude_log.hpp"
 
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <string_view>
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
+#include "wheelleg/io/json_reader.hpp"
 
 namespace wheelleg::io {
 
@@ -23,13 +23,24 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 }  // namespace
 
-AttitudeLog read_attitude_log(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file for reading");
+AttitudeLog parse_attitude_log(std::string_view text, const std::string& path) {
   AttitudeLog log;
   log.path = path;
+  auto fail = [&](std::size_t line_no, const std::string& what) -> void {
+    throw InputError(path + ": line " + std::to_string(line_no) + ": " + what);
+  };
+  std::size_t pos = 0, line_no = 0;
+  auto next_line = [&](std::string& line) {
+    if (pos >= text.size()) return false;
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) nl = text.size();
+    line.assign(text.substr(pos, nl - pos));
+    pos = nl + 1;
+    ++line_no;
+    return true;
+  };
   std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ": empty file, expected a header row");
+  if (!next_line(line)) throw InputError(path + ": empty file, expected a header row");
   auto header = split_csv_line(line);
   auto column = [&](const std::string& name) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < header.size(); ++i)
@@ -38,28 +49,35 @@ AttitudeLog read_attitude_log(const std::string& path) {
   };
   auto yaw = column("yaw"), pitch = column("pitch"), roll = column("roll"), cost = column("cost");
   for (const char* need : {"yaw", "pitch", "roll"})
-    if (!column(need)) throw InputError(path + ": line 1: missing column '" + need + "'");
-  std::size_t line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
+    if (!column(need)) fail(1, std::string("missing column '") + need + "'");
+  while (next_line(line)) {
     if (line.empty() || line == "\r") continue;
     auto cells = split_csv_line(line);
+    // A row with more cells than the header is most often a comma decimal ("0,5"): the
+    // separator is a comma, so it would silently shift every column.
+    if (cells.size() != header.size())
+      fail(line_no, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()) +
+                        " (a comma used as a decimal point?)");
     auto num = [&](std::size_t idx, const char* name) {
-      if (idx >= cells.size())
-        throw InputError(path + ": line " + std::to_string(line_no) + ": column '" + name + "': missing");
       const std::string& s = cells[idx];
-      char* end = nullptr;
-      double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-        throw InputError(path + ": line " + std::to_string(line_no) + ": column '" + name +
-                         "': expected a finite number, got \"" + s + "\"");
+      double v = 0;
+      auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+        fail(line_no, std::string("column '") + name + "': expected a finite number, got \"" +
+                          (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "\"");
       return v;
     };
+    if (log.samples.size() >= kMaxAttitudeSamples)
+      fail(line_no, "more than " + std::to_string(kMaxAttitudeSamples) + " samples (the limit of a log)");
     log.samples.push_back({num(*roll, "roll"), num(*pitch, "pitch"), num(*yaw, "yaw")});
     if (cost) log.logged_cost.push_back(num(*cost, "cost"));
   }
   if (log.samples.empty()) throw InputError(path + ": no samples after the header row");
   return log;
+}
+
+AttitudeLog read_attitude_log(const std::string& path) {
+  return parse_attitude_log(read_text_file(path), path);
 }
 
 std::string attitude_log_csv(const std::vector<AttitudeSample>& samples) {

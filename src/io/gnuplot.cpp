@@ -10,6 +10,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "wheelleg/io/atomic_file.hpp"
+
 namespace wheelleg::io {
 
 namespace fs = std::filesystem;
@@ -39,6 +41,12 @@ std::string run_gnuplot(const std::string& script, const std::vector<std::pair<s
       fs::remove_all(p, ec);
     }
   } cleanup{dir};
+  // A signal while gnuplot runs removes the folder too (atomic_file.hpp's cleanup handlers).
+  std::vector<TempPathGuard> guards;
+  guards.emplace_back(dir.string(), true);
+  for (const std::string& name : {std::string("plot.gp"), std::string("gnuplot.log"), std::string(kGnuplotOutput)})
+    guards.emplace_back((dir / name).string(), false);
+  for (const auto& f : files) guards.emplace_back((dir / f.first).string(), false);
   for (const auto& [name, content] : files) {
     std::ofstream out(dir / name, std::ios::binary);
     out << content;

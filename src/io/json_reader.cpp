@@ -1,6 +1,9 @@
 #include "wheelleg/io/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -21,27 +24,50 @@ std::string escape_pointer_token(const std::string& key) {
 }  // namespace
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& file) {
+  // Nesting is bounded while parsing, so nothing downstream (destruction, dump, a reader)
+  // ever walks an unbounded depth.
+  std::size_t deepest = 0;
+  auto depth_guard = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    deepest = std::max(deepest, static_cast<std::size_t>(depth));
+    if (deepest > kMaxJsonDepth)
+      throw InputError(file + ": nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
+    return nlohmann::json::parse(text.begin(), text.end(), depth_guard);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(file + ": malformed JSON at byte " + std::to_string(e.byte) + ": " +
                      e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range 406: a number such as 1e999 that no double holds (Infinity).
+    throw InputError(file + ": malformed JSON: " + e.what());
   }
 }
 
 std::string read_text_file(const std::string& path) {
+  // Only regular files: a FIFO, a device (/dev/zero) or a folder would block or never end.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw InputError(path + ": cannot open file for reading");
+  if (!std::filesystem::is_regular_file(st)) throw InputError(path + ": not a regular file");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path + ": cannot open file for reading");
+  if (bytes > kMaxInputFileBytes)
+    throw InputError(path + ": " + std::to_string(bytes) + " bytes, more than the limit of " +
+                     std::to_string(kMaxInputFileBytes) + " for an input file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return ss.str();
+  std::string out(static_cast<std::size_t>(bytes), '\0');
+  in.read(out.data(), static_cast<std::streamsize>(out.size()));
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != bytes) throw InputError(path + ": read error");
+  return out;
 }
 
 std::string describe_json(const nlohmann::json& value) {
-  std::string s = value.dump();
-  if (value.is_object()) s = "an object";
-  else if (value.is_array()) s = "an array of " + std::to_string(value.size());
+  if (value.is_object()) return "an object";
+  if (value.is_array()) return "an array of " + std::to_string(value.size());
+  // Invalid UTF-8 cannot reach here (the parser rejects it); replace anyway, never throw.
+  std::string s = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
 }

@@ -1,12 +1,16 @@
 #include "wheelleg/io/robot_io.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_reader.hpp"
 #include "wheelleg/io/sha256.hpp"
+#include "wheelleg/models/pro3_linkage.hpp"
+#include "wheelleg/models/pro3_wheel.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg::io {
@@ -25,6 +29,19 @@ double mass(const JsonNode& n, const char* key) {
   double v = n.at(key).positive();
   if (v > kMaxMass_kg) n.at(key).fail_expected("a mass below 1e4 kg");
   return v;
+}
+
+// Robot names end up in file names, C identifiers, CSV cells and JSON strings: a plain
+// identifier, and none that a CSV or JSON reader would take for a non-finite number.
+bool valid_robot_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
+  std::string lower;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!(std::isalnum(u) || c == '_' || c == '-')) return false;
+    lower += static_cast<char>(std::tolower(u));
+  }
+  return lower != "nan" && lower != "inf" && lower != "infinity";
 }
 
 double angle_rad(const JsonNode& n, const char* key) {
@@ -170,6 +187,17 @@ Pro3Linkage parse_pro3(const JsonNode& n) {
       if (name == k.spoke_reading) found = true, k.spoke_offset_mm = off;
     if (!found) n.at("spoke_reading").fail_expected("a reading named in spoke_readings");
   }
+  // Geometry the model cannot assemble is a fault of the file, not of the model: say which
+  // section. The stroke must hold an assembled chain, and the fully opened wheel (every
+  // command's default) and the closed wheel must build.
+  try {
+    const Pro3Interval in = pro3_assembled_interval(k);
+    (void)make_pro3_wheel(k, in.hi_mm);
+    (void)make_pro3_closed_wheel(k);
+  } catch (const std::exception& e) {
+    n.fail(std::string("geometry the wheel model cannot assemble (") + e.what() +
+           "); check theta*_deg, r1_mm, r2_mm, l_mm, L*_mm, rod_base_length_mm and the stroke");
+  }
   return k;
 }
 
@@ -206,7 +234,9 @@ Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   root.at("schema").string_of({"wheelleg.robot/1"});
   Robot r;
   r.name = root.at("name").string();
-  if (r.name.empty()) root.at("name").fail_expected("a non-empty string");
+  if (!valid_robot_name(r.name))
+    root.at("name").fail_expected("a name of 1 to 64 letters, digits, '_' or '-' starting with a letter, "
+                                  "not a spelling of NaN or Infinity");
   if (root.has("description")) root.at("description").string();
   r.specs = parse_specs(root.at("specifications"));
   r.drive = parse_drive(root.at("drive_train"));

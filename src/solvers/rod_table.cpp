@@ -62,7 +62,7 @@ void validate_rod_table_spec(const RodTableSpec& spec) {
   const double cells = static_cast<double>(spec.tread.count) * static_cast<double>(spec.riser.count);
   if (cells > kRodTableMaxCells)
     throw InputError(spec.tread_flag + "/" + spec.riser_flag + ": the grid has " + std::to_string(spec.tread.count) +
-                     " x " + std::to_string(spec.riser.count) + " points, more than the limit of 1e8 cells");
+                     " x " + std::to_string(spec.riser.count) + " points, more than the limit of 1e6 cells");
 }
 
 BilinearError rod_table_bilinear_error(const SpanInverse& inv, const RodTableSpec& spec) {

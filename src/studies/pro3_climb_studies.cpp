@@ -15,6 +15,9 @@
 namespace wheelleg {
 
 namespace {
+
+// Wheelbases a pro3_wheelbase problem may sweep (each is a full climb), as the CLI allows.
+constexpr double kMaxStudySweepPoints = 5000;
 constexpr const char* kWheelbaseSource = "section 'Wheelbase Identification'";
 
 nlohmann::json eval_json(const WheelbaseEval& e) {
@@ -237,8 +240,10 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
                "clearly_worse_ratio", "phase_series_points", "check_stairs"});
   const Robot robot = study_robot(ctx, "swhegpro3");
   WheelbaseRequest req;
-  req.tread_mm = p.at("tread_mm").positive();
-  req.riser_mm = p.at("riser_mm").positive();
+  // Bounded as the CLI bounds them: a tread up to 2000 mm (longer is flat ground), a riser up
+  // to 1000 mm, and a sweep of at most kMaxStudySweepPoints wheelbases.
+  req.tread_mm = p.at("tread_mm").number_in(1e-3, 2000.0);
+  req.riser_mm = p.at("riser_mm").number_in(1e-3, 1000.0);
   if (p.has("extension_mm")) {
     try {
       req.extension_mm = p.at("extension_mm").number();
@@ -248,7 +253,14 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
     }
   }
   if (p.has("steps")) req.steps = p.at("steps").integer_in(1, 1000);
-  if (p.has("step_mm")) req.step_mm = p.at("step_mm").positive();
+  if (p.has("step_mm")) {
+    req.step_mm = p.at("step_mm").number_in(1e-3, 100.0);
+    // The default sweep spans sqrt(L^2 + H^2) above its lower bound.
+    const double points = std::hypot(req.tread_mm, req.riser_mm) / req.step_mm + 1;
+    if (points > kMaxStudySweepPoints)
+      p.at("step_mm").fail_expected("a step giving at most " + std::to_string(static_cast<int>(kMaxStudySweepPoints)) +
+                                    " sweep points (this one gives " + std::to_string(static_cast<long long>(points)) + ")");
+  }
   if (p.has("samples_per_cycle")) req.samples = p.at("samples_per_cycle").integer_in(8, 100000);
   const double worse_ratio = p.at("clearly_worse_ratio").number_in(1.0, 100.0);
   const int series_points = p.has("phase_series_points") ? p.at("phase_series_points").integer_in(8, 100000) : 120;
@@ -344,9 +356,10 @@ StudyOutput run_pro3_max_step_study(const io::JsonNode& p, const StudyContext& c
   if (p.has("extension_mm")) ext = p.at("extension_mm").number();
   const Pro3Wheel wheel = pro3_wheel_for(robot, ext, p.file() + ": " + p.pointer() + "/extension_mm");
   MaxStepOptions o;
-  o.landing_mm = p.at("landing_mm").positive();
-  o.scan_step_mm = p.at("scan_step_mm").positive();
-  o.resolution_mm = p.at("resolution_mm").positive();
+  // Each scanned riser is a climb over the landing: both bounded (the paper's landing is 600 mm).
+  o.landing_mm = p.at("landing_mm").number_in(1.0, 10000.0);
+  o.scan_step_mm = p.at("scan_step_mm").number_in(0.01, 100.0);
+  o.resolution_mm = p.at("resolution_mm").number_in(1e-4, 10.0);
   const MaxStepResult r = max_single_step(wheel, o);
   StudyOutput out;
   out.result = {{"robot", robot.name},

@@ -235,13 +235,16 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
 }
 
 nlohmann::json reproduce_to(const std::string& out_dir, const std::string& swheg_logs_dir) {
+  io::StagedFolder::check_target(out_dir);  // a bad folder fails now, not after minutes of work
   auto results = reproduce_results();
   const FigureSet figures = make_figures(results, swheg_logs_dir);
-  io::ensure_directory(out_dir);
-  write_figures(figures, out_dir + "/figures");
-  io::write_file_atomic(out_dir + "/results.json", io::dump_json(results));
-  io::write_file_atomic(out_dir + "/report.md", render_report(results, &figures));
-  io::write_file_atomic(out_dir + "/report.html", render_report_html(results, figures));
+  // Staged beside out_dir and moved into place at the end: a failure leaves nothing.
+  io::StagedFolder stage(out_dir);
+  write_figures(figures, stage.path() + "/figures");
+  io::write_file_atomic(stage.path() + "/results.json", io::dump_json(results));
+  io::write_file_atomic(stage.path() + "/report.md", render_report(results, &figures));
+  io::write_file_atomic(stage.path() + "/report.html", render_report_html(results, figures));
+  stage.commit();
   return results;
 }
 

@@ -3,8 +3,10 @@
 /// Reader for IMU attitude logs in the SWheg CSV layout (../shared/data/swheg-logs/README.md):
 /// a header row naming at least `yaw`, `pitch`, `roll` (radians; ZYX Euler) and optionally
 /// `cost` (the original scripts' 1000 (pitch^2 + roll^2)); one sample per row, no time column.
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wheelleg/models/smoothness.hpp"
@@ -28,8 +30,16 @@ inline double swheg_logged_cost(const AttitudeSample& s) {
 /// bytes). read_attitude_log reads it back unchanged.
 std::string attitude_log_csv(const std::vector<AttitudeSample>& samples);
 
-/// Reads a log. A missing file, a missing column, or a non-numeric / non-finite cell throws
-/// InputError "<file>: line N: column 'pitch': expected a finite number, got ...".
+/// Most samples a log may hold (about 14 h at 100 Hz); a longer log is an input error.
+inline constexpr std::size_t kMaxAttitudeSamples = 5'000'000;
+
+/// Reads a log. A missing file, a missing column, a row whose cell count differs from the
+/// header's (a comma decimal "0,5" splits a cell in two), a non-numeric / non-finite cell
+/// (plain decimal or exponent form only: no spaces, no "inf", no hex) or more than
+/// kMaxAttitudeSamples rows throws InputError "<file>: line N: ...".
 AttitudeLog read_attitude_log(const std::string& path);
+
+/// The same for a log already in memory; `path` labels the errors.
+AttitudeLog parse_attitude_log(std::string_view text, const std::string& path);
 
 }  // namespace wheelleg::io

@@ -15,10 +15,19 @@
 
 namespace wheelleg::io {
 
-/// Parses JSON text; malformed text throws InputError naming `file` and the byte offset.
+/// Deepest nesting of arrays and objects a document may have (robot files use 4).
+inline constexpr std::size_t kMaxJsonDepth = 32;
+
+/// Parses JSON text; malformed text (including invalid UTF-8 in a string, a number no double
+/// holds such as 1e999, and nesting deeper than kMaxJsonDepth) throws InputError naming
+/// `file` and, where there is one, the byte offset.
 nlohmann::json parse_json_text(std::string_view text, const std::string& file);
 
-/// Reads a whole file; an unreadable file throws InputError naming it.
+/// Largest input file (robot, problem, design, IMU log) any command reads: 256 MiB.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{256} << 20;
+
+/// Reads a whole file. An unreadable file, anything but a regular file (a folder, a FIFO, a
+/// device such as /dev/zero) and a file over kMaxInputFileBytes throw InputError naming it.
 std::string read_text_file(const std::string& path);
 
 /// A node of a parsed document together with where it sits (file and JSON pointer).

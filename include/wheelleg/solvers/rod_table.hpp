@@ -20,8 +20,9 @@
 
 namespace wheelleg {
 
-/// Grids of more than this many points (rows) are refused.
-inline constexpr double kRodTableMaxCells = 1e8;
+/// Grids of more than this many points (rows) are refused: a 1000 x 1000 grid, a CSV of about
+/// 60 MB written in seconds; past it a command would run for minutes or hours (issue 9).
+inline constexpr double kRodTableMaxCells = 1e6;
 /// Riser points per block of the streamed error evaluation.
 inline constexpr std::size_t kRodTableErrorBlock = 4096;
 
