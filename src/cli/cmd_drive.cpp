@@ -50,8 +50,8 @@ void setup_drive(CLI::App& app) {
   auto opt = std::make_shared<DriveOptions>();
   auto* sub = app.add_subcommand("drive", "Wheeled-mode joint speeds and turning radius (differential drive)");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--v", opt->v_m_s, "Forward speed, m/s")->required()->check(kFinite);
-  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(kFinite);
+  sub->add_option("--v", opt->v_m_s, "Forward speed, m/s, |v| <= 100")->required()->check(kFinite)->check(CLI::Range(-100.0, 100.0));
+  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s, |omega| <= 1000")->required()->check(kFinite)->check(CLI::Range(-1000.0, 1000.0));
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_drive(*opt); });
 }

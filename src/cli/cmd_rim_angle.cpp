@@ -126,6 +126,7 @@ void run_rim_angle(const RimAngleOptions& o) {
     return;
   }
   if (!o.out.empty()) throw InputError("-o: only valid with --table");
+  (void)io::parse_table_format("--format", o.format);  // junk is refused even where unused
   if (o.has_angle == !o.rod.empty()) throw InputError("--rod: give exactly one of --rod MM or --angle DEG");
   if (o.has_angle) {
     print_point(rod_for_rim_angle(robot, o.angle_deg, "--angle"), o.json);

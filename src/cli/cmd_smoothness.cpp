@@ -77,10 +77,10 @@ void setup_smoothness(CLI::App& app) {
   sub->add_option("--to", opt->to, "One past the last sample of the window (default: end)");
   sub->add_option("--yaw", opt->yaw, "Yaw reference: mean heading, linear trend, or ignore")
       ->check(CLI::IsMember({"mean", "trend", "ignore"}))->capture_default_str();
-  sub->add_option("--slope-deg", opt->slope_deg, "Stair slope S, deg (enables D_bar)")->check(kFinite);
+  sub->add_option("--slope-deg", opt->slope_deg, "Stair slope S, deg, 0.1 to 90 (enables D_bar)")->check(kFinite)->check(CLI::Range(0.1, 90.0));
   sub->add_option("--period", opt->period, "Cycle length in samples (default: autocorrelation estimate)")
       ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 30));
-  sub->add_option("--rate-hz", opt->rate_hz, "Sample rate (logs have no time column)")->check(kPositiveFinite)->capture_default_str();
+  sub->add_option("--rate-hz", opt->rate_hz, "Sample rate, 0.001 to 1e6 (logs have no time column)")->check(kPositiveFinite)->check(CLI::Range(1e-3, 1e6))->capture_default_str();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_smoothness(*opt); });
 }

@@ -30,9 +30,9 @@ void run_sr(const SrOptions& o) {
 void setup_specific_resistance(CLI::App& app) {
   auto opt = std::make_shared<SrOptions>();
   auto* sub = app.add_subcommand("specific-resistance", "Specific resistance SR = P / (M g v)");
-  sub->add_option("--power", opt->power_w, "Mean power, W")->required()->check(kPositiveFinite);
-  sub->add_option("--velocity", opt->velocity_m_s, "Mean forward speed, m/s")->required()->check(kPositiveFinite);
-  sub->add_option("--mass", opt->mass_kg, "Robot mass, kg")->required()->check(kPositiveFinite);
+  sub->add_option("--power", opt->power_w, "Mean power, W, 1e-6 to 1e6")->required()->check(kPositiveFinite)->check(CLI::Range(1e-6, 1e6));
+  sub->add_option("--velocity", opt->velocity_m_s, "Mean forward speed, m/s, 1e-6 to 1000")->required()->check(kPositiveFinite)->check(CLI::Range(1e-6, 1e3));
+  sub->add_option("--mass", opt->mass_kg, "Robot mass, kg, 1e-3 to 1e4")->required()->check(kPositiveFinite)->check(CLI::Range(1e-3, 1e4));
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_sr(*opt); });
 }

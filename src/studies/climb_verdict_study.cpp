@@ -61,6 +61,10 @@ Range parse_range(const io::JsonNode& n) {
 StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "shrink", "shrink_ratio_min", "climbable_fraction_min",
                "ranges", "reading_step_mm"});
+  // Every bound first: the climbs below take minutes, a bad value must fail before them.
+  (void)p.at("climbable_fraction_min").number_in(0.0, 1.0);
+  (void)p.at("reading_step_mm").number_in(0.5, 50);
+  for (const auto& name : p.at("ranges").keys()) (void)parse_range(p.at("ranges").at(name));
   const Robot robot = study_robot(ctx, "swhegpro3");
   const ClimbableStroke stroke = climbable_stroke(robot);
   const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");

@@ -273,7 +273,7 @@ RimSetup parse_rim_setup(const io::JsonNode& p, const Robot& robot) {
   l.only_keys({"min_clearance_mm", "max_radius_mm", "reach_band_mm", "actuator_min_mm", "actuator_max_mm",
                "transmission_min_deg", "transmission_max_deg", "min_lever_arm_mm"});
   pb.min_clearance_mm = l.at("min_clearance_mm").non_negative();
-  pb.max_radius_mm = l.at("max_radius_mm").positive();
+  pb.max_radius_mm = l.at("max_radius_mm").number_in(1.0, 10000.0);
   pb.reach_band_mm = l.at("reach_band_mm").non_negative();
   pb.actuator_min_mm = l.at("actuator_min_mm").positive();
   pb.actuator_max_mm = l.at("actuator_max_mm").positive();
