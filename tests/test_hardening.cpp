@@ -58,7 +58,9 @@ struct TempDir {
   }
 };
 
-std::string robot_text(const std::string& name) { return builtin_file_or_throw("data/robots/" + name + ".json"); }
+std::string robot_text(const std::string& name) {
+  return std::string(builtin_file_or_throw("data/robots/" + name + ".json"));
+}
 
 std::string replace_once(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
@@ -129,10 +131,10 @@ TEST(RobotBounds, NamesMustBePlainIdentifiers) {
 }
 
 TEST(RobotBounds, LinkageTheModelCannotAssembleNamesTheSection) {
-  // r2 scaled by 100: the chain's triangles cannot close anywhere in the stroke.
+  // r1 scaled by 100: the chain's triangles cannot close anywhere in the stroke.
   const std::string text = robot_text("swhegpro3");
   auto doc = nlohmann::json::parse(text);
-  auto& r2 = doc["wheel_linkage"]["r2_mm"];
+  auto& r2 = doc["wheel_linkage"]["r1_mm"];
   if (r2.is_object()) r2["value"] = r2["value"].get<double>() * 100;
   else r2 = r2.get<double>() * 100;
   const std::string e = input_error([&] { (void)io::parse_robot(doc, "R.json"); });
