@@ -215,6 +215,15 @@ void StagedFolder::check_target(const std::string& target) {
   std::error_code ec;
   const auto st = fs::status(target, ec);
   if (fs::exists(st) && !fs::is_directory(st)) throw InputError(target + ": exists and is not a folder");
+  // The nearest existing ancestor must be a folder too ("file.txt/sub" can never be made).
+  for (fs::path p = fs::path(target).parent_path(); !p.empty(); p = p.parent_path()) {
+    const auto pst = fs::status(p, ec);
+    if (fs::exists(pst)) {
+      if (!fs::is_directory(pst)) throw InputError(target + ": " + p.string() + " is not a folder");
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
 }
 
 StagedFolder::StagedFolder(std::string target) : target_(std::move(target)) {

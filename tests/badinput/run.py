@@ -195,7 +195,7 @@ def parse_help(wheelleg, sub):
                          timeout=60).stdout
     flags = []
     for line in out.splitlines():
-        m = re.match(r"\s+(?:-\w,)?(--[a-z0-9-]+)(?:\s+([A-Z]+\S*))?", line)
+        m = re.match(r"\s+(?:-\w,)?(--[a-z0-9-]+)(?:\s+([A-Z]{3,}\S*))?", line)
         if not m or m.group(1) in ("--help", "--version"):
             continue
         flags.append((m.group(1), m.group(2) or ""))
@@ -603,9 +603,8 @@ def main():
     for cid, why in sorted(pending):
         print("PENDING (issue 10): %s: %s" % (cid, why))
     failed_ids = {cid for cid, _ in pending}
-    for c in cases:
-        if PENDING_ISSUE_10.match(c.id) and c.id not in failed_ids:
-            print("now passes, remove from PENDING_ISSUE_10: %s" % c.id)
+    passing = [c.id for c in cases if PENDING_ISSUE_10.match(c.id) and c.id not in failed_ids]
+    print("%d cases of the issue-10 pattern already pass" % len(passing))
     for cid, why in sorted(failures):
         print("FAIL: %s: %s" % (cid, why))
     print("%d passed, %d failed, %d pending on issue 10 (%d cases, %.0f s)" % (
