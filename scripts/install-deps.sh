@@ -13,6 +13,7 @@ packages=(
   chromium                    # the report's browser test
   slurm-wlm munge             # sharded design runs: the one-node Slurm test (tests/slurm/run.sh)
   parallel                    # GNU parallel: the same shards on one machine (README)
+  clang libclang-rt-14-dev    # make sanitize / make fuzz: clang, ASan/UBSan runtimes, libFuzzer
 )
 
 missing=()

@@ -25,6 +25,9 @@ add_executable(wheelleg_tests
   test_outline.cpp
   test_design.cpp
   test_robot_schema.cpp
+  test_hardening.cpp
+  # The fuzz harness (replayed on the committed corpora) calls the CLI's range parser.
+  ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
@@ -32,8 +35,11 @@ target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLU
 # The one `wheelleg reproduce` run of a ctest invocation (about a minute): the report tests
 # read its output instead of each computing it again.
 set(WHEELLEG_REPRODUCE_DIR ${CMAKE_BINARY_DIR}/reproduce-fixture)
+target_include_directories(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(wheelleg_tests PRIVATE CLI11::CLI11)
 target_compile_definitions(wheelleg_tests PRIVATE
   WHEELLEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WHEELLEG_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/fuzz/corpus"
   WHEELLEG_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   WHEELLEG_REPRODUCE_DIR="${WHEELLEG_REPRODUCE_DIR}")
 add_test(NAME reproduce_fixture
@@ -64,6 +70,7 @@ set(WHEELLEG_E2E_SCRIPTS
   formats
   messages
   tutorial
+  determinism
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
@@ -74,6 +81,18 @@ endforeach()
 # foundation.sh checks the fixture's reproduce output rather than running it again.
 set_tests_properties(e2e_foundation PROPERTIES FIXTURES_REQUIRED reproduce)
 
+# Bad-input suite (issue 9): over a thousand generated cases, each with a fixed time bound;
+# the bound is scaled in the sanitizer build, which runs several times slower.
+if(WHEELLEG_SANITIZE)
+  set(WHEELLEG_BADINPUT_SCALE 4)
+else()
+  set(WHEELLEG_BADINPUT_SCALE 1)
+endif()
+add_test(NAME badinput
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/badinput/run.py --wheelleg $<TARGET_FILE:wheelleg_cli>
+          --source ${PROJECT_SOURCE_DIR} --jobs 2 --timeout-scale ${WHEELLEG_BADINPUT_SCALE})
+set_tests_properties(badinput PROPERTIES TIMEOUT 3600)
+
 # The committed report in a real browser (headless Chromium): figures drawn, no console
 # errors, a screenshot that is not blank (issue 12).
 add_test(NAME browser_report
@@ -81,9 +100,18 @@ add_test(NAME browser_report
 set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
 
 # Install into a temporary prefix, then configure and build a tiny consumer against it.
+# A sanitizer build installs an instrumented library: the consumer is built with the same
+# compiler and sanitizer flags.
+set(WHEELLEG_CONSUMER_ARGS -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(WHEELLEG_SANITIZE)
+  list(JOIN WHEELLEG_SANITIZE_FLAGS " " WHEELLEG_SANITIZE_FLAGS_STR)
+  list(APPEND WHEELLEG_CONSUMER_ARGS "-DCMAKE_CXX_FLAGS=${WHEELLEG_SANITIZE_FLAGS_STR}"
+       "-DCMAKE_EXE_LINKER_FLAGS=${WHEELLEG_SANITIZE_FLAGS_STR}")
+endif()
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
-          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_BINARY_DIR}/consumer-test)
+          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_BINARY_DIR}/consumer-test
+          ${WHEELLEG_CONSUMER_ARGS})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 
 # Issue 13: a one-node Slurm (slurm-wlm + munge) on localhost runs a 4-task job array of a small

@@ -50,12 +50,19 @@ void print_point(const nlohmann::json& j, bool json) {
             << j["status"].get<std::string>() << "\n";
 }
 
+/// Most rows a rim-angle table may have (a 1e-4 mm step over a 100 mm rod range).
+constexpr std::size_t kMaxRimAngleRows = 1'000'000;
+
 void write_table(const RimAngleOptions& o, const Robot& robot) {
   const auto fmt = io::parse_table_format("--format", o.format);
   const GridRange g = parse_grid_range("--rod", o.rod, kMaxRimTableRows);
   const RimTriangle t = rim_triangle(robot);
   const auto range = assemblable_range(t);
   if (g.lo <= 0) throw InputError("--rod: expected positive push-rod lengths, got " + o.rod);
+  // Checked before any row is computed (each row costs an interpolation check of 10 points).
+  if (g.count > kMaxRimAngleRows)
+    throw InputError("--rod: " + std::to_string(g.count) + " rows, more than the limit of " +
+                     std::to_string(kMaxRimAngleRows) + " for a table");
   const double last = g.at(g.count - 1);
   if (g.lo < range.min_mm - 1e-9 || last > range.max_mm + 1e-9)
     throw InputError("--rod: the range " + o.rod + " leaves the rod lengths the triangle can assemble (" +
@@ -120,6 +127,7 @@ void run_rim_angle(const RimAngleOptions& o) {
     return;
   }
   if (!o.out.empty()) throw InputError("-o: only valid with --table");
+  (void)io::parse_table_format("--format", o.format);  // junk is refused even where unused
   if (o.has_angle == !o.rod.empty()) throw InputError("--rod: give exactly one of --rod MM or --angle DEG");
   if (o.has_angle) {
     print_point(rod_for_rim_angle(robot, o.angle_deg, "--angle"), o.json);
@@ -133,7 +141,7 @@ void setup_rim_angle(CLI::App& app) {
   auto opt = std::make_shared<RimAngleOptions>();
   auto* sub = app.add_subcommand("rim-angle", "SWhegPro push-rod length <-> rim opening angle theta_trans");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--rod", opt->rod, "Push-rod length, mm (with --table: LO:HI:STEP)");
+  sub->add_option("--rod", opt->rod, "Push-rod length, mm (with --table: LO:HI:STEP, at most 1000000 rows)");
   sub->add_option("--angle", opt->angle_deg, "Target opening theta_trans, deg: prints the rod length")
       ->check(number_in("an angle", -360, 360, "deg", true))
       ->each([opt](const std::string&) { opt->has_angle = true; });

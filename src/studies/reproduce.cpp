@@ -353,16 +353,6 @@ std::string inline_svg(const std::string& svg) {
   const auto p = svg.find("<svg");
   return p == std::string::npos ? html_escape(svg) : svg.substr(p);
 }
-// Refuses, before any work, an output folder that cannot be created because a path component
-// is a file. Creates nothing.
-void check_output_dir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path p = fs::absolute(dir, ec);
-  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
-  if (!p.empty() && fs::exists(p, ec) && !fs::is_directory(p, ec))
-    throw InputError(dir + ": cannot create the output folder: " + p.string() + " is not a folder");
-}
 void claims_table_html(std::ostringstream& h, const nlohmann::json& results, bool consistency) {
   h << "<table>\n<tr><th>id</th><th>claim</th><th>paper</th><th>computed</th><th>unit</th><th>comparison</th>"
        "<th>why this tolerance</th><th>result</th><th>where in the paper</th></tr>\n";
@@ -421,7 +411,7 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
 }
 
 nlohmann::json reproduce_to(const std::string& out_dir, const std::string& swheg_logs_dir, const ProgressFn& progress) {
-  check_output_dir(out_dir);  // fail before an expensive run, naming the folder
+  io::StagedFolder::check_target(out_dir);  // a bad folder fails now, not after minutes of work
   // Figures count as one more unit of work after the problems.
   const std::size_t problems = builtin_files_under("problems/").size();
   auto results = reproduce_results([&](std::size_t done, std::size_t, const std::string& label) {
@@ -429,11 +419,13 @@ nlohmann::json reproduce_to(const std::string& out_dir, const std::string& swheg
   });
   report_progress(progress, problems, problems + 1, "figures");
   const FigureSet figures = make_figures(results, swheg_logs_dir);
-  io::ensure_directory(out_dir);
-  write_figures(figures, out_dir + "/figures");
-  io::write_file_atomic(out_dir + "/results.json", io::dump_json(results));
-  io::write_file_atomic(out_dir + "/report.md", render_report(results, &figures));
-  io::write_file_atomic(out_dir + "/report.html", render_report_html(results, figures));
+  // Staged beside out_dir and moved into place at the end: a failure leaves nothing.
+  io::StagedFolder stage(out_dir);
+  write_figures(figures, stage.path() + "/figures");
+  io::write_file_atomic(stage.path() + "/results.json", io::dump_json(results));
+  io::write_file_atomic(stage.path() + "/report.md", render_report(results, &figures));
+  io::write_file_atomic(stage.path() + "/report.html", render_report_html(results, figures));
+  stage.commit();
   report_progress(progress, problems + 1, problems + 1, "");
   return results;
 }
