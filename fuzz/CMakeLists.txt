@@ -4,7 +4,7 @@
 set(WHEELLEG_FUZZ_TARGETS robot problem rim_design grid_range attitude_log format_fixed)
 # The bodies are in harness.hpp (shared with the corpus replay test). The range parser lives
 # in the CLI layer: src/cli/common.cpp is compiled in unchanged.
-add_library(wheelleg_fuzz_cli OBJECT ${PROJECT_SOURCE_DIR}/src/cli/common.cpp)
+add_library(wheelleg_fuzz_cli OBJECT ${PROJECT_SOURCE_DIR}/src/cli/common.cpp ${PROJECT_SOURCE_DIR}/src/cli/messages.cpp)
 target_link_libraries(wheelleg_fuzz_cli PUBLIC wheelleg::wheelleg CLI11::CLI11)
 target_include_directories(wheelleg_fuzz_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
 foreach(t IN LISTS WHEELLEG_FUZZ_TARGETS)

@@ -81,7 +81,7 @@ inline int rim_design(const std::uint8_t* data, std::size_t size) {
 inline int grid_range(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto r = wheelleg::cli::parse_grid_range("--range", text);
+    const auto r = wheelleg::cli::parse_grid_range("--range", text, 1000000);
     const bool sane = std::isfinite(r.lo) && std::isfinite(r.hi) && std::isfinite(r.step) &&
                       r.lo <= r.hi && r.step > 0 && r.count >= 1;
     if (!sane) std::abort();

@@ -28,6 +28,7 @@ add_executable(wheelleg_tests
   test_hardening.cpp
   # The fuzz harness (replayed on the committed corpora) calls the CLI's range parser.
   ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/messages.cpp
 )
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
