@@ -98,7 +98,11 @@ TEST(Studies, BuiltinProblemsListed) {
   for (const auto& p : list) {
     EXPECT_FALSE(p.name.empty());
     EXPECT_EQ(p.name.find('/'), std::string::npos) << p.name;
-    EXPECT_TRUE(p.compare_with_paper) << p.name << ": every built-in problem is a paper problem";
+    // The paper problems are compared with the paper; the design examples (issue 13) are the
+    // toolkit's own questions and only set their optimum beside the paper's design.
+    if (p.study != "design") {
+      EXPECT_TRUE(p.compare_with_paper) << p.name << ": every built-in study problem is a paper problem";
+    }
     EXPECT_FALSE(p.description.empty()) << p.name;
   }
 }

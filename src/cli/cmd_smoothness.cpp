@@ -95,10 +95,10 @@ void setup_smoothness(CLI::App& app) {
   sub->add_option("--to", opt->to, "One past the last sample of the window (default: end)")->check(whole_number_in(1, 1L << 40));
   sub->add_option("--yaw", opt->yaw, "Yaw reference: mean heading, linear trend, or ignore")
       ->check(one_of({"mean", "trend", "ignore"}))->capture_default_str();
-  sub->add_option("--slope-deg", opt->slope_deg, "Stair slope S, deg (enables D_bar)")->check(number_in("a stair slope", -90, 90, "deg", true));
+  sub->add_option("--slope-deg", opt->slope_deg, "Stair slope S, deg (enables D_bar)")->check(number_in("a stair slope", 0.1, 90, "deg", true));
   sub->add_option("--period", opt->period, "Cycle length in samples (default: autocorrelation estimate)")
       ->check(whole_number_in(2, 1L << 30));
-  sub->add_option("--rate-hz", opt->rate_hz, "Sample rate, Hz (logs have no time column)")->check(number_in("a sample rate", 0, 100000, "Hz"))->capture_default_str();
+  sub->add_option("--rate-hz", opt->rate_hz, "Sample rate, Hz (logs have no time column)")->check(number_in("a sample rate", 0.001, 100000, "Hz", true))->capture_default_str();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_smoothness(*opt); });
 }

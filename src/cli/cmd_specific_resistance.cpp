@@ -30,9 +30,9 @@ void run_sr(const SrOptions& o) {
 void setup_specific_resistance(CLI::App& app) {
   auto opt = std::make_shared<SrOptions>();
   auto* sub = app.add_subcommand("specific-resistance", "Specific resistance SR = P / (M g v)");
-  sub->add_option("--power", opt->power_w, "Mean power, W")->required()->check(number_in("a power", 0, 100000, "W"));
-  sub->add_option("--velocity", opt->velocity_m_s, "Mean forward speed, m/s")->required()->check(number_in("a speed", 0, 100, "m/s"));
-  sub->add_option("--mass", opt->mass_kg, "Robot mass, kg")->required()->check(number_in("a mass", 0, 10000, "kg"));
+  sub->add_option("--power", opt->power_w, "Mean power, W")->required()->check(number_in("a power", 1e-6, 100000, "W", true));
+  sub->add_option("--velocity", opt->velocity_m_s, "Mean forward speed, m/s")->required()->check(number_in("a speed", 1e-6, 100, "m/s", true));
+  sub->add_option("--mass", opt->mass_kg, "Robot mass, kg")->required()->check(number_in("a mass", 0.001, 10000, "kg", true));
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_sr(*opt); });
 }

@@ -33,7 +33,7 @@ nlohmann::json robot_document(const Robot& robot) {
 
 LoadedProblem load_design_problem_doc(const nlohmann::json& doc, const std::string& file, const std::string& base_dir) {
   const io::JsonNode root(doc, file);
-  root.only_keys({"schema", "study", "description", "robot", "parameters"});
+  root.only_keys({"schema", "study", "description", "robot", "parameters", "compare_with_paper"});
   root.at("schema").string_of({"wheelleg.problem/1"});
   root.at("study").string_of({"design"});
   if (root.has("description")) root.at("description").string();

@@ -442,9 +442,9 @@ def issue_cases():
     add("wheelbase --tread=1e5", ["wheelbase", "--tread=1e5", "--riser", "160"], "error", [flag_pattern("--tread")])
     add("climb --tread=1e5", ["climb", "--tread=1e5", "--riser", "160", "--csv", "c.csv"], "error", [flag_pattern("--tread")])
     add("rod-table 1e8 cells", ["rod-table", "--tread", "1:10000:1", "--riser", "1:10000:1", "-o", "big.csv"],
-        "error", ["--tread/--riser"])
+        "error", ["--tread"])
     add("rod-table 1e8 cells --no-climb", ["rod-table", "--tread", "1:10000:1", "--riser", "1:10000:1", "-o", "big.csv",
-                                           "--no-climb"], "error", ["--tread/--riser"])
+                                           "--no-climb"], "error", ["--tread"])
     add("rim-angle --rod 100:130:1e-9", ["rim-angle", "--table", "--rod", "100:130:1e-9"], "error", [flag_pattern("--rod")])
     add("--tread= 5", ["stair", "--tread= 5", "--riser", "100"], "error", [flag_pattern("--tread")])
     add("leading-space range", ["rod-table", "--tread", " 250:300:25", "--riser", "120:160:20", "--no-climb"],
