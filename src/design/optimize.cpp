@@ -41,19 +41,10 @@ LoadedProblem load_design_problem_doc(const nlohmann::json& doc, const std::stri
   lp.document = doc;
   lp.file = file;
   lp.base_dir = base_dir;
-  std::string r = root.at("robot").string();
-  bool builtin = false;
-  for (const auto& n : io::builtin_robot_names()) builtin = builtin || n == r;
-  if (!builtin && !base_dir.empty() && std::filesystem::path(r).is_relative())
-    r = (std::filesystem::path(base_dir) / r).string();
-  Robot robot;
-  try {
-    robot = io::load_robot(r);
-  } catch (const InputError& e) {
-    root.at("robot").fail(e.what());
-  }
+  std::string r;
+  const Robot robot = io::load_robot_named_at(root.at("robot"), base_dir, &r);
   lp.robot_doc = robot_document(robot);
-  lp.robot_label = builtin ? r + ".json" : r;
+  lp.robot_label = io::is_builtin_robot(r) ? r + ".json" : r;
   lp.problem = parse_design_problem(root.at("parameters"), lp.robot_doc, lp.robot_label, base_dir);
   return lp;
 }

@@ -363,4 +363,22 @@ nlohmann::json robot_to_json(const Robot& r) {
   return j;
 }
 
+bool is_builtin_robot(const std::string& name) {
+  for (const auto& n : builtin_robot_names())
+    if (n == name) return true;
+  return false;
+}
+
+Robot load_robot_named_at(const JsonNode& node, const std::string& base_dir, std::string* resolved) {
+  std::string r = node.string();
+  if (!is_builtin_robot(r) && !base_dir.empty() && std::filesystem::path(r).is_relative())
+    r = (std::filesystem::path(base_dir) / r).string();
+  if (resolved) *resolved = r;
+  try {
+    return load_robot(r);
+  } catch (const InputError& e) {
+    node.fail(e.what());
+  }
+}
+
 }  // namespace wheelleg::io

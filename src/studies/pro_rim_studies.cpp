@@ -331,20 +331,7 @@ RimSetup load_rim_setup(const std::string& path) {
   root.only_keys({"schema", "study", "description", "robot", "compare_with_paper", "parameters"});
   root.at("schema").string_of({"wheelleg.problem/1"});
   root.at("study").string_of({"rim_compliance"});
-  std::string robot_name = "swhegpro";
-  if (root.has("robot")) {
-    robot_name = root.at("robot").string();
-    bool builtin = false;
-    for (const auto& n : io::builtin_robot_names()) builtin = builtin || n == robot_name;
-    if (!builtin && !base_dir.empty() && std::filesystem::path(robot_name).is_relative())
-      robot_name = (std::filesystem::path(base_dir) / robot_name).string();
-  }
-  Robot robot;
-  try {
-    robot = io::load_robot(robot_name);
-  } catch (const InputError& e) {
-    root.at("robot").fail(e.what());
-  }
+  const Robot robot = root.has("robot") ? io::load_robot_named_at(root.at("robot"), base_dir) : io::load_robot("swhegpro");
   if (!robot.pro) root.at("robot").fail_expected("a robot with a rim_transform section");
   RimSetup s = parse_rim_setup(root.at("parameters"), robot);
   s.problem_file = file;

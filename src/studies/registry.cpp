@@ -85,16 +85,7 @@ StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
   ctx.problem_file = file;
   ctx.out_dir = out_dir;
   if (root.has("robot")) {
-    std::string r = root.at("robot").string();
-    bool builtin = false;
-    for (const auto& n : io::builtin_robot_names()) builtin = builtin || n == r;
-    if (!builtin && !base_dir.empty() && std::filesystem::path(r).is_relative())
-      r = (std::filesystem::path(base_dir) / r).string();
-    try {
-      ctx.robot = io::load_robot(r);
-    } catch (const InputError& e) {
-      root.at("robot").fail(e.what());
-    }
+    ctx.robot = io::load_robot_named_at(root.at("robot"), base_dir);
   }
   StudyOutput out = info->run(root.at("parameters"), ctx);
   // Paper verdicts only where the paper's numbers belong: the problem asks for them, and its

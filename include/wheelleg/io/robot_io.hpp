@@ -27,5 +27,13 @@ nlohmann::json robot_to_json(const Robot& robot);
 
 /// Names of the built-in robots.
 std::vector<std::string> builtin_robot_names();
+bool is_builtin_robot(const std::string& name);
+
+class JsonNode;
+/// The robot a problem file names at `node` (a string): a built-in name as is, a relative
+/// path against `base_dir` (the problem file's folder; "" = the working directory). A robot
+/// that does not load fails at `node`, naming the problem file and its pointer.
+/// `resolved` (optional) receives the name or path that was loaded.
+Robot load_robot_named_at(const JsonNode& node, const std::string& base_dir, std::string* resolved = nullptr);
 
 }  // namespace wheelleg::io
