@@ -409,6 +409,38 @@ TEST(ClimbTable, SmallTablesClimbEveryCell) {
   EXPECT_EQ(t.check_cells, 0u);
 }
 
+TEST(ClimbTable, ProgressCountsEveryCellOnceAndNeverChangesTheMap) {
+  // A synthetic verdict field (a disc that does not climb inside an ok plane), cheap to
+  // evaluate, over a grid large enough for the quadtree and its check climbs.
+  const std::size_t nt = 61, nr = 47;
+  auto cell = [](std::size_t i, std::size_t j) {
+    ClimbCell c;
+    const double di = static_cast<double>(i) - 30, dj = static_cast<double>(j) - 20;
+    c.code = di * di + dj * dj < 120 ? 2 : 0;
+    c.climbed = true;
+    c.clearance_mm = static_cast<float>(i + 2 * j);
+    return c;
+  };
+  std::vector<std::size_t> done;
+  std::size_t total = 0;
+  const ProgressFn record = [&](std::size_t d, std::size_t t, const std::string&) {
+    done.push_back(d);
+    total = t;
+  };
+  const ClimbTable quiet = build_verdict_map(nt, nr, cell, 2, 8);
+  const ClimbTable seen = build_verdict_map(nt, nr, cell, 2, 8, record);
+  ASSERT_FALSE(done.empty());
+  EXPECT_EQ(total, nt * nr + kClimbTableCheckCells);
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  EXPECT_EQ(done.back(), total);
+  EXPECT_LT(done[done.size() / 2], total);  // it moves during the work, not only at the end
+  EXPECT_EQ(seen.climbs, quiet.climbs);
+  for (std::size_t k = 0; k < quiet.cells.size(); ++k) {
+    EXPECT_EQ(seen.cells[k].code, quiet.cells[k].code);
+    EXPECT_EQ(seen.cells[k].clearance_mm, quiet.cells[k].clearance_mm);
+  }
+}
+
 TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
   // A 13 x 13 grid over the A range, lattice stride 4: every cell against its own full climb.
   const SpanInverse inv(*robot().pro3);

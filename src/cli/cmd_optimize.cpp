@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/design/optimize.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/atomic_file.hpp"
@@ -60,6 +61,7 @@ void run_optimize(const OptimizeOptions& o) {
   ro.pareto_points = o.pareto;
   ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ro.evaluate_only = o.evaluate;
+  ro.progress = stderr_progress(o.evaluate ? "evaluate" : "optimize");
   if (!o.shard.empty()) {
     ro.shard = design::parse_shard("--shard", o.shard);
     if (o.out_dir.empty()) throw InputError("--shard: needs --out DIR for the partial result");

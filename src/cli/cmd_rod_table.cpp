@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/table_writer.hpp"
@@ -67,7 +68,8 @@ void run_rod_table(const RodTableOptions& o) {
   io::TableMeta meta = rod_table_meta(spec, inv, err, kVersion, robot, command_line());
   std::optional<ClimbTable> climb;
   if (!o.no_climb) {
-    climb = build_climb_table(robot, inv, spec, model, o.friction, std::max(1u, std::thread::hardware_concurrency()));
+    climb = build_climb_table(robot, inv, spec, model, o.friction, std::max(1u, std::thread::hardware_concurrency()),
+                              kClimbTableStride, stderr_progress("rod-table"));
     meta.facts.push_back({"climb_contact_model", to_string(model)});
     meta.facts.push_back({"climb_full_climbs", climb->climbs});
     meta.facts.push_back({"climb_verdicts_exact", climb->exact});

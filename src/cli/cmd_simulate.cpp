@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "common.hpp"
+#include "progress_bar.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -30,6 +31,7 @@ void run_simulate(const SimulateOptions& o) {
   req.wheelbase_mm = o.wheelbase_mm;
   req.speed_rad_s = o.speed_rad_s;
   req.duration_s = o.duration_s;
+  req.progress = stderr_progress("simulate");
   const sim::SimResult r = sim::simulate(robot, req);
   if (!o.log.empty()) io::write_file_atomic(o.log, io::attitude_log_csv(r.attitude));
   nlohmann::json j = sim::simulation_summary_json(robot, r);

@@ -108,6 +108,7 @@ struct TaskRun {
   std::vector<Metric> needed;
   int threads = 1;
   int evaluations = 0;
+  const std::function<void(std::size_t)>* progress = nullptr;
   std::vector<double> best_u;
   Scored best;
   bool have = false;
@@ -148,6 +149,7 @@ struct TaskRun {
     if (better) best = s, best_u = u, have = true;
     const double h = best.feasible() ? (pb->objective.maximize ? -best.f : best.f) : std::numeric_limits<double>::quiet_NaN();
     history.push_back(h);
+    if (progress && *progress) (*progress)(static_cast<std::size_t>(evaluations));
     return s;
   }
   // Cached last evaluation for the constraint callbacks of ISRES/COBYLA, which NLopt calls
@@ -248,12 +250,22 @@ nlohmann::json task_json(const Task& t) {
 
 }  // namespace
 
-nlohmann::json run_task(const DesignProblem& pb, const Task& t, int threads) {
+std::size_t task_evaluation_budget(const DesignProblem& pb) {
+  const SolverSettings& s = pb.solver;
+  auto phase = [](const std::string& algorithm, int maxeval) {
+    return algorithm == "none" ? std::size_t{0} : static_cast<std::size_t>(std::max(0, maxeval));
+  };
+  return phase(s.global_algorithm, s.global_evaluations) + phase(s.local_algorithm, s.local_evaluations) + 1;
+}
+
+nlohmann::json run_task(const DesignProblem& pb, const Task& t, int threads,
+                        const std::function<void(std::size_t)>& progress) {
   TaskRun run;
   run.pb = &pb;
   run.task = &t;
   run.needed = pb.reported_metrics();
   run.threads = threads;
+  run.progress = &progress;
   const SolverSettings& s = pb.solver;
   const PhaseResult g = run_phase(run, s.global_algorithm, s.global_evaluations, paper_u(pb), s.xtol_rel, true);
   const std::vector<double> from = run.have ? run.best_u : paper_u(pb);
@@ -309,6 +321,22 @@ StairOutcome outcome_of(const nlohmann::json& j) {
   return s;
 }
 
+// Indices of shard `sh` among `tasks` items (tasks or stairs; interleaved: item t goes to shard t mod N).
+std::vector<std::size_t> shard_indices(std::size_t tasks, const Shard& sh) {
+  std::vector<std::size_t> mine;
+  for (std::size_t t = static_cast<std::size_t>(sh.index - 1); t < tasks; t += static_cast<std::size_t>(sh.count))
+    mine.push_back(t);
+  return mine;
+}
+
+// Progress units of a shard: its stairs (evaluate), or each task's evaluation budget plus one
+// unit for the end (writing the partial, or finalising the full run).
+std::size_t progress_units(const LoadedProblem& lp, const RunOptions& o, const Shard& sh, int points) {
+  const DesignProblem& pb = lp.problem;
+  if (o.evaluate_only) return pb.population ? shard_indices(pb.population->stairs.size(), sh).size() : 0;
+  return shard_indices(make_tasks(pb, points).size(), sh).size() * task_evaluation_budget(pb) + 1;
+}
+
 // The results a shard computes: task results (optimize) or stair outcomes (evaluate), each
 // tagged with its index in the full list.
 nlohmann::json shard_results(const LoadedProblem& lp, const RunOptions& o, const Shard& sh, int points) {
@@ -318,14 +346,13 @@ nlohmann::json shard_results(const LoadedProblem& lp, const RunOptions& o, const
     if (!pb.population) throw InputError("--evaluate: the problem has no \"population\"");
     const std::size_t n = pb.population->stairs.size();
     // Interleaved split, as evaluate_stairs does for threads: stair i goes to shard i mod N.
-    std::vector<std::size_t> mine;
-    for (std::size_t i = static_cast<std::size_t>(sh.index - 1); i < n; i += static_cast<std::size_t>(sh.count)) mine.push_back(i);
+    const std::vector<std::size_t> mine = shard_indices(n, sh);
     Population sub;
     sub.label = pb.population->label;
     for (auto i : mine) sub.stairs.push_back(pb.population->stairs[i]);
     DesignProblem part = pb;
     part.population = sub;
-    const auto res = evaluate_stairs(part, pb.paper_robot, 0, sub.stairs.size(), o.threads);
+    const auto res = evaluate_stairs(part, pb.paper_robot, 0, sub.stairs.size(), o.threads, o.progress);
     for (std::size_t k = 0; k < mine.size(); ++k) {
       auto j = outcome_json(res[k]);
       j["index"] = mine[k];
@@ -334,11 +361,21 @@ nlohmann::json shard_results(const LoadedProblem& lp, const RunOptions& o, const
     return out;
   }
   const auto tasks = make_tasks(pb, points);
-  for (std::size_t t = static_cast<std::size_t>(sh.index - 1); t < tasks.size(); t += static_cast<std::size_t>(sh.count)) {
-    auto j = run_task(pb, tasks[t], o.threads);
-    j["index"] = t;
+  const std::vector<std::size_t> mine = shard_indices(tasks.size(), sh);
+  const std::size_t budget = task_evaluation_budget(pb);
+  ProgressCounter bar(o.progress, progress_units(lp, o, sh, points));
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const Task& task = tasks[mine[k]];
+    const std::string label = task.point < 0 ? "optimum, seed " + std::to_string(task.seed)
+                                             : "Pareto point " + std::to_string(task.point + 1) + " of " +
+                                                   std::to_string(points) + ", seed " + std::to_string(task.seed);
+    const std::size_t base = k * budget;
+    bar.reach(base, label);
+    auto j = run_task(pb, task, o.threads, [&](std::size_t e) { bar.reach(base + std::min(e, budget), label); });
+    j["index"] = mine[k];
     out.push_back(j);
   }
+  bar.reach(mine.size() * budget, "finalising");
   return out;
 }
 
@@ -535,14 +572,21 @@ RunOutput finalize(const LoadedProblem& lp, const std::string& mode, std::vector
 
 nlohmann::json run_shard(const LoadedProblem& lp, const RunOptions& o) {
   const int points = pareto_points_of(lp.problem, o);
-  return partial_doc(lp, o, o.shard.value_or(Shard{}), points);
+  const Shard sh = o.shard.value_or(Shard{});
+  nlohmann::json doc = partial_doc(lp, o, sh, points);
+  const std::size_t units = progress_units(lp, o, sh, points);
+  report_progress(o.progress, units, units);
+  return doc;
 }
 
 RunOutput run_all(const LoadedProblem& lp, const RunOptions& o) {
   const int points = pareto_points_of(lp.problem, o);
   const nlohmann::json doc = partial_doc(lp, o, Shard{1, 1}, points);
-  return finalize(lp, doc.at("mode").get<std::string>(), doc.at("results").get<std::vector<nlohmann::json>>(), points,
-                  o.threads);
+  RunOutput out = finalize(lp, doc.at("mode").get<std::string>(), doc.at("results").get<std::vector<nlohmann::json>>(),
+                           points, o.threads);
+  const std::size_t units = progress_units(lp, o, Shard{1, 1}, points);
+  report_progress(o.progress, units, units);
+  return out;
 }
 
 RunOutput merge_partials(const std::vector<std::pair<std::string, nlohmann::json>>& partials, int threads) {

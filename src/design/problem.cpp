@@ -264,16 +264,20 @@ StairOutcome evaluate_stair(const DesignProblem& pb, const Robot& robot, const P
 }
 
 std::vector<StairOutcome> evaluate_stairs(const DesignProblem& pb, const Robot& robot, std::size_t begin,
-                                          std::size_t end, int threads) {
+                                          std::size_t end, int threads, const ProgressFn& progress) {
   const auto& stairs = pb.population->stairs;
   end = std::min(end, stairs.size());
   const std::size_t n = end > begin ? end - begin : 0;
+  ProgressCounter bar(progress, n);
   std::vector<StairOutcome> out(n);
   const std::size_t t = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), n));
   std::vector<std::exception_ptr> errors(t);
   auto work = [&](std::size_t k) {
     try {
-      for (std::size_t i = k; i < n; i += t) out[i] = evaluate_stair(pb, robot, stairs[begin + i]);
+      for (std::size_t i = k; i < n; i += t) {
+        out[i] = evaluate_stair(pb, robot, stairs[begin + i]);
+        bar.add();
+      }
     } catch (...) {
       errors[k] = std::current_exception();
     }

@@ -168,6 +168,7 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   std::vector<long> saturated(nw);
   double body_x_max = -INFINITY;
   long done_steps = 0;
+  const std::size_t samples_total = static_cast<std::size_t>(total_steps / stride);
 
   auto hub = [&](std::size_t i, int axis) { return d->xpos[3 * wheel_body[i] + axis] * kMToMm; };
   for (long step = 0; step <= total_steps; ++step) {
@@ -191,6 +192,8 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
         if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;
       r.steps_climbed = std::max(r.steps_climbed, climbed);
       const std::size_t n = r.attitude.size();
+      if (req.progress)
+        req.progress(n - 1, samples_total, std::to_string(r.steps_climbed) + " of " + std::to_string(steps) + " steps climbed");
       if (std::fabs(a.pitch_rad) > deg_to_rad(dyn.tip_over_pitch_limit_deg) ||
           std::fabs(a.roll_rad) > deg_to_rad(dyn.tip_over_roll_limit_deg)) {
         r.status = "tipped_over";
@@ -244,6 +247,7 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
     }
     ++done_steps;
   }
+  report_progress(req.progress, samples_total, samples_total);
   if (r.status.empty()) {
     r.status = "duration_reached";
     r.reason = "the duration ran out before the climb ended";

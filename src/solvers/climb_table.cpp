@@ -23,7 +23,8 @@ struct Block {
 }  // namespace
 
 ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
-                             ContactModel model, std::optional<double> mu, unsigned threads, std::size_t stride) {
+                             ContactModel model, std::optional<double> mu, unsigned threads, std::size_t stride,
+                             const ProgressFn& progress) {
   const std::size_t nt = spec.tread.count, nr = spec.riser.count;
   if (static_cast<double>(nt) * static_cast<double>(nr) > kClimbTableMaxCells)
     throw InputError(spec.tread_flag + "/" + spec.riser_flag + ": climb verdicts are limited to " +
@@ -46,12 +47,16 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
         cell.clearance_mm = static_cast<float>(c.riser_clearance_mm);
         return cell;
       },
-      threads, nt * nr <= kClimbTableExactCells && stride == kClimbTableStride ? 1 : stride);
+      threads, nt * nr <= kClimbTableExactCells && stride == kClimbTableStride ? 1 : stride, progress);
 }
 
 ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& climb_cell,
-                             unsigned threads, std::size_t stride) {
+                             unsigned threads, std::size_t stride, const ProgressFn& progress) {
   if (stride < 1) stride = 1;
+  // Units: the grid's cells as they are decided, then the check climbs (at most this many).
+  const std::size_t planned_checks = stride > 1 ? std::min(kClimbTableCheckCells, nt * nr) : 0;
+  ProgressCounter bar(progress, nt * nr + planned_checks);
+  bar.reach(0, "climbing the lattice");
   ClimbTable t;
   t.cells.assign(nt * nr, ClimbCell{});
   auto idx = [nr](std::size_t i, std::size_t j) { return i * nr + j; };
@@ -61,7 +66,10 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     std::vector<std::thread> pool;
     for (unsigned w = 0; w < n; ++w)
       pool.emplace_back([&, w] {
-        for (std::size_t k = w; k < pts.size(); k += n) t.cells[pts[k]] = climb_cell(pts[k] / nr, pts[k] % nr);
+        for (std::size_t k = w; k < pts.size(); k += n) {
+          t.cells[pts[k]] = climb_cell(pts[k] / nr, pts[k] % nr);
+          bar.add();
+        }
       });
     for (auto& th : pool) th.join();
     t.climbs += pts.size();
@@ -109,6 +117,8 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
       const bool leaf = b.i1 - b.i0 <= 1 && b.j1 - b.j0 <= 1;
       if (leaf || (same && probed)) {
         uniform.push_back(b);
+        // Its strict interior is now decided (disjoint from every other block's).
+        if (b.i1 - b.i0 > 1 && b.j1 - b.j0 > 1) bar.add((b.i1 - b.i0 - 1) * (b.j1 - b.j0 - 1), "refining verdict boundaries");
         continue;
       }
       if (same) {  // corners agree: probe the block before settling it
@@ -152,11 +162,15 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     std::sort(pick.begin(), pick.end());
     pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
     std::vector<ClimbCell> exact(pick.size());
+    bar.reach(nt * nr, "checking interpolated cells");
     const unsigned nth = std::max(1u, threads);
     std::vector<std::thread> pool;
     for (unsigned w = 0; w < nth; ++w)
       pool.emplace_back([&, w] {
-        for (std::size_t k = w; k < pick.size(); k += nth) exact[k] = climb_cell(pick[k] / nr, pick[k] % nr);
+        for (std::size_t k = w; k < pick.size(); k += nth) {
+          exact[k] = climb_cell(pick[k] / nr, pick[k] % nr);
+          bar.add();
+        }
       });
     for (auto& th : pool) th.join();
     for (std::size_t k = 0; k < pick.size(); ++k) {
@@ -169,6 +183,7 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     t.check_cells = pick.size();
     t.climbs += pick.size();
   }
+  bar.reach(bar.total());
   t.exact = true;
   for (const auto& c : t.cells) {
     ++t.counts[c.code];

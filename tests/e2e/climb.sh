@@ -60,6 +60,8 @@ expect_ok rod-table --tread 280:300:10 --riser 120:160:20 --format c-header -o "
 expect_true "C header carries the verdicts" grep -q "climb_status" "$E2E_TMP/t.h"
 expect_ok rod-table --tread 280:300:10 --riser 120:160:20 --format ros2-yaml -o "$E2E_TMP/t.yaml"
 expect_true "ROS 2 YAML carries the verdicts" grep -q "least_clearance_mm" "$E2E_TMP/t.yaml"
+# Progress (issue 12) while the verdicts are climbed: silent in a pipe, a bar on a terminal.
+expect_progress rod-table rod-table --tread 280:300:10 --riser 120:160:20 --format json
 # Bounded before any work starts: exit 2 naming the flag, nothing written.
 expect_exit 2 "--tread.*2000" plan --tread 1e5 --riser 160
 expect_exit 2 "--friction.*\(0, 10\]" rod-length --tread 300 --riser 120 --objective pitch --friction 1e9

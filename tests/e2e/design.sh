@@ -28,6 +28,9 @@ cat >"$T/pop.json" <<'JSON'
 JSON
 
 expect_ok optimize --help
+# Progress (issue 12): silent in a pipe, a bar on a terminal, the same stdout.
+expect_progress optimize optimize "$T/rim.json" --json
+expect_progress evaluate optimize "$T/pop.json" --evaluate --json
 expect_ok optimize "$T/rim.json" --json --out "$T/one"
 expect_json_keys mode problem solver feasible variables optimum paper_design history
 expect_json 'd["solver"]["evaluations"] == 90 and set(d["solver"]["starts"][0]) >= {"global", "local", "converged", "seed"}'

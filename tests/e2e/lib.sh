@@ -17,6 +17,29 @@ _e2e_bad() { E2E_FAIL=$((E2E_FAIL + 1)); echo "FAIL: $*" >&2; }
 # run ARGS...: runs the binary, keeping stdout, stderr and the exit status in E2E_RC.
 run() { "$WHEELLEG" "$@" >"$E2E_OUT" 2>"$E2E_ERR"; E2E_RC=$?; }
 
+# expect_progress NAME ARGS...: progress (issue 12). Run in a pipe, the command writes nothing
+# to stderr; with stderr on a pseudo-terminal (tests/pty_stderr.py) it draws the bar
+# "NAME [####--] done/total  ETA|done in", completes it, and its stdout is byte-identical.
+expect_progress() {
+  local name=$1; shift
+  local tag=progress_$E2E_PASS$E2E_FAIL
+  run "$@"
+  if [[ $E2E_RC -ne 0 ]]; then _e2e_bad "expected exit 0: $* (got $E2E_RC: $(head -c 300 "$E2E_ERR"))"; return; fi
+  if [[ -s $E2E_ERR ]]; then _e2e_bad "stderr not empty in a pipe: $* ($(head -c 200 "$E2E_ERR"))"; return; fi
+  cp "$E2E_OUT" "$E2E_TMP/$tag.pipe"
+  if ! python3 "$(dirname "${BASH_SOURCE[0]}")/../pty_stderr.py" "$E2E_TMP/$tag.tty" -- "$WHEELLEG" "$@" >"$E2E_TMP/$tag.out"; then
+    _e2e_bad "failed with stderr on a terminal: $*"; return
+  fi
+  if ! grep -aqE "$name \[[#-]{30}\] [0-9]+/[0-9]+  (ETA|done in)" "$E2E_TMP/$tag.tty"; then
+    _e2e_bad "no progress bar on a terminal: $* ($(head -c 200 "$E2E_TMP/$tag.tty"))"; return
+  fi
+  if ! grep -aqE "$name \[#{30}\] ([0-9]+)/\1  done in" "$E2E_TMP/$tag.tty"; then
+    _e2e_bad "progress bar never completes: $*"; return
+  fi
+  if ! cmp -s "$E2E_TMP/$tag.pipe" "$E2E_TMP/$tag.out"; then _e2e_bad "stdout changed by the terminal: $*"; return; fi
+  _e2e_ok
+}
+
 # expect_ok ARGS...: exit 0.
 expect_ok() {
   run "$@"

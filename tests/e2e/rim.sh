@@ -72,6 +72,7 @@ PY
 expect_exit 2 "badbounds.json: /parameters/bounds/centre_rod_mm" rim optimize --problem "$E2E_TMP/badbounds.json"
 
 # rim tradeoff
+expect_progress "rim tradeoff" rim tradeoff --json
 expect_ok rim tradeoff --json --csv "$E2E_TMP/tradeoff.csv"
 expect_json 'len(d["points"]) == 5 and d["points"][0]["max_radius_limit_mm"] == 110 and d["points"][-1]["max_radius_limit_mm"] == 150'
 expect_true "tradeoff csv written" test "$(wc -l < "$E2E_TMP/tradeoff.csv")" -eq 6

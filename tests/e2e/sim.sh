@@ -26,6 +26,8 @@ expect_exit 2 "--robot" export mjcf --robot swhegpro -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--output" export mjcf
 expect_true "no file left by a failed export" test ! -e "$E2E_TMP/bad.xml"
 
+# Progress (issue 12): silent in a pipe, a bar on a terminal, the same stdout.
+expect_progress simulate simulate --tread 300 --riser 160 --steps 1 --duration 3 --json
 # Simulate: a short climb with a log that `smoothness` reads unchanged.
 expect_ok simulate --tread 300 --riser 160 --steps 2 --duration 6 --log "$E2E_TMP/att.csv" --json
 expect_json_keys status reason steps_climbed time_s smoothness wheels mujoco settings log

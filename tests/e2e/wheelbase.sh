@@ -6,15 +6,8 @@ expect_ok wheelbase --help
 expect_ok climb --help
 
 # The paper's study: 300 x 160 mm, default range and step.
-expect_ok wheelbase --tread 300 --riser 160 --json
-# Progress (issue 12): nothing on stderr when it is not a terminal; on a pseudo-terminal a bar
-# with a count and an ETA, while stdout stays byte-identical.
-expect_true "no progress when stderr is not a terminal" test ! -s "$E2E_ERR"
-cp "$E2E_OUT" "$E2E_TMP/wb_pipe.json"
-expect_true "wheelbase runs with stderr on a terminal" python3 "$(dirname "$0")/../pty_stderr.py" "$E2E_TMP/wb_tty.txt" -- "$WHEELLEG" wheelbase --tread 300 --riser 160 --json >"$E2E_TMP/wb_tty.json"
-expect_true "progress bar drawn on a terminal" grep -aqE 'wheelbase \[[#-]{30}\] [0-9]+/[0-9]+  (ETA|done in)' "$E2E_TMP/wb_tty.txt"
-expect_true "progress bar completes" grep -aqE 'wheelbase \[#{30}\] ([0-9]+)/\1  done in' "$E2E_TMP/wb_tty.txt"
-expect_true "stdout unchanged by the terminal" cmp -s "$E2E_TMP/wb_pipe.json" "$E2E_TMP/wb_tty.json"
+# Progress (issue 12): silent in a pipe, a bar on a terminal, the same stdout.
+expect_progress wheelbase wheelbase --tread 300 --riser 160 --json
 expect_json_keys optimum sweep bounds_mm solver status
 expect_json 'd["status"] == "ok" and len(d["sweep"]) >= 50'
 expect_json 'abs(d["optimum"]["wheelbase_mm"] - 510) <= 5'

@@ -74,8 +74,14 @@ struct Task {
 };
 std::vector<Task> make_tasks(const DesignProblem& pb, int pareto_points);
 
-/// One start's result (its JSON form is what shards write).
-nlohmann::json run_task(const DesignProblem& pb, const Task& t, int threads);
+/// Most candidate evaluations one task makes: the global and local budgets, plus the paper's
+/// design when neither phase found a point.
+std::size_t task_evaluation_budget(const DesignProblem& pb);
+
+/// One start's result (its JSON form is what shards write). `progress`, when set, is told the
+/// task's evaluations so far (0..task_evaluation_budget) after each one.
+nlohmann::json run_task(const DesignProblem& pb, const Task& t, int threads,
+                        const std::function<void(std::size_t evaluations)>& progress = {});
 
 /// A shard "K/N"; bad text throws InputError naming `flag`.
 struct Shard {
@@ -88,6 +94,9 @@ struct RunOptions {
   int threads = 1;
   std::optional<Shard> shard;
   bool evaluate_only = false;  ///< evaluate the paper's design on the population instead
+  /// Candidate evaluations against the shard's budget (tasks x task_evaluation_budget, plus
+  /// one unit for finalising), or stairs with evaluate_only. Never changes the result.
+  ProgressFn progress;
 };
 
 /// Output files (name -> bytes) of a complete run, and the result document.

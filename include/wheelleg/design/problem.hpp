@@ -44,6 +44,7 @@
 
 #include "wheelleg/design/population.hpp"
 #include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rim_optimize.hpp"
@@ -143,9 +144,9 @@ struct StairOutcome {
 
 /// Evaluates the per-stair decision and climb on stairs [begin, end) of the population with
 /// `threads` std::threads (static interleaved split; each result lands in its own slot, so the
-/// results are identical at any thread count).
+/// results are identical at any thread count). `progress` counts finished stairs.
 std::vector<StairOutcome> evaluate_stairs(const DesignProblem& pb, const Robot& robot, std::size_t begin,
-                                          std::size_t end, int threads);
+                                          std::size_t end, int threads, const ProgressFn& progress = {});
 /// One stair.
 StairOutcome evaluate_stair(const DesignProblem& pb, const Robot& robot, const PopulationStair& s);
 

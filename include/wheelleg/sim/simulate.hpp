@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelleg/models/smoothness.hpp"
+#include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/sim/mjcf_export.hpp"
 
@@ -45,6 +46,7 @@ struct SimRequest {
   std::optional<double> wheelbase_mm;     ///< default specs.hip_to_hip_mm
   std::optional<double> speed_rad_s;      ///< commanded wheel speed; default dynamics.default_wheel_speed_rad_s
   std::optional<double> duration_s;       ///< default kDefaultDuration_s, at most kMaxDuration_s
+  ProgressFn progress;                    ///< simulated time in 100 Hz samples of the duration; never changes the result
 };
 
 struct WheelStats {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "wheelleg/models/stair_climb.hpp"
+#include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/solvers/rod_table.hpp"
 
@@ -56,15 +57,17 @@ struct ClimbTable {
 };
 
 /// The quadtree itself over an nt x nr grid: `cell(i, j)` runs the exact evaluation of one
-/// grid point (it must be thread-safe and deterministic). `threads` >= 1.
+/// grid point (it must be thread-safe and deterministic). `threads` >= 1. Progress counts
+/// decided cells (climbed, or filled from a settled block) of nt x nr, then the check climbs;
+/// it never changes the result.
 ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& cell,
-                             unsigned threads, std::size_t stride = kClimbTableStride);
+                             unsigned threads, std::size_t stride = kClimbTableStride, const ProgressFn& progress = {});
 
 /// Builds the verdict map for `spec` with the robot's wheel at x*(L, H) (clamped to the
 /// climbable stroke); tables of at most kClimbTableExactCells cells climb every cell. `threads` >= 1. Throws InputError naming the flags when the grid has
 /// more than kClimbTableMaxCells cells.
 ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
                              ContactModel model, std::optional<double> mu, unsigned threads,
-                             std::size_t stride = kClimbTableStride);
+                             std::size_t stride = kClimbTableStride, const ProgressFn& progress = {});
 
 }  // namespace wheelleg
