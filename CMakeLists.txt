@@ -167,6 +167,15 @@ add_library(wheelleg::wheelleg ALIAS wheelleg)
 if(WHEELLEG_PCH)
   target_precompile_headers(wheelleg PRIVATE cmake/pch/library.hpp)
 endif()
+# Unity batches: nlohmann-json, Eigen and Ceres are header-only templates, and every unit
+# compiled their instantiations again (a quarter of the library's compile time was the same
+# json parser and serializer, 60 times). Measured on 2 cores: 257 s of compile CPU as single
+# units, 142 s in batches of 12 (issue 10). Anonymous-namespace names must therefore be unique
+# across the library's sources; a clash is a compile error in this build.
+option(WHEELLEG_UNITY "Compile the library in unity batches" ON)
+if(WHEELLEG_UNITY)
+  set_target_properties(wheelleg PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+endif()
 set_target_properties(wheelleg PROPERTIES EXPORT_NAME wheelleg POSITION_INDEPENDENT_CODE ON)
 target_compile_features(wheelleg PUBLIC cxx_std_17)
 target_include_directories(wheelleg PUBLIC
@@ -220,7 +229,7 @@ target_link_libraries(wheelleg_cli PRIVATE wheelleg::wheelleg CLI11::CLI11 wheel
 # again, about 14 s of CPU per unit for 20 units. Two batches keep both cores busy.
 option(WHEELLEG_UNITY_CLI "Compile the command-line sources in two unity batches" ON)
 if(WHEELLEG_UNITY_CLI)
-  set_target_properties(wheelleg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 11)
+  set_target_properties(wheelleg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 14)
 endif()
 
 # ---------------------------------------------------------------- install / export

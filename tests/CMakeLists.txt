@@ -80,7 +80,7 @@ foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
             bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}.sh)
 endforeach()
 # foundation.sh checks the fixture's reproduce output rather than running it again.
-set_tests_properties(e2e_foundation PROPERTIES FIXTURES_REQUIRED reproduce)
+set_tests_properties(e2e_foundation e2e_formats PROPERTIES FIXTURES_REQUIRED reproduce)
 
 # Bad-input suite (issue 9): over a thousand generated cases, each with a fixed time bound;
 # the bound is scaled in the sanitizer build, which runs several times slower.

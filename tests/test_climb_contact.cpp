@@ -509,3 +509,18 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   // A stair no extension climbs says so.
   EXPECT_EQ(choose_extension(robot(), 340, 165, RodObjective::Clearance).status, "no_climbing_extension");
 }
+
+// Regression (sanitizer build, badinput `climb --tread=1e-320`): a tread so small that every
+// position is infinitely many steps away gives a verdict, with no out-of-range float-to-int
+// conversion (undefined behaviour, a UBSan error) in the step bookkeeping.
+TEST(ClimbBounds, DenormalTreadGivesAVerdict) {
+  for (double L : {1e-320, 1e-300, 1e-9}) {
+    const ClimbResult c = climb_at(robot(), L, 160.0, robot().pro3->stroke_max_mm);
+    EXPECT_FALSE(c.verdict().empty()) << L;
+    EXPECT_GE(c.steps_simulated, 0) << L;
+  }
+  EXPECT_EQ(climb::clamped_int(std::floor(-INFINITY)), -1000000000);
+  EXPECT_EQ(climb::clamped_int(std::ceil(INFINITY)), 1000000000);
+  EXPECT_EQ(climb::clamped_int(std::nan("")), 0);
+  EXPECT_EQ(climb::clamped_int(-3.0), -3);
+}

@@ -61,6 +61,32 @@ TEST(Outline, Pro3DxfReadsBackWithTheModelsArcsAndRadius) {
   }
 }
 
+// The DIMSTYLE's text-style reference (group 340) is the handle of the STYLE record, not
+// whatever dxflib left in an uninitialised member (the sanitizer build's regression: two runs
+// of `export outline --format dxf` gave different bytes there).
+TEST(Outline, DxfDimStyleRefersToTheWrittenTextStyle) {
+  const Robot robot = io::load_robot("swhegpro3");
+  const std::string dxf = io::outline_dxf(robot_outline(robot, 41.73, std::nullopt));
+  std::istringstream in(dxf);
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::string code, value;
+  auto trim = [](std::string t) {
+    while (!t.empty() && (t.back() == '\r' || t.back() == ' ')) t.pop_back();
+    while (!t.empty() && t.front() == ' ') t.erase(t.begin());
+    return t;
+  };
+  while (std::getline(in, code) && std::getline(in, value)) pairs.emplace_back(trim(code), trim(value));
+  std::string style_handle, dimstyle_ref, record;
+  for (const auto& [c, v] : pairs) {
+    if (c == "0") record = v;
+    if (record == "STYLE" && c == "5" && style_handle.empty()) style_handle = v;
+    if (record == "DIMSTYLE" && c == "340") dimstyle_ref = v;
+  }
+  ASSERT_FALSE(style_handle.empty());
+  EXPECT_EQ(dimstyle_ref, style_handle);
+  EXPECT_EQ(dxf, io::outline_dxf(robot_outline(robot, 41.73, std::nullopt)));  // same bytes twice
+}
+
 TEST(Outline, SLegDxfReadsBackBothHalfRims) {
   const Robot robot = io::load_robot("swhegpro");
   const Outline o = robot_outline(robot, std::nullopt, 120.0);

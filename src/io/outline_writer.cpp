@@ -118,7 +118,10 @@ std::string outline_dxf(const Outline& o) {
     dxf.writeLayer(*dw, DL_LayerData("OUTLINE", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
     dw->tableEnd();
     dw->tableStyle(1);
-    dxf.writeStyle(*dw, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+    // "Standard" exactly: dxflib records the handle that DIMSTYLE refers to (group 340) only
+    // for a style of that name, and otherwise writes an uninitialised member there (found by
+    // the sanitizer build: two runs gave different bytes).
+    dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
     dw->tableEnd();
     dxf.writeView(*dw);
     dxf.writeUcs(*dw);

@@ -1,6 +1,7 @@
 // SWhegPro two-circle mapping (paper, section "Transformation Control", Eqs. for
 // |OA| = 55, |A - B| = l_pushrod, y_A < 0 and the piecewise theta_trans).
 #include "wheelleg/models/pro_rim.hpp"
+#include "wheelleg/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace wheelleg {
 
 namespace {
 constexpr double kAssembleTol_mm = 1e-9;
-constexpr double kPi_ = 3.14159265358979323846;
 
 double base_dist(const RimTriangle& t) { return t.base_mm.norm(); }
 double base_angle(const RimTriangle& t) { return std::atan2(t.base_mm.y(), t.base_mm.x()); }
@@ -59,7 +59,7 @@ std::optional<double> theta_trans_rad(const RimTriangle& t, double rod_mm) {
 std::optional<double> rod_for_theta_mm(const RimTriangle& t, double theta_rad) {
   if (!std::isfinite(theta_rad)) return std::nullopt;
   const double g = theta_rad + theta_fix_rad(t) + base_angle(t);
-  if (g < -1e-12 || g > kPi_ + 1e-12) return std::nullopt;
+  if (g < -1e-12 || g > kPi + 1e-12) return std::nullopt;
   const double a = t.centre_rod_mm, d = base_dist(t);
   return std::sqrt(std::max(0.0, a * a + d * d - 2 * a * d * std::cos(g)));
 }
@@ -83,7 +83,7 @@ std::optional<std::array<geom::Vec2, 2>> circle_intersections(const RimTriangle&
 double paper_theta_trans_rad(const geom::Vec2& joint, double theta_fix) {
   const double base = std::atan(std::abs(joint.y() / joint.x()));
   if (joint.x() >= 0) return base - theta_fix;
-  return kPi_ / 2 + base - theta_fix;
+  return kPi / 2 + base - theta_fix;
 }
 
 }  // namespace wheelleg

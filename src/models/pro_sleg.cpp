@@ -2,6 +2,7 @@
 // and the push rod AB (paper, "Parameters of the Wheels": triangle of centre rod, push rod
 // and base; "Transformation Control": |OA| = 55, B = (98.4, -21.5)).
 #include "wheelleg/models/pro_sleg.hpp"
+#include "wheelleg/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +10,9 @@
 namespace wheelleg {
 
 namespace {
-constexpr double kPi_ = 3.14159265358979323846;
 const geom::Vec2 kHub(0.0, 0.0);
 
-geom::Arc rotate_pi(const geom::Arc& a) { return geom::rotate_about(a, kHub, kPi_); }
+geom::Arc rotate_pi(const geom::Arc& a) { return geom::rotate_about(a, kHub, kPi); }
 geom::Vec2 rotate_pi(const geom::Vec2& v) { return -v; }
 }  // namespace
 
@@ -22,7 +22,7 @@ geom::Arc closed_rim(const SLegDesign& d) {
   a.centre = kHub;
   a.radius_mm = d.rim_radius_mm;
   a.start_rad = std::atan2(d.hinge_mm.y(), d.hinge_mm.x()) + half_gap;
-  a.sweep_rad = kPi_ - 2 * half_gap;
+  a.sweep_rad = kPi - 2 * half_gap;
   return a;
 }
 
@@ -87,7 +87,7 @@ HubHeightRange hub_height_range(const ModulePose& p, int samples) {
   h.min_mm = 1e300;
   h.max_mm = -1e300;
   for (int i = 0; i < samples; ++i) {
-    const double phi = 2 * kPi_ * i / samples;
+    const double phi = 2 * kPi * i / samples;
     const double z = hub_height_mm(p, phi);
     if (z < h.min_mm) { h.min_mm = z; h.phi_at_min_rad = phi; }
     if (z > h.max_mm) { h.max_mm = z; h.phi_at_max_rad = phi; }
@@ -97,7 +97,7 @@ HubHeightRange hub_height_range(const ModulePose& p, int samples) {
 
 std::optional<double> opening_for_radius_rad(const SLegDesign& d, double radius_mm) {
   auto r = [&](double t) { return max_radius_mm(module_pose(d, t, t)); };
-  double lo = 0, hi = kPi_ / 2;
+  double lo = 0, hi = kPi / 2;
   if (radius_mm < r(lo) || radius_mm > r(hi)) return std::nullopt;
   for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -109,8 +109,8 @@ std::optional<double> opening_for_radius_rad(const SLegDesign& d, double radius_
 double compliant_arc_mm(const SLegDesign& d) {
   const geom::Arc rim = closed_rim(d);
   double rel = std::atan2(d.joint_closed_mm.y(), d.joint_closed_mm.x()) - rim.start_rad;
-  rel = std::fmod(rel, 2 * kPi_);
-  if (rel < 0) rel += 2 * kPi_;
+  rel = std::fmod(rel, 2 * kPi);
+  if (rel < 0) rel += 2 * kPi;
   if (rel > rim.sweep_rad) return 0.0;
   return d.rim_radius_mm * (rim.sweep_rad - rel);
 }
@@ -125,7 +125,7 @@ Clearance pose_clearance(const SLegDesign& d, const ModulePose& p) {
   hub.centre = kHub;
   hub.radius_mm = d.hub_radius_mm;
   hub.start_rad = 0;
-  hub.sweep_rad = 2 * kPi_;
+  hub.sweep_rad = 2 * kPi;
   consider(geom::distance(p.rims[0], p.rims[1]), "rim0-rim1");
   consider(geom::distance(p.rims[0], p.rods[1]), "rim0-rod1");
   consider(geom::distance(p.rims[1], p.rods[0]), "rim1-rod0");

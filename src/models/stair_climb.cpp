@@ -30,8 +30,6 @@ std::string ClimbResult::verdict() const {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 
 // Sampling steps of the bracketed searches (events.hpp, first_crossing): force limits along a
 // pivot or roll, a double slide, a drop. Roots are then bisected to the tolerances below.
@@ -625,7 +623,7 @@ struct Climber {
                                 " deg without reaching the landing", pe.hub, ph.contact.step);
         break;
       }
-      res.steps_simulated = std::max(res.steps_simulated, static_cast<int>(std::floor(pe.hub.x / L)) + 1);
+      res.steps_simulated = std::max(res.steps_simulated, clamped_int(std::floor(pe.hub.x / L)) + 1);
       if (opt.until_steady && ph.phi_end_rad >= next_steady_check) {
         next_steady_check = ph.phi_end_rad + kPi / 3;
         if (repeats_over_two_cycles(hub_now, ph.phi_end_rad, opt.output_step_rad, L, st.riser_mm,
@@ -926,8 +924,8 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
       while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
       const WorldWheel ww = wheel_in_world(wheel, s.hub, s.theta_rad);
       // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
-      const int k_lo = std::max(1, static_cast<int>(std::floor((s.hub.x - rmax - 1) / L)) + 1);
-      const int k_hi = std::min(st.steps, static_cast<int>(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
+      const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
+      const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
       for (int kr = k_lo; kr <= k_hi; ++kr) {
         const StairSeg& q = climber.scene.stair.segs[ix(2 * kr - 1)];
         const double xr = q.seg.a.x;

@@ -1,5 +1,6 @@
 // Rim-compliance maximisation (paper, "Parameters of the Wheels"), NLopt COBYLA / AUGLAG.
 #include "wheelleg/solvers/rim_optimize.hpp"
+#include "wheelleg/units.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +12,7 @@
 namespace wheelleg {
 
 namespace {
-constexpr double kPi_ = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi_;
+constexpr double kRadToDeg = 180.0 / kPi;
 constexpr int kDims = 4;
 
 std::array<double, kDims> to_array(const RimDesign& d) {
@@ -201,7 +201,7 @@ RimEvaluation evaluate_rim_design(const RimProblem& pb, const RimDesign& x) {
   if (!std::isfinite(x.centre_rod_mm)) throw UnassemblableDesign("centre_rod_mm", "must be a finite number");
   if (!std::isfinite(x.rod_base_x_mm)) throw UnassemblableDesign("rod_base_x_mm", "must be a finite number");
   if (!std::isfinite(x.rod_base_y_mm)) throw UnassemblableDesign("rod_base_y_mm", "must be a finite number");
-  if (!(x.open_angle_rad > 0) || x.open_angle_rad >= kPi_)
+  if (!(x.open_angle_rad > 0) || x.open_angle_rad >= kPi)
     throw UnassemblableDesign("open_angle_deg", "the leg-mode opening must lie in (0, 180) deg");
   const SLegDesign d = sleg_design(pb, x);
   const int n = std::max(1, pb.path_steps);

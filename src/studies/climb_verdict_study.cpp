@@ -5,7 +5,9 @@
 #include <cmath>
 #include <map>
 #include <functional>
+#include <vector>
 
+#include "paper_sources.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
@@ -18,8 +20,6 @@
 namespace wheelleg {
 
 namespace {
-constexpr const char* kSmoothness = "section 'Moving Smoothness' (SWhegPro3 Performance)";
-constexpr const char* kVerification = "section 'Verification of Transformation Controlling Method'";
 
 struct Range {
   double t0, t1, r0, r1, step;
@@ -148,13 +148,13 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
     out.claims.push_back(boolean_claim("climb.t_aim." + id,
                                        "at the paper's T_Aim extension (" + io::format_number(r.x_aim, 5) + " mm) the wheel climbs " + id,
                                        "the robot climbs " + id + " with the wheel shrunk to T_Aim (simulation)", true,
-                                       climb_decision(r.aim), verdict_reason, kVerification));
+                                       climb_decision(r.aim), verdict_reason, paper_source::kVerification));
   }
   for (const auto& [id, node] : list("unstable")) {
     const StairRun& r = need(id, node);
     out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
                                        "climbing " + id + " is not stable: the spokes are too short and miss a step", false,
-                                       climb_decision(r.open), verdict_reason, kSmoothness,
+                                       climb_decision(r.open), verdict_reason, paper_source::kSmoothness,
                                        {{"drift_mm", r.open.drift_mm}}));
   }
   const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
@@ -178,21 +178,27 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
                             io::format_number(pa.delta_J_deg, 4) + " deg at T_Aim"
                       : "needs both climbs (fully opened: " + r.open.verdict() + ", T_Aim: " + r.aim.verdict() + ")"},
         "shrink_ratio_min of the problem file: '>300 %' read as a ratio of 3 (the paper's own C1 numbers give 2.87)",
-        kVerification, details));
+        paper_source::kVerification, details));
   }
   // Fractions of the stair ranges that climb: the quadtree verdict map of climb_table.hpp
   // (exact climbs on a lattice and wherever the verdict changes, checked on a sample).
   auto ranges = p.at("ranges");
   ranges.only_keys({"A", "B", "C"});
   nlohmann::json fr = nlohmann::json::object();
-  // Every stair of the grid is climbed (verdict only), on both cores.
-  auto map_fraction = [&](const Range& g, const std::function<bool(double, double)>& climbs, nlohmann::json& info) {
+  // Every stair of the grid is climbed (verdict only), on both cores: climbs[i] says whether
+  // stair i of g.stairs() climbs; the fraction counts them.
+  auto climb_map = [&](const Range& g, const std::function<bool(std::size_t, double, double)>& climbs) {
     const auto st = g.stairs();
-    const auto ok = parallel_map<char>(st.size(), [&](std::size_t i) { return static_cast<char>(climbs(st[i].first, st[i].second)); });
+    return parallel_map<char>(st.size(), [&](std::size_t i) { return static_cast<char>(climbs(i, st[i].first, st[i].second)); });
+  };
+  auto fraction_of = [](const std::vector<char>& ok, nlohmann::json& info) {
     std::size_t n = 0;
     for (char c : ok) n += c ? 1 : 0;
-    info = {{"stairs", st.size()}, {"climbing", n}};
-    return st.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(st.size());
+    info = {{"stairs", ok.size()}, {"climbing", n}};
+    return ok.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(ok.size());
+  };
+  auto map_fraction = [&](const Range& g, const std::function<bool(double, double)>& climbs, nlohmann::json& info) {
+    return fraction_of(climb_map(g, [&](std::size_t, double L, double H) { return climbs(L, H); }), info);
   };
   // clearance / pitch: a stair counts when one of the objective's seed extensions climbs
   // (choose_extension returns "no_climbing_extension" otherwise).
@@ -211,15 +217,18 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
     const Range g = parse_range(ranges.at(name));
     nlohmann::json fj = {{"tread_mm", {g.t0, g.t1}}, {"riser_mm", {g.r0, g.r1}}, {"step_mm", g.step}};
     nlohmann::json info;
-    fj["fully_opened"] = map_fraction(g, open_climbs, info);
+    const auto open = climb_map(g, [&](std::size_t, double L, double H) { return open_climbs(L, H); });
+    fj["fully_opened"] = fraction_of(open, info);
     fj["fully_opened_map"] = info;
     if (std::string(name) == "A") {
       a_fraction = fj["fully_opened"].get<double>();
     } else {
-      fj["t_aim"] = map_fraction(g, aim_climbs, info);
+      const auto aim = climb_map(g, [&](std::size_t, double L, double H) { return aim_climbs(L, H); });
+      fj["t_aim"] = fraction_of(aim, info);
       fj["t_aim_map"] = info;
-      const double any = map_fraction(
-          g, [&](double L, double H) { return open_climbs(L, H) || aim_climbs(L, H) || some_seed_climbs(L, H); }, info);
+      // The two maps above are reused: only stairs that neither climbs try the seeds.
+      const double any = fraction_of(
+          climb_map(g, [&](std::size_t i, double L, double H) { return open[i] || aim[i] || some_seed_climbs(L, H); }), info);
       fj["clearance"] = any;
       fj["pitch"] = any;
       fj["clearance_pitch_map"] = info;
@@ -235,7 +244,7 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
           " % of the A range (1 mm grid) and settles",
       "A-type stairs, the most common, are climbed with outstanding performance",
       Decision{"climbing_fraction_of_A_range", a_fraction, Comparator::AtLeast, frac_min, 0, "", ""},
-      "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", kSmoothness));
+      "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", paper_source::kSmoothness));
   // The A range under every spoke reading of the robot file.
   const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
   if (ranges.has("A") && robot.pro3) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "paper_sources.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/closed_forms.hpp"
 #include "wheelleg/models/gait.hpp"
@@ -17,8 +18,6 @@ const nlohmann::json* find_by_id(const nlohmann::json& list, const std::string& 
   }
   return nullptr;
 }
-constexpr const char* kStairTable = "Table 'Selected Stair Cases'";
-constexpr const char* kPowerTable = "Table 'Velocity and Energy Efficiency Comparison'";
 }  // namespace
 
 StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&) {
@@ -42,7 +41,7 @@ StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&)
                                          "slope atan(H/L) of stair " + id,
                                          ref->at("slope_deg").get<double>(), slope_deg, 0.025,
                                          "deg", "the table prints slopes to 0.01 deg; A1 is 0.02 deg off atan(165/260) (paper-notes section 1)",
-                                         kStairTable));
+                                         paper_source::kStairTable));
       // The boundary rules were chosen to keep the table's labels (paper-notes section 2),
       // so this restates an input.
       const std::string paper_type = ref->at("type").get<std::string>();
@@ -51,7 +50,7 @@ StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&)
           flag_decision("type_equals_paper", type == paper_type,
                         "classified " + type + " from tread " + io::format_number(st.tread_mm) + " mm, riser " +
                             io::format_number(st.riser_mm) + " mm under the boundary rules of paper-notes section 2"),
-          "the boundary rules put shared edges where the paper's table puts them", kStairTable,
+          "the boundary rules put shared edges where the paper's table puts them", paper_source::kStairTable,
           {{"computed_type", type}, {"paper_type", paper_type}})));
     }
   }
@@ -80,7 +79,7 @@ StudyOutput run_specific_resistance_study(const io::JsonNode& p, const StudyCont
       out.claims.push_back(numeric_claim("sr." + id, "specific resistance P / (m g v), " + id,
                                          ref->at("sr").get<double>(), sr, 0.002, "",
                                          "the table's inputs are rounded to 3 decimals; that moves SR by < 0.002",
-                                         kPowerTable));
+                                         paper_source::kPowerTable));
     }
   }
   return out;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "paper_sources.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
@@ -20,7 +21,6 @@ namespace {
 
 // Wheelbases a pro3_wheelbase problem may sweep (each is a full climb), as the CLI allows.
 constexpr double kMaxStudySweepPoints = 5000;
-constexpr const char* kWheelbaseSource = "section 'Wheelbase Identification'";
 
 nlohmann::json eval_json(const WheelbaseEval& e) {
   return {{"wheelbase_mm", e.wheelbase_mm},
@@ -241,7 +241,7 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
                                      "wheelbase minimising the body-centre RMSE on the " + tag + " mm stair",
                                      paper_opt, ok ? s.optimum.wheelbase_mm : nan, 5.0, "mm",
                                      "the paper states 510 mm, compared at 10 mm spacing (460/510/560); our sweep resolves 1 mm, the issue allows +-5 mm",
-                                     kWheelbaseSource));
+                                     paper_source::kWheelbase));
   if (ok) {
     PeriodicTrajectory traj(climb);
     nlohmann::json comps = nlohmann::json::array();
@@ -274,7 +274,7 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
                    "RMSE " + io::format_number(e.rmse_mm, 4) + " mm against " + io::format_number(s.optimum.rmse_mm, 4) +
                        " mm at " + io::format_number(s.optimum.wheelbase_mm, 4) + " mm"},
           "clearly_worse_ratio of the problem file, fixed before computing: the paper gives no figure",
-          kWheelbaseSource, {{"rmse_mm", e.rmse_mm}, {"optimum_rmse_mm", s.optimum.rmse_mm}}));
+          paper_source::kWheelbase, {{"rmse_mm", e.rmse_mm}, {"optimum_rmse_mm", s.optimum.rmse_mm}}));
     }
     out.result["comparisons"] = comps;
     const auto [eo, rows] = series_json(s.optimum.wheelbase_mm);
@@ -289,7 +289,7 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
           "wheelbase.worse." + label(W), "wheelbase comparison",
           "460 mm and 560 mm climb worse than the optimal wheelbase",
           Decision{"rmse_ratio_to_optimum", nan, Comparator::AtLeast, worse_ratio, 0, "", "the 300 x 160 climb failed"},
-          "clearly_worse_ratio of the problem file", kWheelbaseSource, {{"reason", out.result.at("reason")}}));
+          "clearly_worse_ratio of the problem file", paper_source::kWheelbase, {{"reason", out.result.at("reason")}}));
   }
   // Spoke-riser check over the listed stairs (paper figure "Situations should be considered
   // to determine the wheel parameters").

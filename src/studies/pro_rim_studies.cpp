@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "paper_sources.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -14,9 +15,6 @@
 namespace wheelleg {
 
 namespace {
-constexpr const char* kTransSection = "section 'Transformation Control'";
-constexpr const char* kSpecTable = "Table 'ROBOT SPECIFICATIONS'";
-constexpr const char* kParamSection = "section 'Parameters of the Wheels'";
 
 const ProTransform& pro_of(const Robot& r) {
   if (!r.pro) throw InputError("--robot: robot \"" + r.name + "\" has no rim_transform section (SWhegPro rims)");
@@ -198,19 +196,19 @@ StudyOutput run_rim_mapping_study(const io::JsonNode& p, const StudyContext& ctx
   out.claims.push_back(bound_claim(
       "rim.mapping.linear_max_dev", "rod length -> rim angle is linear over the stroke (largest deviation of the exact mapping from the Ceres line fit)",
       "the mapping is linear", Decision{"max_deviation_from_line_deg", dev_deg, Comparator::AtMost, lin_tol_deg, 0, "deg", ""},
-      "linear_tolerance_deg of the problem file: the paper gives no bound for 'linear'", kTransSection));
+      "linear_tolerance_deg of the problem file: the paper gives no bound for 'linear'", paper_source::kTransformation));
   const std::string half_unit = "the table prints 0.1 m and 0.13 m: half a unit of the last digit is 5 mm";
   out.claims.push_back(numeric_claim("rim.spec.rim_radius", "wheel-mode radius of the module",
-                                     robot.specs.rim_radius_mm, wheel_r, 5.0, "mm", half_unit, kSpecTable));
+                                     robot.specs.rim_radius_mm, wheel_r, 5.0, "mm", half_unit, paper_source::kSpecTable));
   out.claims.push_back(numeric_claim("rim.spec.max_radius", "leg-mode maximum radius at the full stroke (the 100-130 mm stroke is a robot-file assumption; see paper-notes §13)",
-                                     robot.specs.max_radius_mm, leg_r, 5.0, "mm", half_unit, kSpecTable));
+                                     robot.specs.max_radius_mm, leg_r, 5.0, "mm", half_unit, paper_source::kSpecTable));
   const auto& mc = paper_data("claims").at("swhegpro_module_centre_mm").at("value");
   out.claims.push_back(numeric_claim("rim.module_centre.min", "lowest hub height of the S-leg turning on flat ground",
                                      mc.at(0).get<double>(), hh.min_mm, 5.0, "mm",
-                                     "10 cm is printed to 1 cm: half a unit is 5 mm", kTransSection));
+                                     "10 cm is printed to 1 cm: half a unit is 5 mm", paper_source::kTransformation));
   out.claims.push_back(numeric_claim("rim.module_centre.max", "highest hub height of the fully opened S-leg turning on flat ground (at the assumed stroke; 14.1 cm also exceeds the paper's own 13 cm maximum radius)",
                                      mc.at(1).get<double>(), hh.max_mm, 0.5, "mm",
-                                     "14.1 cm is printed to 1 mm: half a unit is 0.5 mm", kTransSection));
+                                     "14.1 cm is printed to 1 mm: half a unit is 0.5 mm", paper_source::kTransformation));
   return out;
 }
 
@@ -447,7 +445,7 @@ StudyOutput run_rim_compliance_study(const io::JsonNode& p, const StudyContext& 
                     std::string("solver ") + (converged ? "converged" : "did not converge") + ", constraints " +
                         (out.result["feasible"].get<bool>() ? "all met" : "violated")),
       "every constraint of the compliance problem (paper-notes section 13) within the solver's tolerance",
-      kParamSection)));
+      paper_source::kWheelParameters)));
   const auto& pe = out.result["paper_design_evaluation"];
   const double opt_obj = out.result["objective_mm"].get<double>();
   const double paper_obj = pe["objective_mm"].is_number() ? pe["objective_mm"].get<double>() : 0.0;
@@ -458,7 +456,7 @@ StudyOutput run_rim_compliance_study(const io::JsonNode& p, const StudyContext& 
       "the paper chooses 55 mm and B = (98.4, -21.5) mm to maximise the compliant rim AC",
       Decision{"optimum_AC_mm", feas ? opt_obj : std::nan(""), Comparator::AtLeast, paper_obj - 1e-9, 0, "mm",
                "the paper design's AC in the same model is " + io::format_number(paper_obj) + " mm"},
-      "an optimum must be at least as good as a feasible design; 1e-9 mm allows rounding", kParamSection,
+      "an optimum must be at least as good as a feasible design; 1e-9 mm allows rounding", paper_source::kWheelParameters,
       {{"paper_design_mm", paper_obj}, {"paper_design_feasible", pe["feasible"]}, {"feasible_and_converged", feas}})));
   return out;
 }

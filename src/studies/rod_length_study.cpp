@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "paper_sources.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
@@ -66,9 +67,6 @@ nlohmann::json extension_choice_json(const ExtensionChoice& c) {
 }
 
 namespace {
-constexpr const char* kVerification = "section 'Verification of Transformation Controlling Method'";
-constexpr const char* kControl = "section 'Wheel Module Control', Eq. (T_Aim) and T(x) = T_Aim";
-constexpr const char* kSmoothness = "section 'Moving Smoothness' (SWhegPro3 Performance), Fig. 'Pro3 Stair Test'(c)";
 // "Essentially fully opened" and "little adjustment": the rod retracts from the top of the
 // valid interval by at most this fraction of the interval's length. Fixed before computing.
 constexpr double kLittleFraction = 0.10;
@@ -127,7 +125,7 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
     out.claims.push_back(consistency(bound_claim(
         "rodlength.extension." + id, "optimal push-rod extension x* with T(x*) = T_Aim for stair " + id,
         "the x with T(x) = T_Aim is the optimal push-rod length (clamped to the stroke if out of reach)", solve,
-        "1e-9 mm: the bisection's own tolerance on T", kControl, computed)));
+        "1e-9 mm: the bisection's own tolerance on T", paper_source::kWheelControl, computed)));
     // The paper's qualitative statement for the stair's type.
     const std::string little_reason = "10 % of the valid extension interval (" + io::format_number(little_mm) +
                                       " mm): 'little adjustment', chosen before computing (paper-notes section 11)";
@@ -136,21 +134,21 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
           "rodlength.status." + id, "stair " + id + " (A-type) is climbed with the wheel essentially fully opened",
           "A-type stairs are climbed with the fully opened wheel",
           Decision{"retraction_from_full_mm", retraction, Comparator::AtMost, little_mm, 0, "mm", ""}, little_reason,
-          kVerification, computed));
+          paper_source::kVerification, computed));
     } else if (type == "B") {
       out.claims.push_back(bound_claim(
           "rodlength.status." + id, "stair " + id + " (B-type): the spokes are too short even fully opened",
           "on B1 \"the length of spokes is insufficient\" (unstable climb)",
           Decision{"T_at_max_extension_minus_T_Aim_mm", iv.span_hi_mm - r.target_span_mm, Comparator::Below, 0, 0, "mm",
                    ""},
-          "the fully opened span must fall short of T_Aim", kSmoothness, computed));
+          "the fully opened span must fall short of T_Aim", paper_source::kSmoothnessStairTest, computed));
     } else if (type == "C") {
       out.claims.push_back(bound_claim(
           "rodlength.status." + id, "stair " + id + " (C-type) needs a shorter rod than fully opened",
           "C-type stairs need the optimal shrunk wheel (a shorter rod)",
           Decision{"retraction_from_full_mm", r.status == RodStatus::Ok ? retraction : std::nan(""), Comparator::Above,
                    little_mm, 0, "mm", r.status == RodStatus::Ok ? "" : "T_Aim out of reach"},
-          little_reason, kVerification, computed));
+          little_reason, paper_source::kVerification, computed));
     }
     if (riser >= 135) {
       ++high_count;
@@ -167,7 +165,7 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
         "paper stairs with riser >= 135 mm: the optimal rod is within 10% of the valid interval of full extension",
         "adjusting the wheel brings little on stairs of 135 mm or higher",
         Decision{"max_retraction_from_full_mm", worst, Comparator::AtMost, little_mm, 0, "mm", "largest on " + worst_id},
-        "10 % of the valid extension interval (paper-notes section 11)", kVerification,
+        "10 % of the valid extension interval (paper-notes section 11)", paper_source::kVerification,
         {{"retraction_from_full_mm", high_stairs}}));
   }
 
@@ -215,7 +213,7 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
       Decision{"max_retraction_from_full_mm", ab_n > 0 ? ab_max : std::nan(""), Comparator::AtMost, little_mm, 0, "mm",
                "largest at " + io::format_number(ab_at_t) + " x " + io::format_number(ab_at_h) + " mm, over " +
                    std::to_string(ab_n) + " A/B stairs on a " + io::format_number(scan_step) + " mm grid"},
-      "10 % of the valid extension interval (paper-notes section 11)", kVerification, scan));
+      "10 % of the valid extension interval (paper-notes section 11)", paper_source::kVerification, scan));
   return out;
 }
 

@@ -194,25 +194,25 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   std::vector<std::size_t> wjob;
   for (double w : wheelbases) wjob.push_back(batch.add({wb_L, wb_H, open_mm, w}));
 
-  struct Stair {
+  struct SimStair {
     std::string id, paper_case;
     double L = 0, H = 0;
     std::size_t job = 0;
     io::JsonNode node;
   };
-  std::vector<Stair> stairs;
+  std::vector<SimStair> stairs;
   const auto sl = p.at("stairs");
   if (sl.size() > 50) sl.fail_expected("at most 50 stairs");
   for (std::size_t i = 0; i < sl.size(); ++i) {
     const auto e = sl.at(i);
     e.only_keys({"id", "tread_mm", "riser_mm", "paper_case"});
-    Stair st{e.at("id").string(), e.has("paper_case") ? e.at("paper_case").string() : "", e.at("tread_mm").positive(),
+    SimStair st{e.at("id").string(), e.has("paper_case") ? e.at("paper_case").string() : "", e.at("tread_mm").positive(),
              e.at("riser_mm").positive(), 0, e};
     stair_ok(e, st.L, st.H);
     st.job = batch.add({st.L, st.H, open_mm, robot_wb});
     stairs.push_back(st);
   }
-  auto stair_named = [&](const std::string& id, const io::JsonNode& where) -> const Stair& {
+  auto stair_named = [&](const std::string& id, const io::JsonNode& where) -> const SimStair& {
     for (const auto& st : stairs)
       if (st.id == id) return st;
     where.fail_expected("the id of one of \"stairs\"");
@@ -220,7 +220,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
 
   // Shrink (C1, C2): each rod-length objective's extension (kinematic choice) against fully opened.
   struct ShrinkCase {
-    const Stair* stair = nullptr;
+    const SimStair* stair = nullptr;
     RodObjective objective = RodObjective::TAim;
   };
   std::vector<ShrinkCase> shrink;
@@ -375,7 +375,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   // ---- the stair the paper finds unstable (spokes too short), against the stairs the paper
   // climbs fully opened (data/paper/claims.json swhegpro3_climbed_stairs)
   if (p.has("unstable_stair")) {
-    const Stair& u_st = stair_named(p.at("unstable_stair").string(), p.at("unstable_stair"));
+    const SimStair& u_st = stair_named(p.at("unstable_stair").string(), p.at("unstable_stair"));
     const SimPoint& u = batch.at(u_st.job);
     double worst_other = -INFINITY;
     std::vector<std::string> others;
@@ -406,7 +406,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   // ---- the shrink: DeltaJ_bar fully opened over DeltaJ_bar at each objective's extension
   nlohmann::json shrows = nlohmann::json::array();
   for (std::size_t i = 0; i < shrink.size(); ++i) {
-    const Stair& st = *shrink[i].stair;
+    const SimStair& st = *shrink[i].stair;
     const ExtensionChoice& ch = choices[i];
     const SimPoint& open = batch.at(st.job);
     const std::string obj = to_string(shrink[i].objective);

@@ -35,14 +35,6 @@ import time
 
 DEFAULT_TIMEOUT_S = 120  # per case; a hang is what this catches, not slowness
 
-# Flag-parsing gaps owned by issue 10 (src/cli/common.*: padded numbers such as "--tread= 5"
-# and ranges with spaces are accepted there). These cases run and are reported, but do not
-# fail the suite until that work is merged; then this set must be emptied (a case listed
-# here that passes is reported as "now passes").
-PENDING_ISSUE_10 = re.compile(r"^(issue --tread= 5|issue leading-space range|flag .*=' 5'|flag .*='5 '|"
-                              r"range .*=' 250:300:25'|range .*='250:300:25 '|range .*='250 :300:25'|"
-                              r"text .*=' friction'|range rod-table --(tread|riser)='')$")
-
 # ---------------------------------------------------------------- helpers
 
 
@@ -598,17 +590,10 @@ def main():
             why = f.result()
             if why:
                 failures.append((futures[f].id, why))
-    pending = [(cid, why) for cid, why in failures if PENDING_ISSUE_10.match(cid)]
-    failures = [(cid, why) for cid, why in failures if not PENDING_ISSUE_10.match(cid)]
-    for cid, why in sorted(pending):
-        print("PENDING (issue 10): %s: %s" % (cid, why))
-    failed_ids = {cid for cid, _ in pending}
-    passing = [c.id for c in cases if PENDING_ISSUE_10.match(c.id) and c.id not in failed_ids]
-    print("%d cases of the issue-10 pattern already pass" % len(passing))
     for cid, why in sorted(failures):
         print("FAIL: %s: %s" % (cid, why))
-    print("%d passed, %d failed, %d pending on issue 10 (%d cases, %.0f s)" % (
-        len(cases) - len(failures) - len(pending), len(failures), len(pending), len(cases), time.monotonic() - t0))
+    print("%d passed, %d failed (%d cases, %.0f s)" % (
+        len(cases) - len(failures), len(failures), len(cases), time.monotonic() - t0))
     return 1 if failures else 0
 
 

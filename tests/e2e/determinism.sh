@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same input -> same bytes (issue 9): two runs of every firmware table format and of
-# `reproduce` give byte-identical output.
+# `reproduce` give byte-identical output (reproduce: see the note at the end).
 source "$(dirname "$0")/lib.sh"
 
 same_twice() {  # same_twice LABEL FILE ARGS... (ARGS write FILE; run twice, compare)
@@ -35,10 +35,8 @@ run rod-table --tread 240:300:20 --riser 120:165:15 --format c-header; cp "$E2E_
 run rod-table --tread 240:300:20 --riser 120:165:15 --format c-header
 expect_true "rod-table c-header on stdout: same bytes" cmp -s "$E2E_OUT" "$T/stdout.first"
 
-# reproduce twice: every file of the report folder byte-identical.
-run reproduce --out "$T/rep1"
-expect_true "reproduce (1) exit 0" test "$E2E_RC" -eq 0
-run reproduce --out "$T/rep2"
-expect_true "reproduce (2) exit 0" test "$E2E_RC" -eq 0
-expect_true "reproduce twice: identical report folders" diff -r "$T/rep1" "$T/rep2"
+# reproduce: not run again here. Its determinism is checked against the suite's one reproduce run
+# (fixture `reproduce_fixture`) by Report.CommittedReportMatchesFreshComputation (the committed
+# reports/ from another run, byte for byte) and Builtin/ProblemRun.* (every problem re-run in
+# another process, its result byte for byte).
 finish

@@ -51,11 +51,14 @@ expect_true "rod-table output is deterministic" cmp -s "$E2E_OUT" "$E2E_TMP/b.js
 
 # Memory stays flat as the table grows: peak RSS of a 200k-row table vs an 11 x 11 one.
 python3 - "$WHEELLEG" "$E2E_TMP" <<'PY' && _e2e_ok || _e2e_bad "rod-table memory grows with the table"
-import resource, subprocess, sys
+import os, resource, subprocess, sys
 exe, tmp = sys.argv[1], sys.argv[2]
+# In the sanitizer build, AddressSanitizer's quarantine keeps freed blocks (up to 256 MB), so
+# RSS would count every row's freed strings; without it RSS is live memory again.
+env = dict(os.environ, ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":quarantine_size_mb=0:thread_local_quarantine_size_kb=0")
 def peak_kb(args):
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    subprocess.run([exe, "rod-table", "--no-climb"] + args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run([exe, "rod-table", "--no-climb"] + args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     return max(before, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
 small = peak_kb(["--tread", "240:300:6", "--riser", "80:180:10", "--format", "ros2-yaml", "-o", tmp + "/m1.yaml"])
 large = peak_kb(["--tread", "240:450:0.21", "--riser", "80:180:0.5", "--format", "ros2-yaml", "-o", tmp + "/m2.yaml"])

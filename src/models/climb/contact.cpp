@@ -27,10 +27,8 @@ namespace climb {
 using planar::Vec2;
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSegTol_mm = 1e-7;
 constexpr double kArcTol_rad = 1e-9;
-std::size_t ix(int i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
 WheelFeatures wheel_features(const Pro3Wheel& w) {

@@ -12,7 +12,6 @@ namespace wheelleg::climb {
 using planar::Vec2;
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kGapEps = 1e-9;     // mm: touching pairs count as free up to this overlap
 constexpr double kWindowRad = 0.5;   // root search window
 constexpr double kLeafRad = 1e-4;    // branch-and-bound leaf width

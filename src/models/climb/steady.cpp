@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wheelleg/models/climb/contact.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg::climb {
@@ -44,7 +45,7 @@ SteadyState analyse_steady_state(const std::vector<SteadySample>& samples, doubl
     out.phi_start_rad = samples[best_start].phi_rad;
     out.phi_end_rad = samples[best_start + best_len - 1].phi_rad + third;
     out.residual_mm = best_worst;
-    out.from_step = static_cast<int>(std::floor(samples[best_start].hub.x / L)) + 1;
+    out.from_step = clamped_int(std::floor(samples[best_start].hub.x / L)) + 1;
   }
   return out;
 }

@@ -21,6 +21,8 @@
 /// N, torques N mm.
 #include <cmath>
 #include <array>
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,18 @@ enum class WheelPart { Tip, Root, Hub, Arc, Link };
 std::string to_string(WheelPart p);
 
 namespace climb {
+
+/// Infinity, for "no event / no bound" in the climb's searches.
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A non-negative int index (spoke, stair segment) as a container index.
+inline std::size_t ix(int i) { return static_cast<std::size_t>(i); }
+/// An already rounded value (a step index: floor or ceil of a position over the tread) as an
+/// int, clamped to +-1e9 and 0 for NaN. Converting a value outside int's range is undefined
+/// behaviour, and a tread as small as the input bounds allow (1e-320 mm) gives infinities.
+inline int clamped_int(double rounded) {
+  if (std::isnan(rounded)) return 0;
+  return static_cast<int>(std::min(1e9, std::max(-1e9, rounded)));
+}
 
 /// A wheel vertex in the body frame.
 struct WheelVertex {
