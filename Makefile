@@ -49,10 +49,10 @@ sanitize-build: deps
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 
 sanitize: sanitize-build
-	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
 fuzz: sanitize-build
-	@bash scripts/run-fuzz.sh $(SANITIZE_DIR) "$(FUZZ_SECONDS)" "$(FUZZ_RUNS)"
+	@bash scripts/run-fuzz.sh $(SANITIZE_DIR) "$(FUZZ_SECONDS)" "$(FUZZ_RUNS)" "$(JOBS)"
 
 clean:
 	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

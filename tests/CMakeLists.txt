@@ -46,14 +46,14 @@ target_compile_definitions(wheelleg_tests PRIVATE
 add_test(NAME reproduce_fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_fixture.sh $<TARGET_FILE:wheelleg_cli> ${WHEELLEG_REPRODUCE_DIR})
 set_tests_properties(reproduce_fixture PROPERTIES
-  FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1200)
+  FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1200 LABELS reproduce)
 # Unit tests; the report tests (Report.*, Builtin/ProblemRun.*) need the fixture.
 if(WHEELLEG_PCH)
   target_precompile_headers(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/tests.hpp)
 endif()
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Report.*:Builtin/ProblemRun.*")
 gtest_discover_tests(wheelleg_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Report.*:Builtin/ProblemRun.*"
-  PROPERTIES FIXTURES_REQUIRED reproduce)
+  PROPERTIES FIXTURES_REQUIRED reproduce LABELS reproduce)
 
 # CLI end-to-end tests: run the real binary, check exit codes, stdout and stderr.
 # One script per command family in e2e/; each prints "N passed, N failed".
@@ -72,6 +72,7 @@ set(WHEELLEG_E2E_SCRIPTS
   messages
   tutorial
   determinism
+  reproduce
 )
 foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
   add_test(NAME e2e_${script}
@@ -79,8 +80,10 @@ foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
             WHEELLEG_REPRODUCE_DIR=${WHEELLEG_REPRODUCE_DIR}
             bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}.sh)
 endforeach()
-# foundation.sh checks the fixture's reproduce output rather than running it again.
-set_tests_properties(e2e_foundation e2e_formats PROPERTIES FIXTURES_REQUIRED reproduce)
+# reproduce.sh checks the fixture's reproduce output rather than running it again. The fixture
+# and everything that reads it carry the label "reproduce": `ctest -LE reproduce` is the suite
+# without the reproduction (the sanitizer stage of .ci/run, docs/hardening.md).
+set_tests_properties(e2e_reproduce PROPERTIES FIXTURES_REQUIRED reproduce LABELS reproduce)
 
 # Bad-input suite (issue 9): over a thousand generated cases, each with a fixed time bound;
 # the bound is scaled in the sanitizer build, which runs several times slower.

@@ -1,9 +1,10 @@
 // Tests of `wheelleg reproduce`'s output. They read the one reproduce run of this ctest
 // invocation (test `reproduce_fixture`, FIXTURES_SETUP reproduce, written to
 // WHEELLEG_REPRODUCE_DIR) instead of each computing it again (issue 12: one ~65 s run, not
-// five). Determinism is still checked by a second computation where it is the point: the
-// fixture against the committed reports/ (another run, byte for byte) and every problem
-// re-run once against the fixture's result.
+// five). Determinism is checked against a second computation: the committed reports/ (another
+// run, in another process) must equal the fixture byte for byte, results.json included. The
+// problems are not re-run here: that was a second full reproduce (a quarter of the suite's CPU
+// time, and most of the sanitizer build's) that checked what the byte comparison checks.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -183,6 +184,10 @@ TEST(Report, CommittedReportMatchesFreshComputation) {
     EXPECT_EQ(f.at("pass"), c.at("pass")) << f.at("id");
   }
   EXPECT_EQ(committed.at("robots"), fresh.at("robots"));
+  // The same input gives the same bytes on every run: the whole results document, every
+  // study's full result included, as the committed run wrote it.
+  EXPECT_TRUE(slurp(committed_dir + "results.json") == slurp(fresh_dir + "results.json"))
+      << "results.json differs from the committed one: run `make reproduce` and commit reports/";
   // The J(t) figures need the shared logs folder; without it the fixture leaves them out and
   // says so in the report, so the report and the figure list can only be compared with it.
   const bool have_logs = std::filesystem::is_directory(std::string(WHEELLEG_SHARED_DIR) + "/data/swheg-logs");
@@ -232,12 +237,11 @@ TEST(Report, FiguresAreDeterministicAndDrawn) {
   EXPECT_NE(html.find("<h2>Consistency checks</h2>"), std::string::npos);
 }
 
-// Every built-in problem, run again in this process from its JSON round trip, gives the
-// fixture's result exactly: determinism across runs and processes. One ctest test per
-// problem, so `ctest -j` spreads them.
+// Every built-in problem round-trips through JSON unchanged and is in the fixture's results
+// with its claims. One ctest test per problem.
 class ProblemRun : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ProblemRun, MatchesTheFixture) {
+TEST_P(ProblemRun, RoundTripsAndIsInTheFixture) {
   const std::string path = GetParam();
   auto doc = io::parse_json_text(builtin_file_or_throw(path), path);
   auto again = nlohmann::json::parse(doc.dump());
@@ -246,9 +250,11 @@ TEST_P(ProblemRun, MatchesTheFixture) {
   for (const auto& s : fixture_results().at("studies"))
     if (s.at("problem") == path) fixture = &s;
   ASSERT_NE(fixture, nullptr) << path << " is not in the fixture's results";
-  const StudyOutput out = run_problem(again, path, "", "");
-  EXPECT_EQ(io::dump_json(out.result), io::dump_json(fixture->at("result"))) << path << ": not deterministic";
-  EXPECT_EQ(out.claims.size(), fixture->at("claims").get<std::size_t>()) << path;
+  EXPECT_EQ(fixture->at("study"), doc.at("study")) << path;
+  std::size_t claims = 0;
+  for (const auto& c : fixture_results().at("claims")) claims += c.at("problem") == path ? 1 : 0;
+  EXPECT_EQ(claims, fixture->at("claims").get<std::size_t>()) << path;
+  EXPECT_FALSE(fixture->at("result").empty()) << path;
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtin, ProblemRun, ::testing::ValuesIn(builtin_files_under("problems/")),

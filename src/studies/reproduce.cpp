@@ -29,7 +29,8 @@ std::map<std::string, nlohmann::json> documented_disagreements() {
 
 std::string markdown_anchor(const std::string& heading) {
   std::string out;
-  for (unsigned char c : heading) {
+  for (char ch : heading) {
+    const auto c = static_cast<unsigned char>(ch);
     if (std::isalnum(c) || c == '_' || c == '-') out += static_cast<char>(std::tolower(c));
     else if (c == ' ') out += '-';
     else if (c >= 0x80) out += static_cast<char>(c);  // GitHub keeps non-ASCII letters

@@ -92,7 +92,5 @@ check_csv "simulate --log" sim.csv
 check_json "problems --json" $W problems --json
 check_json "run --json" $W run stair_taxonomy --json --out run_out
 check_json_file "run DIR/result.json" run_out/result.json
-# reproduce: the ctest fixture `reproduce_fixture` ran it once for the whole suite.
-REP=${WHEELLEG_REPRODUCE_DIR:?run through ctest: the reproduce fixture sets WHEELLEG_REPRODUCE_DIR}
-check_json_file "reproduce DIR/results.json" "$REP/results.json"
+# reproduce DIR/results.json: checked in e2e/reproduce.sh, on the suite's one reproduce run.
 finish
