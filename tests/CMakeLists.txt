@@ -82,7 +82,7 @@ foreach(script IN LISTS WHEELLEG_E2E_SCRIPTS)
 endforeach()
 # reproduce.sh checks the fixture's reproduce output rather than running it again. The fixture
 # and everything that reads it carry the label "reproduce": `ctest -LE reproduce` is the suite
-# without the reproduction (the sanitizer stage of .ci/run, docs/hardening.md).
+# without the reproduction (a quick sanitizer check: make sanitize SANITIZE_CTEST_ARGS="-LE reproduce").
 set_tests_properties(e2e_reproduce PROPERTIES FIXTURES_REQUIRED reproduce LABELS reproduce)
 
 # Bad-input suite (issue 9): over a thousand generated cases, each with a fixed time bound;
