@@ -345,7 +345,7 @@ nlohmann::json shard_results(const LoadedProblem& lp, const RunOptions& o, const
   if (o.evaluate_only) {
     if (!pb.population) throw InputError("--evaluate: the problem has no \"population\"");
     const std::size_t n = pb.population->stairs.size();
-    // Interleaved split, as evaluate_stairs does for threads: stair i goes to shard i mod N.
+    // Interleaved split: stair i goes to shard i mod N.
     const std::vector<std::size_t> mine = shard_indices(n, sh);
     Population sub;
     sub.label = pb.population->label;

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/pro3_wheel.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/solvers/max_step.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
@@ -269,29 +269,16 @@ std::vector<StairOutcome> evaluate_stairs(const DesignProblem& pb, const Robot& 
   end = std::min(end, stairs.size());
   const std::size_t n = end > begin ? end - begin : 0;
   ProgressCounter bar(progress, n);
-  std::vector<StairOutcome> out(n);
-  const std::size_t t = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), n));
-  std::vector<std::exception_ptr> errors(t);
-  auto work = [&](std::size_t k) {
-    try {
-      for (std::size_t i = k; i < n; i += t) {
-        out[i] = evaluate_stair(pb, robot, stairs[begin + i]);
+  const unsigned t = static_cast<unsigned>(std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(n, 1))));
+  return parallel_map<StairOutcome>(
+      n,
+      [&](std::size_t i) {
+        StairOutcome o = evaluate_stair(pb, robot, stairs[begin + i]);
         bar.add();
-      }
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
-  };
-  if (t == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t k = 0; k < t; ++k) pool.emplace_back(work, k);
-    for (auto& th : pool) th.join();
-  }
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  return out;
+        return o;
+      },
+      t);
 }
 
 void aggregate_population(const Population& pop, const std::vector<StairOutcome>& stairs, DesignMetrics& m) {

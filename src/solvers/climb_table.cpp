@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 
 namespace wheelleg {
@@ -61,17 +61,19 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
   t.cells.assign(nt * nr, ClimbCell{});
   auto idx = [nr](std::size_t i, std::size_t j) { return i * nr + j; };
   // Climbs a batch of grid points on `threads` workers; results go to fixed slots.
-  auto run_batch = [&](const std::vector<std::size_t>& pts) {
-    const unsigned n = std::max(1u, threads);
-    std::vector<std::thread> pool;
-    for (unsigned w = 0; w < n; ++w)
-      pool.emplace_back([&, w] {
-        for (std::size_t k = w; k < pts.size(); k += n) {
-          t.cells[pts[k]] = climb_cell(pts[k] / nr, pts[k] % nr);
+  auto climb_points = [&](const std::vector<std::size_t>& pts) {
+    return parallel_map<ClimbCell>(
+        pts.size(),
+        [&](std::size_t k) {
+          ClimbCell c = climb_cell(pts[k] / nr, pts[k] % nr);
           bar.add();
-        }
-      });
-    for (auto& th : pool) th.join();
+          return c;
+        },
+        std::max(1u, threads));
+  };
+  auto run_batch = [&](const std::vector<std::size_t>& pts) {
+    const std::vector<ClimbCell> cells = climb_points(pts);
+    for (std::size_t k = 0; k < pts.size(); ++k) t.cells[pts[k]] = cells[k];
     t.climbs += pts.size();
   };
   // Level 0: the lattice.
@@ -161,18 +163,8 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
     for (std::size_t s = 0; s < n; ++s) pick[s] = interp[(s * 7919 + 13) % interp.size()];
     std::sort(pick.begin(), pick.end());
     pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
-    std::vector<ClimbCell> exact(pick.size());
     bar.reach(nt * nr, "checking interpolated cells");
-    const unsigned nth = std::max(1u, threads);
-    std::vector<std::thread> pool;
-    for (unsigned w = 0; w < nth; ++w)
-      pool.emplace_back([&, w] {
-        for (std::size_t k = w; k < pick.size(); k += nth) {
-          exact[k] = climb_cell(pick[k] / nr, pick[k] % nr);
-          bar.add();
-        }
-      });
-    for (auto& th : pool) th.join();
+    const std::vector<ClimbCell> exact = climb_points(pick);
     for (std::size_t k = 0; k < pick.size(); ++k) {
       const ClimbCell& c = t.cells[pick[k]];
       if (c.code != exact[k].code) ++t.check_mismatches;

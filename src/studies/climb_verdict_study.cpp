@@ -13,7 +13,7 @@
 #include "wheelleg/models/stair.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
-#include "wheelleg/studies/parallel.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
 

@@ -12,7 +12,7 @@
 #include "wheelleg/sim/hub_path.hpp"
 #include "wheelleg/sim/simulate.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
-#include "wheelleg/studies/parallel.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/units.hpp"
 

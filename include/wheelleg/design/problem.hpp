@@ -143,7 +143,7 @@ struct StairOutcome {
 };
 
 /// Evaluates the per-stair decision and climb on stairs [begin, end) of the population with
-/// `threads` std::threads (static interleaved split; each result lands in its own slot, so the
+/// `threads` std::threads (wheelleg/parallel.hpp; each result lands in its own slot, so the
 /// results are identical at any thread count). `progress` counts finished stairs.
 std::vector<StairOutcome> evaluate_stairs(const DesignProblem& pb, const Robot& robot, std::size_t begin,
                                           std::size_t end, int threads, const ProgressFn& progress = {});
