@@ -254,7 +254,7 @@ TEST(ClimbContact, StickAndSlipAgreeWithADirectForceCheck) {
       if (ph.motion == MotionKind::Drop) continue;
       for (int i = 1; i < 4; ++i) {
         const double d = (ph.phi_end_rad - ph.phi_start_rad) * i / 4.0;
-        const PhasePose p = pose_at(ph, c.wheel.r2_mm, d);
+        const PhasePose p = pose_at(ph, d);
         const climb::WheelPose wp{p.hub, p.theta_rad};
         if (ph.motion != MotionKind::DoubleSlide) {
           const auto f = scene.frame(wp, ph.pair);
@@ -282,7 +282,7 @@ TEST(ClimbContact, StickAndSlipAgreeWithADirectForceCheck) {
             EXPECT_GE(N(1), -1e-6);
           }
           // Slip direction: the stair-side contact point moves against the material slip.
-          const PhasePose q = pose_at(ph, c.wheel.r2_mm, d + 1e-5);
+          const PhasePose q = pose_at(ph, d + 1e-5);
           const climb::WheelPose wq{q.hub, q.theta_rad};
           const Vec2 v = (1.0 / 1e-5) * (q.hub - p.hub);
           for (int k = 0; k < 2; ++k) {
@@ -360,8 +360,8 @@ TEST(ClimbContact, SteadyStateIsJudgedPhysicallyAndSimulatedUntilReached) {
   // The check itself: a trajectory that repeats exactly passes, one that creeps does not.
   auto exact = [](double phi) { return Vec2{300.0 * phi / (2 * kPi / 3), 160.0 * phi / (2 * kPi / 3)}; };
   auto creep = [&](double phi) { return exact(phi) + Vec2{0.01 * phi, 0}; };
-  EXPECT_TRUE(climb::repeats_over_two_cycles(exact, 20.0, 0.01, 300, 160, 1e-3));
-  EXPECT_FALSE(climb::repeats_over_two_cycles(creep, 20.0, 0.01, 300, 160, 1e-3));
+  EXPECT_TRUE(climb::repeats_over_two_cycles(exact, 20.0, 0.01, 300, 160, 1e-3, 2 * kPi / 3));
+  EXPECT_FALSE(climb::repeats_over_two_cycles(creep, 20.0, 0.01, 300, 160, 1e-3, 2 * kPi / 3));
 }
 
 TEST(ClimbContact, NoPenetrationAtEveryOutputStepWithFriction) {

@@ -224,3 +224,62 @@ TEST(StairClimb, RodOptimumCrossCheckOnThePaperStairs) {
     EXPECT_NE(c.reason.find("riser face"), std::string::npos) << c.reason;
   }
 }
+
+// The climb machinery in the general case (issue 18): links that start off the hub centre, a
+// hub plate (a whole circle, an arc of its own radius) and arcs of different radii. A wheel
+// built by hand from the fully opened chain wheel: each link now starts on a 90 mm hub plate,
+// 0.3 rad clockwise of its root's direction. The closed forms (pivot events) and the root
+// search (Lipschitz branch-and-bound with the general bound V = 3 R + 2) must give the same
+// events, and nothing may penetrate the stair, in both contact models.
+namespace {
+Pro3Wheel plate_wheel() {
+  Pro3Wheel w = make_pro3_wheel(linkage(), linkage().stroke_max_mm);
+  w.hub_radius_mm = 90;
+  for (auto& s : w.spokes) s.link.a = 90.0 * planar::unit(std::atan2(s.root.y, s.root.x) - 0.3);
+  return w;
+}
+}  // namespace
+
+TEST(StairClimb, GeneralFeaturesClosedFormsMatchTheRootSearch) {
+  const Pro3Wheel w = plate_wheel();
+  const climb::WheelFeatures f = climb::wheel_features(w);
+  ASSERT_EQ(f.arcs.size(), 4u);  // three spokes and the plate
+  EXPECT_EQ(f.arc_owner.back().part, WheelPart::Hub);
+  EXPECT_TRUE(f.closed_arc(3));
+  EXPECT_EQ(f.vertices.size(), 6u);  // no hub vertex: the plate covers it
+  int hub_contacts = 0;
+  for (ContactModel m : {ContactModel::Rigid, ContactModel::Friction}) {
+    for (auto [L, H] : {std::pair{300.0, 160.0}, std::pair{340.0, 165.0}, std::pair{300.0, 120.0}, std::pair{450.0, 80.0}}) {
+      // With friction on 450 x 80 a contact grazes for 5.5e-5 rad after a double slide, less
+      // than the root search's leaf (1e-4 rad), which misses it (docs/paper-notes.md §11,
+      // "Rolling events"); the chain wheel does the same there. Not a difference of the forms.
+      if (m == ContactModel::Friction && L == 450.0) continue;
+      StairProfile st;
+      st.tread_mm = L;
+      st.riser_mm = H;
+      st.steps = 10;
+      Robot r = io::load_robot("swhegpro3");
+      ClimbOptions closed = rigid_options();
+      if (m == ContactModel::Friction) {
+        closed.contact = m;
+        closed.loads = climb::pro3_wheel_loads(r, std::atan2(H, L), r.specs.hip_to_hip_mm);
+      }
+      ClimbOptions search = closed;
+      search.closed_form_pivots = false;
+      const ClimbResult a = simulate_climb(w, st, closed), b = simulate_climb(w, st, search);
+      EXPECT_EQ(a.status, b.status) << L << " x " << H << " " << to_string(m);
+      ASSERT_EQ(a.phases.size(), b.phases.size()) << L << " x " << H << " " << to_string(m);
+      for (std::size_t i = 0; i < a.phases.size(); ++i) {
+        EXPECT_EQ(a.phases[i].contact.kind(), b.phases[i].contact.kind()) << i;
+        EXPECT_EQ(a.phases[i].contact.spoke, b.phases[i].contact.spoke) << i;
+        EXPECT_NEAR(a.phases[i].phi_end_rad, b.phases[i].phi_end_rad, 1e-9) << i;
+        hub_contacts += a.phases[i].contact.wheel_part == WheelPart::Hub;
+      }
+      double worst = -1e300;
+      for (const auto& s : a.samples) worst = std::max(worst, penetration_mm(a, s));
+      EXPECT_LE(worst, 1e-6) << L << " x " << H << " " << to_string(m);
+    }
+  }
+  // The plate is a real contact part of this wheel: some nosing rests on it.
+  EXPECT_GT(hub_contacts, 0);
+}

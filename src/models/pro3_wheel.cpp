@@ -24,8 +24,10 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, d
   // Section "Wheel Module Control": L_Arc is the arc length of one spoke of radius r2.
   w.arc_sweep_rad = k.L_arc_mm / k.r2_mm;
   const double sigma = mirrored ? -1.0 : 1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double phi = 2.0 * kPi / 3.0 * i;
+  const int n = k.spoke_count > 0 ? k.spoke_count : 3;
+  w.spokes.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double phi = 2.0 * kPi / static_cast<double>(n) * i;
     Pro3Spoke s;
     s.arc.centre = L0 * planar::unit(phi);
     s.arc.radius_mm = w.r2_mm;
@@ -38,7 +40,7 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, d
     s.root = s.arc.point_at(root_angle);
     s.tip = s.arc.point_at(tip_angle);
     s.link = planar::Segment{Vec2{0, 0}, s.root};
-    w.spokes[static_cast<std::size_t>(i)] = s;
+    w.spokes.push_back(s);
   }
   w.max_radius_mm = 0;
   for (const auto& s : w.spokes) w.max_radius_mm = std::fmax(w.max_radius_mm, max_radius_from_origin(s.arc));
@@ -48,6 +50,10 @@ Pro3Wheel build(const Pro3Linkage& k, double L0, double alpha6, bool mirrored, d
   return w;
 }
 }  // namespace
+
+double Pro3Wheel::spoke_pitch_rad() const {
+  return 2 * kPi / static_cast<double>(spokes.empty() ? 3 : spokes.size());
+}
 
 // Paper, section "Wheel Module Control": L0, L5 and alpha6 of Eqs. (L5), (L0), (alpha5),
 // (alpha4; alpha6) at push-rod extension x; L_Arc and r2 from the same section; three spokes

@@ -69,7 +69,8 @@ int corner_side(const Scene& sc, const WheelPose& p, const ContactPair& q) {
   const Vec2 s{1.0, -1.0};
   if (q.kind == PairKind::CornerCircle)
     return planar::dot(K - climb::to_world(p, sc.wheel.arcs[ix(q.wheel)].centre), s) >= 0 ? 1 : -1;
-  return planar::cross(planar::rotate(sc.wheel.link_end[ix(q.wheel)], p.theta_rad), s) >= 0 ? 1 : -1;
+  const planar::Segment& link = sc.wheel.links[ix(q.wheel)];
+  return planar::cross(planar::rotate(link.b - link.a, p.theta_rad), s) >= 0 ? 1 : -1;
 }
 int side_at(const Scene& sc, const WheelPose& p, ContactPair q) {
   const double g = sc.gap(p, q);  // with side +1
@@ -84,12 +85,15 @@ std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, con
   for (int s = 0; s < static_cast<int>(sc.stair.segs.size()); ++s) {
     if (planar::distance(hub, sc.stair.segs[ix(s)].seg) > reach) continue;
     for (int v = 0; v < static_cast<int>(sc.wheel.vertices.size()); ++v) out.push_back({PairKind::VertexLine, v, s, 1});
-    for (int k = 0; k < 3; ++k) out.push_back({PairKind::CircleLine, k, s, 1});
+    for (int k = 0; k < static_cast<int>(sc.wheel.arcs.size()); ++k) out.push_back({PairKind::CircleLine, k, s, 1});
   }
+  const int n_arcs = static_cast<int>(sc.wheel.arcs.size()), n_links = static_cast<int>(sc.wheel.links.size());
   for (int c = 0; c < static_cast<int>(sc.stair.corners.size()); ++c) {
     if (planar::norm(sc.stair.corners[ix(c)].p - hub) > reach) continue;
-    for (int k = 0; k < 3; ++k)
+    // Arc k, then link k (the order in which the transitions try them).
+    for (int k = 0; k < std::max(n_arcs, n_links); ++k)
       for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
+        if (k >= (kind == PairKind::CornerCircle ? n_arcs : n_links)) continue;
         ContactPair p{kind, k, c, 1};
         p.side = side_at(sc, sided, p);
         out.push_back(p);
@@ -105,14 +109,14 @@ struct Climber {
   StairProfile st;
   Scene scene;
   EventSearch search;
-  double r2;
+  double pitch;  // wheel rotation per spoke: one step of a steady climb
   bool friction;
   ClimbResult& res;
   std::vector<ContactPair> current;  // pairs in force: 1 (pivot, roll, drop) or 2 (double slide)
 
   Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, ClimbResult& r)
       : wheel(w), opt(o), st(s), scene{wheel_features(w), build_stair(s)}, search(scene, o.closed_form_pivots),
-        r2(w.r2_mm), friction(o.contact == ContactModel::Friction), res(r) {}
+        pitch(w.spoke_pitch_rad()), friction(o.contact == ContactModel::Friction), res(r) {}
 
   void stop(const std::string& jam, const std::string& why, Vec2 hub, int step) {
     res.status = "cannot_climb";
@@ -134,13 +138,15 @@ struct Climber {
     nx.pair = q;
     if (q.kind == PairKind::CircleLine) {
       const auto& seg = scene.stair.segs[ix(q.stair)];
-      const Vec2 c = climb::to_world(wp(pe), scene.wheel.arcs[ix(q.wheel)].centre);
+      const auto& arc = scene.wheel.arcs[ix(q.wheel)];
+      const Vec2 c = climb::to_world(wp(pe), arc.centre);
       nx.motion = MotionKind::Roll;
       nx.contact = info_of(scene, q, true);
       nx.roll_dir = {seg.n.y, -seg.n.x};
       // Snap the centre onto the line's offset (removes the root tolerance).
-      nx.roll_centre_start = c - (planar::dot(seg.n, c - seg.seg.a) - r2) * seg.n;
-      nx.arc_centre_body = scene.wheel.arcs[ix(q.wheel)].centre;
+      nx.roll_centre_start = c - (planar::dot(seg.n, c - seg.seg.a) - arc.radius_mm) * seg.n;
+      nx.arc_centre_body = arc.centre;
+      nx.roll_radius_mm = arc.radius_mm;
     } else {
       nx.motion = MotionKind::Pivot;
       nx.contact = info_of(scene, q, false);
@@ -180,7 +186,7 @@ struct Climber {
 
   // A pair not part of the new motion must come free: its gap a little later must not close.
   bool separates(const ClimbPhase& nx, const ContactPair& o) const {
-    const PhasePose p = pose_at(nx, r2, 1e-6);  // 1e-6 rad of turn, or 1e-6 mm of drop
+    const PhasePose p = pose_at(nx, 1e-6);  // 1e-6 rad of turn, or 1e-6 mm of drop
     return search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9;
   }
 
@@ -211,7 +217,7 @@ struct Climber {
     }
     // At a slip reversal one slip speed is zero: its direction is the one just ahead.
     if (std::fabs(sa) < 1e-9 || std::fabs(sb) < 1e-9) {
-      const PhasePose ahead = pose_at(nx, r2, 1e-6);
+      const PhasePose ahead = pose_at(nx, 1e-6);
       double sa1 = 0, sb1 = 0;
       if (!slide_kinematics(ahead, a, b, v, sa1, sb1)) sa1 = sb1 = 0;
       if (std::fabs(sa) < 1e-9) sa = sa1;
@@ -257,7 +263,7 @@ struct Climber {
     Ending e;
     const ContactPair q = current.front();
     auto margins = [&](double d, bool record) {
-      const PhasePose p = pose_at(ph, r2, d);
+      const PhasePose p = pose_at(ph, d);
       const ModeCheck m = stick_check(p, q);
       if (record && m.admissible) {
         ph.max_friction_ratio = std::max(ph.max_friction_ratio, m.friction_ratio);
@@ -307,7 +313,7 @@ struct Climber {
       double shift;
     };
     std::vector<Watch> watch;
-    const PhasePose p0 = pose_at(ph, r2, 0.0);
+    const PhasePose p0 = pose_at(ph, 0.0);
     for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
       if (p == a || p == b) continue;
       const double g = scene.gap(wp(p0), p);
@@ -322,7 +328,7 @@ struct Climber {
     };
     auto eval = [&](double d, bool record) {
       State s;
-      const PhasePose p = pose_at(ph, r2, d);
+      const PhasePose p = pose_at(ph, d);
       Vec2 h;
       s.solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, h);
       if (!s.solved) return s;
@@ -383,7 +389,7 @@ struct Climber {
         for (std::size_t j = 0; j < watch.size(); ++j) {
           if (prev.solved && j < prev.gaps.size() && prev.gaps[j] > 0 && cur.gaps[j] <= 0) {
             const double at = bisect([&](double m) { return eval(m, false).gaps[j]; });
-            const PhasePose pr = pose_at(ph, r2, at);
+            const PhasePose pr = pose_at(ph, at);
             if (!scene.valid(wp(pr), watch[j].p)) continue;
             Event ev;
             ev.d = at;
@@ -412,7 +418,7 @@ struct Climber {
     Ending e;
     const ContactPair q = current.front();
     const double limit = 2.0 * scene.wheel.r_max + st.riser_mm + 1.0;
-    const PhasePose p0 = pose_at(ph, r2, 0.0);
+    const PhasePose p0 = pose_at(ph, 0.0);
     struct Watch {
       ContactPair p;
       double shift;
@@ -425,9 +431,9 @@ struct Climber {
     }
     double best = kInf;
     for (const auto& w : watch) {
-      auto f = [&](double s) { return scene.gap(wp(pose_at(ph, r2, s)), w.p) + w.shift; };
+      auto f = [&](double s) { return scene.gap(wp(pose_at(ph, s)), w.p) + w.shift; };
       const double at = first_crossing(f, 0.0, std::min(best, limit), kDropStepMm, kDropTolMm);
-      if (at < best && scene.valid(wp(pose_at(ph, r2, at)), w.p)) {
+      if (at < best && scene.valid(wp(pose_at(ph, at)), w.p)) {
         best = at;
         e.kind = Ending::Contact;
         e.d = at;
@@ -529,11 +535,11 @@ struct Climber {
         const double y = climb::to_world(p, scene.wheel.vertices[ix(v)].b).y;
         if (y < low - 1e-12) { low = y; low_v = v; low_arc = -1; }
       }
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < static_cast<int>(scene.wheel.arcs.size()); ++k) {
         const auto& arc = scene.wheel.arcs[ix(k)];
         const Vec2 dir = planar::rotate({0, -1}, -p.theta_rad);
         if (arc.contains_angle(std::atan2(dir.y, dir.x))) {
-          const double y = climb::to_world(p, arc.centre).y - r2;
+          const double y = climb::to_world(p, arc.centre).y - arc.radius_mm;
           if (y < low - 1e-12) { low = y; low_arc = k; low_v = -1; }
         }
       }
@@ -545,6 +551,7 @@ struct Climber {
         ph.contact = {WheelPart::Arc, low_arc, StairPart::Ground, 0, true};
         ph.roll_dir = {1, 0};
         ph.arc_centre_body = scene.wheel.arcs[ix(low_arc)].centre;
+        ph.roll_radius_mm = scene.wheel.arcs[ix(low_arc)].radius_mm;
         ph.roll_centre_start = climb::to_world(p1, ph.arc_centre_body);
         search.set_current(EvKind::ArcSeg, low_arc, 0, 1);
       } else {
@@ -564,7 +571,7 @@ struct Climber {
     // scales with long treads; plus the per-step allowance.
     const double path_mm = st.approach_mm + st.steps * std::hypot(L, st.riser_mm) + 2 * rmax;
     const double phi_cap = 2 * kPi * (st.steps + 3) + 2 * kPi * path_mm / rmax;
-    double next_steady_check = 4 * kPi / 3;
+    double next_steady_check = 2 * pitch;
     auto hub_now = [&](double phi) { return res.hub_at(phi); };
     for (int guard = 0;; ++guard) {
       if (guard > (friction ? 400 : 200) * (st.steps + 2)) {
@@ -616,7 +623,7 @@ struct Climber {
         ph.phi_end_rad = ph.phi_start_rad + end.d;
       }
       res.phases.push_back(ph);
-      const PhasePose pe = pose_at(ph, r2, end.d);
+      const PhasePose pe = pose_at(ph, end.d);
       if (pe.hub.x >= x_finish) break;
       if (ph.phi_end_rad > phi_cap) {
         stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
@@ -625,9 +632,9 @@ struct Climber {
       }
       res.steps_simulated = std::max(res.steps_simulated, clamped_int(std::floor(pe.hub.x / L)) + 1);
       if (opt.until_steady && ph.phi_end_rad >= next_steady_check) {
-        next_steady_check = ph.phi_end_rad + kPi / 3;
+        next_steady_check = ph.phi_end_rad + pitch / 2;
         if (repeats_over_two_cycles(hub_now, ph.phi_end_rad, opt.output_step_rad, L, st.riser_mm,
-                                    opt.steady_tol_mm) &&
+                                    opt.steady_tol_mm, pitch) &&
             pe.hub.x > 2 * L)
           break;
       }
@@ -668,22 +675,28 @@ struct Climber {
       nx.pivot = w;
     } else if (ev.kind == EvKind::ArcSeg || ev.kind == EvKind::Tangent) {
       const auto& q = seg_of(ev.b);
-      const Vec2 c = climb::to_world(wp(pe), scene.wheel.arcs[ix(ev.a)].centre);
+      const auto& arc = scene.wheel.arcs[ix(ev.a)];
+      const FeatureOwner& owner = scene.wheel.arc_owner[ix(ev.a)];
+      const Vec2 c = climb::to_world(wp(pe), arc.centre);
       if (q.part == StairPart::Riser) {
-        riser_stop("the arc of spoke " + std::to_string(ev.a), ev.b, c - r2 * q.n);
+        riser_stop(owner.part == WheelPart::Hub ? std::string("the hub plate") : "the arc of spoke " + std::to_string(owner.spoke),
+                   ev.b, c - arc.radius_mm * q.n);
         return false;
       }
       nx.motion = MotionKind::Roll;
-      nx.contact = {WheelPart::Arc, ev.a, q.part, q.step, true};
+      nx.contact = {owner.part, owner.spoke, q.part, q.step, true};
       nx.roll_dir = {q.n.y, -q.n.x};
       // Snap the centre onto the line's offset (removes the root tolerance).
-      nx.roll_centre_start = c - (planar::dot(q.n, c - q.seg.a) - r2) * q.n;
-      nx.arc_centre_body = scene.wheel.arcs[ix(ev.a)].centre;
+      nx.roll_centre_start = c - (planar::dot(q.n, c - q.seg.a) - arc.radius_mm) * q.n;
+      nx.arc_centre_body = arc.centre;
+      nx.roll_radius_mm = arc.radius_mm;
       nkind = EvKind::ArcSeg;
     } else if (ev.kind == EvKind::CornerArc || ev.kind == EvKind::CornerLink) {
       const auto& c = scene.stair.corners[ix(ev.b)];
+      const FeatureOwner& owner =
+          ev.kind == EvKind::CornerArc ? scene.wheel.arc_owner[ix(ev.a)] : scene.wheel.link_owner[ix(ev.a)];
       nx.motion = MotionKind::Pivot;
-      nx.contact = {ev.kind == EvKind::CornerArc ? WheelPart::Arc : WheelPart::Link, ev.a, StairPart::Nosing, c.step, false};
+      nx.contact = {owner.part, owner.spoke, StairPart::Nosing, c.step, false};
       nx.pivot = c.p;
     } else if (ev.kind == EvKind::ArcEnd) {
       // The rolling contact reached the arc's counter-clockwise end: pivot on that vertex.
@@ -700,7 +713,7 @@ struct Climber {
       return false;
     }
     // The old contact must come free under the new motion, else the wheel is wedged.
-    const double old_gap = search.pair_gap(pose_at(nx, r2, 1e-6), search.cur_kind, search.cur_a, search.cur_b, search.cur_side);
+    const double old_gap = search.pair_gap(pose_at(nx, 1e-6), search.cur_kind, search.cur_a, search.cur_b, search.cur_side);
     const bool old_is_roll = ph.contact.rolling;
     if (!old_is_roll && old_gap < -1e-9) {
       stop("wedged", "the wheel is wedged between its " + ph.contact.kind() + " and " + nx.contact.kind() +
@@ -737,7 +750,7 @@ struct Climber {
   bool next_friction(ClimbPhase& ph, const PhasePose& pe, const Ending& end) {
     const double phi = ph.phi_end_rad;
     const bool drop = ph.motion == MotionKind::Drop;
-    const PhasePose before = pose_at(ph, r2, std::max(0.0, end.d - (drop ? 1e-4 : 1e-6)));
+    const PhasePose before = pose_at(ph, std::max(0.0, end.d - (drop ? 1e-4 : 1e-6)));
     std::string why;
     auto step_of = [&](const ContactPair& p) { return scene.stair_step(p); };
     auto same_motion = [&](const ClimbPhase& nx) {
@@ -784,8 +797,7 @@ struct Climber {
         if (current[ix(end.which)].kind == PairKind::CircleLine) {
           const ContactPair s = current[ix(end.which)];
           for (int v = 0; v < static_cast<int>(scene.wheel.vertices.size()); ++v)
-            if (scene.wheel.vertices[ix(v)].spoke == s.wheel && scene.wheel.vertices[ix(v)].part != WheelPart::Hub)
-              extra.push_back({PairKind::VertexLine, v, s.stair, 1});
+            if (scene.wheel.vertices[ix(v)].arc == s.wheel) extra.push_back({PairKind::VertexLine, v, s.stair, 1});
         }
         break;
       default:
@@ -810,18 +822,24 @@ struct Climber {
 
 }  // namespace
 
-WorldWheel wheel_in_world(const Pro3Wheel& wheel, Vec2 hub, double theta) {
+WorldWheel wheel_in_world(const WheelFeatures& f, Vec2 hub, double theta) {
   WorldWheel w;
-  w.arcs.reserve(wheel.spokes.size());
-  w.links.reserve(wheel.spokes.size());
-  for (const auto& s : wheel.spokes) {
-    planar::Arc a = s.arc;
-    a.centre = hub + planar::rotate(s.arc.centre, theta);
-    a.start_rad = s.arc.start_rad + theta;
+  w.arcs.reserve(f.arcs.size());
+  w.links.reserve(f.links.size());
+  for (const auto& arc : f.arcs) {
+    planar::Arc a = arc;
+    a.centre = hub + planar::rotate(arc.centre, theta);
+    a.start_rad = arc.start_rad + theta;
     w.arcs.push_back(a);
-    w.links.push_back({hub, hub + planar::rotate(s.root, theta)});
   }
+  for (const auto& l : f.links) w.links.push_back({hub + planar::rotate(l.a, theta), hub + planar::rotate(l.b, theta)});
+  w.arc_owner = f.arc_owner;
+  w.link_owner = f.link_owner;
   return w;
+}
+
+WorldWheel wheel_in_world(const Pro3Wheel& wheel, Vec2 hub, double theta) {
+  return wheel_in_world(wheel_features(wheel), hub, theta);
 }
 
 Vec2 ClimbResult::hub_at(double phi) const {
@@ -829,8 +847,8 @@ Vec2 ClimbResult::hub_at(double phi) const {
   auto it = std::upper_bound(phases.begin(), phases.end(), phi,
                              [](double v, const ClimbPhase& p) { return v < p.phi_start_rad; });
   const ClimbPhase& ph = it == phases.begin() ? phases.front() : *(it - 1);
-  if (ph.motion == MotionKind::Drop) return pose_at(ph, wheel.r2_mm, ph.drop_mm).hub;
-  return pose_at(ph, wheel.r2_mm, phi - ph.phi_start_rad).hub;
+  if (ph.motion == MotionKind::Drop) return pose_at(ph, ph.drop_mm).hub;
+  return pose_at(ph, phi - ph.phi_start_rad).hub;
 }
 
 double ClimbResult::theta_at(double phi) const {
@@ -860,7 +878,6 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * rmax;
   res.stair = st;
   const double L = st.tread_mm, H = st.riser_mm;
-  const double r2 = wheel.r2_mm;
 
   Climber climber(wheel, opt, st, res);
   climber.run();
@@ -883,7 +900,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     const double phi = out_step * static_cast<double>(i);
     while (pi + 1 < res.phases.size() && res.phases[pi + 1].phi_start_rad <= phi) ++pi;
     const ClimbPhase& p = res.phases[pi];
-    const PhasePose ps = pose_at(p, r2, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
+    const PhasePose ps = pose_at(p, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
     ClimbSample s;
     s.phi_rad = phi;
     s.hub = ps.hub;
@@ -903,7 +920,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     for (const auto& s : res.samples) ss.push_back({s.phi_rad, s.hub, s.contact, s.info.stair_part});
     const double x_last = (st.steps - 1) * L;  // top nosing
     const SteadyState sst = analyse_steady_state(ss, out_step, L, H, x_last, opt.steady_tol_mm,
-                                                 [&res](double phi) { return res.hub_at(phi); });
+                                                 [&res](double phi) { return res.hub_at(phi); }, wheel.spoke_pitch_rad());
     res.drift_mm = sst.drift_mm;
     res.steady = sst.steady;
     res.steady_phi_start_rad = sst.phi_start_rad;
@@ -922,7 +939,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     std::size_t pi_c = 0;
     for (const auto& s : res.samples) {
       while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
-      const WorldWheel ww = wheel_in_world(wheel, s.hub, s.theta_rad);
+      const WorldWheel ww = wheel_in_world(climber.scene.wheel, s.hub, s.theta_rad);
       // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
       const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
       const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
@@ -931,29 +948,28 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
         const double xr = q.seg.a.x;
         if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
         const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
-        for (int k = 0; k < 3; ++k) {
-          // Parts resting on this riser's nosing now or from the next contact event on.
-          bool resting_arc = false, resting_link = false;
-          for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < res.phases.size(); ++pj) {
+        // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
+        auto resting = [&](const FeatureOwner& owner) {
+          for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < res.phases.size(); ++pj)
             for (const ContactInfo* ci : {&res.phases[pj].contact, &res.phases[pj].contact2}) {
               if (ci == &res.phases[pj].contact2 && res.phases[pj].motion != MotionKind::DoubleSlide) continue;
-              if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == k) {
-                resting_arc = resting_arc || ci->wheel_part == WheelPart::Arc;
-                resting_link = resting_link || ci->wheel_part == WheelPart::Link;
-              }
+              if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == owner.spoke &&
+                  ci->wheel_part == owner.part)
+                return true;
             }
-          }
+          return false;
+        };
+        auto take = [&](const auto& feature, const FeatureOwner& owner) {
           double mx = 0;
-          if (!resting_arc && planar::max_x_in_band(ww.arcs[ix(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
-              xr - mx < best) {
+          if (!resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 && xr - mx < best) {
             best = xr - mx;
             best_step = q.step;
           }
-          if (!resting_link && planar::max_x_in_band(ww.links[ix(k)], y0, y1, mx) && mx <= xr + 1e-6 &&
-              xr - mx < best) {
-            best = xr - mx;
-            best_step = q.step;
-          }
+        };
+        // Arc k, then link k.
+        for (std::size_t k = 0; k < std::max(ww.arcs.size(), ww.links.size()); ++k) {
+          if (k < ww.arcs.size()) take(ww.arcs[k], ww.arc_owner[k]);
+          if (k < ww.links.size()) take(ww.links[k], ww.link_owner[k]);
         }
       }
     }

@@ -17,7 +17,7 @@ using planar::Vec2;
 
 PeriodicTrajectory::PeriodicTrajectory(const ClimbResult& climb) : climb_(&climb) {
   if (!climb.steady) throw std::invalid_argument("the climb has no steady state");
-  period_ = 2.0 * kPi / 3.0;
+  period_ = climb.wheel.spoke_pitch_rad();  // one step per spoke
   L_ = climb.stair.tread_mm;
   H_ = climb.stair.riser_mm;
   // The latest whole cycle that is verified periodic together with the next one.

@@ -16,9 +16,9 @@
 /// With a spoke reading whose offset t > 0 (Pro3Linkage::spoke_offset_mm) the working surface
 /// is the arc of radius r2 + t about the same centre over the same angles (the spoke's outer
 /// edge); its root and tip are then t further out, and `r2_mm` is r2 + t.
-/// The three spokes stand 120 degrees apart. `mirrored` flips the hand of the spokes.
+/// The spokes (Pro3Linkage::spoke_count, three for the paper's wheel) stand evenly apart. `mirrored` flips the hand of the spokes.
 /// Lengths mm, angles rad.
-#include <array>
+#include <vector>
 
 #include "wheelleg/models/planar.hpp"
 #include "wheelleg/robot.hpp"
@@ -30,7 +30,7 @@ struct Pro3Spoke {
   planar::Arc arc;        ///< the working curve (counter-clockwise range)
   planar::Vec2 root;      ///< Q_k: junction of the link and the arc, at L5 from the hub
   planar::Vec2 tip;       ///< P_k: free end of the arc
-  planar::Segment link;   ///< hub -> root
+  planar::Segment link;   ///< link.a -> root: from the point the spoke hangs on (the hub centre here)
   bool tip_at_arc_end = true;  ///< true: the tip is the arc's counter-clockwise end
 };
 
@@ -41,10 +41,15 @@ struct Pro3Wheel {
   double L0_mm = 0, L5_mm = 0, alpha6_rad = 0;  ///< chain values used
   double r2_mm = 0;            ///< arc radius
   double arc_sweep_rad = 0;    ///< L_Arc / r2
-  std::array<Pro3Spoke, 3> spokes;
+  std::vector<Pro3Spoke> spokes;  ///< Pro3Linkage::spoke_count of them, evenly spaced
+  /// Radius of the hub plate about the hub centre, a contact part of the wheel (0: none; the
+  /// hub is then the links' common vertex).
+  double hub_radius_mm = 0;
   double max_radius_mm = 0;    ///< largest distance of any wheel point from the hub
   double tip_radius_mm = 0;    ///< distance of a tip from the hub
   double spoke_offset_mm = 0;  ///< working surface outside the chain's arc (spoke reading); r2_mm includes it
+  /// Wheel rotation between two spokes, 2 pi / spoke count: one step of a steady climb.
+  double spoke_pitch_rad() const;
 };
 
 /// Builds the opened wheel at extension `extension_mm` (defaults: fully opened, i.e. the

@@ -120,11 +120,15 @@ struct ClimbResult {
 ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair,
                            const ClimbOptions& options = {});
 
-/// Wheel features in world coordinates at a pose (for checks and plots).
+/// Wheel features in world coordinates at a pose (for checks and plots), in the order of
+/// climb::wheel_features: every spoke arc, then the hub plate (when the wheel has one), and
+/// every link; the owners say which part and spoke each one is.
 struct WorldWheel {
   std::vector<planar::Arc> arcs;
   std::vector<planar::Segment> links;
+  std::vector<climb::FeatureOwner> arc_owner, link_owner;
 };
 WorldWheel wheel_in_world(const Pro3Wheel& wheel, planar::Vec2 hub, double theta_rad);
+WorldWheel wheel_in_world(const climb::WheelFeatures& features, planar::Vec2 hub, double theta_rad);
 
 }  // namespace wheelleg

@@ -33,18 +33,33 @@ constexpr double kArcTol_rad = 1e-9;
 
 WheelFeatures wheel_features(const Pro3Wheel& w) {
   WheelFeatures b;
-  b.vertices.push_back({{0, 0}, WheelPart::Hub, 0});
-  for (int k = 0; k < 3; ++k) {
+  const bool plate = w.hub_radius_mm > 0;
+  // Without a hub plate the links meet at the hub centre, a vertex of the outline.
+  if (!plate) b.vertices.push_back({{0, 0}, WheelPart::Hub, 0, -1});
+  for (int k = 0; k < static_cast<int>(w.spokes.size()); ++k) {
     const auto& s = w.spokes[ix(k)];
-    b.vertices.push_back({s.tip, WheelPart::Tip, k});
-    b.vertices.push_back({s.root, WheelPart::Root, k});
+    b.vertices.push_back({s.tip, WheelPart::Tip, k, k});
+    b.vertices.push_back({s.root, WheelPart::Root, k, k});
     b.arcs.push_back(s.arc);
-    b.link_end.push_back(s.root);
+    b.arc_owner.push_back({WheelPart::Arc, k});
+    b.links.push_back(s.link);
+    b.link_owner.push_back({WheelPart::Link, k});
+  }
+  if (plate) {
+    planar::Arc hub;
+    hub.radius_mm = w.hub_radius_mm;
+    hub.sweep_rad = 2 * kPi;
+    b.arcs.push_back(hub);
+    b.arc_owner.push_back({WheelPart::Hub, -1});
   }
   b.r_max = w.max_radius_mm;
-  b.r2 = w.r2_mm;
+  b.reach_mm = b.r_max;
+  for (const auto& a : b.arcs) b.reach_mm = std::max(b.reach_mm, planar::norm(a.centre));
+  b.spoke_count = static_cast<int>(w.spokes.size());
   return b;
 }
+
+bool WheelFeatures::closed_arc(int k) const { return arcs[ix(k)].sweep_rad >= 2 * kPi - 1e-12; }
 
 Vec2 to_world(const WheelPose& p, Vec2 b) { return p.hub + planar::rotate_cs(b, p.cos_theta, p.sin_theta); }
 Vec2 to_body(const WheelPose& p, Vec2 w) { return planar::rotate_cs(w - p.hub, p.cos_theta, -p.sin_theta); }
@@ -57,16 +72,19 @@ double Scene::gap(const WheelPose& p, const ContactPair& c) const {
     }
     case PairKind::CircleLine: {
       const auto& q = stair.segs[ix(c.stair)];
-      return planar::dot(q.n, to_world(p, wheel.arcs[ix(c.wheel)].centre) - q.seg.a) - wheel.r2;
+      const auto& arc = wheel.arcs[ix(c.wheel)];
+      return planar::dot(q.n, to_world(p, arc.centre) - q.seg.a) - arc.radius_mm;
     }
     case PairKind::CornerCircle: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);
-      return c.side * (planar::norm(kb - wheel.arcs[ix(c.wheel)].centre) - wheel.r2);
+      const auto& arc = wheel.arcs[ix(c.wheel)];
+      return c.side * (planar::norm(kb - arc.centre) - arc.radius_mm);
     }
     case PairKind::CornerLine: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);
-      const Vec2 e = wheel.link_end[ix(c.wheel)];
-      return c.side * (planar::cross(e, kb) / planar::norm(e));
+      const planar::Segment& l = wheel.links[ix(c.wheel)];
+      const Vec2 e = l.b - l.a;
+      return c.side * (planar::cross(e, kb - l.a) / planar::norm(e));
     }
   }
   return kInf;
@@ -83,7 +101,7 @@ bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
     case PairKind::CircleLine: {
       const auto& q = stair.segs[ix(c.stair)];
       const auto& arc = wheel.arcs[ix(c.wheel)];
-      if (!in_seg(q, to_world(p, arc.centre) - wheel.r2 * q.n)) return false;
+      if (!in_seg(q, to_world(p, arc.centre) - arc.radius_mm * q.n)) return false;
       const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
       return arc.contains_angle(std::atan2(dir.y, dir.x), kArcTol_rad);
     }
@@ -93,9 +111,10 @@ bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
     }
     case PairKind::CornerLine: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);
-      const Vec2 e = wheel.link_end[ix(c.wheel)];
+      const planar::Segment& link = wheel.links[ix(c.wheel)];
+      const Vec2 e = link.b - link.a;
       const double l = planar::norm(e);
-      const double t = planar::dot(e, kb) / l;
+      const double t = planar::dot(e, kb - link.a) / l;
       return t >= -kSegTol_mm && t <= l + kSegTol_mm;
     }
   }
@@ -111,7 +130,7 @@ Scene::Frame Scene::frame(const WheelPose& p, const ContactPair& c) const {
       break;
     case PairKind::CircleLine:
       f.normal = stair.segs[ix(c.stair)].n;
-      f.point = to_world(p, wheel.arcs[ix(c.wheel)].centre) - wheel.r2 * f.normal;
+      f.point = to_world(p, wheel.arcs[ix(c.wheel)].centre) - wheel.arcs[ix(c.wheel)].radius_mm * f.normal;
       break;
     case PairKind::CornerCircle: {
       f.point = stair.corners[ix(c.stair)].p;
@@ -122,7 +141,8 @@ Scene::Frame Scene::frame(const WheelPose& p, const ContactPair& c) const {
     }
     case PairKind::CornerLine: {
       f.point = stair.corners[ix(c.stair)].p;
-      const Vec2 e = planar::rotate_cs(wheel.link_end[ix(c.wheel)], p.cos_theta, p.sin_theta);
+      const planar::Segment& link = wheel.links[ix(c.wheel)];
+      const Vec2 e = planar::rotate_cs(link.b - link.a, p.cos_theta, p.sin_theta);
       f.normal = (-static_cast<double>(c.side) / planar::norm(e)) * planar::perp(e);
       break;
     }
@@ -143,13 +163,19 @@ WheelPart Scene::wheel_part(const ContactPair& c) const {
   switch (c.kind) {
     case PairKind::VertexLine: return wheel.vertices[ix(c.wheel)].part;
     case PairKind::CircleLine:
-    case PairKind::CornerCircle: return WheelPart::Arc;
-    case PairKind::CornerLine: return WheelPart::Link;
+    case PairKind::CornerCircle: return wheel.arc_owner[ix(c.wheel)].part;
+    case PairKind::CornerLine: return wheel.link_owner[ix(c.wheel)].part;
   }
   return WheelPart::Hub;
 }
 int Scene::spoke(const ContactPair& c) const {
-  return c.kind == PairKind::VertexLine ? wheel.vertices[ix(c.wheel)].spoke : c.wheel;
+  switch (c.kind) {
+    case PairKind::VertexLine: return wheel.vertices[ix(c.wheel)].spoke;
+    case PairKind::CircleLine:
+    case PairKind::CornerCircle: return wheel.arc_owner[ix(c.wheel)].spoke;
+    case PairKind::CornerLine: return wheel.link_owner[ix(c.wheel)].spoke;
+  }
+  return -1;
 }
 std::string Scene::kind(const ContactPair& c) const {
   return to_string(wheel_part(c)) + "_on_" + to_string(stair_part(c));

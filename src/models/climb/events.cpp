@@ -121,20 +121,22 @@ bool EventSearch::in_seg(const StairSeg& q, Vec2 w) const {
 }
 double EventSearch::gap_arc_seg(const PhasePose& p, int k, int s) const {
   const auto& q = geom.segs[static_cast<std::size_t>(s)];
-  const Vec2 c = to_world(p, body.arcs[static_cast<std::size_t>(k)].centre);
-  return planar::dot(q.n, c - q.seg.a) - r2;
+  const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+  const Vec2 c = to_world(p, arc.centre);
+  return planar::dot(q.n, c - q.seg.a) - arc.radius_mm;
 }
 bool EventSearch::arc_seg_valid(const PhasePose& p, int k, int s) const {
   const auto& q = geom.segs[static_cast<std::size_t>(s)];
   const auto& arc = body.arcs[static_cast<std::size_t>(k)];
   const Vec2 c = to_world(p, arc.centre);
-  if (!in_seg(q, c - r2 * q.n)) return false;
+  if (!in_seg(q, c - arc.radius_mm * q.n)) return false;
   const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
   return arc.contains_angle(std::atan2(dir.y, dir.x), 1e-9);
 }
 double EventSearch::gap_corner_arc(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-  return planar::norm(kb - body.arcs[static_cast<std::size_t>(k)].centre) - r2;
+  const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+  return planar::norm(kb - arc.centre) - arc.radius_mm;
 }
 bool EventSearch::corner_arc_valid(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
@@ -144,14 +146,14 @@ bool EventSearch::corner_arc_valid(const PhasePose& p, int c, int k) const {
 }
 double EventSearch::gap_corner_link(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-  const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
-  return planar::cross(e, kb) / link_len[static_cast<std::size_t>(k)];
+  const planar::Segment& link = body.links[static_cast<std::size_t>(k)];
+  return planar::cross(link.b - link.a, kb - link.a) / link_len[static_cast<std::size_t>(k)];
 }
 bool EventSearch::corner_link_valid(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
-  const Vec2 e = body.link_end[static_cast<std::size_t>(k)];
+  const planar::Segment& link = body.links[static_cast<std::size_t>(k)];
   const double l = link_len[static_cast<std::size_t>(k)];
-  const double t = planar::dot(e, kb) / l;
+  const double t = planar::dot(link.b - link.a, kb - link.a) / l;
   return t >= -1e-7 && t <= l + 1e-7;
 }
 
@@ -189,6 +191,7 @@ void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose
     return d > two_pi - 1e-12 ? 0.0 : d;
   };
   const double reach = 2.0 * body.r_max + 1.0;
+  const int n_arcs = static_cast<int>(body.arcs.size()), n_links = static_cast<int>(body.links.size());
   // Decreasing crossing of g(d) = k0 + rho cos(psi0 - d - nu): the solution with
   // sin(psi0 - d - nu) < 0, i.e. psi0 - d - nu = -acos(c).
   auto line_crossing = [&](Vec2 w0, Vec2 n, Vec2 a, double offset) -> double {
@@ -210,20 +213,20 @@ void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose
     for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
       if (is_current(EvKind::VertexSeg, v, sgi)) continue;
       const double d = line_crossing(to_world(p0, body.vertices[static_cast<std::size_t>(v)].b), q.n, q.seg.a, 0.0);
-      if (d <= limit && in_seg(q, to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(v)].b)))
+      if (d <= limit && in_seg(q, to_world(pose_at(ph, d), body.vertices[static_cast<std::size_t>(v)].b)))
         consider({d, EvKind::VertexSeg, v, sgi, 1});
     }
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < n_arcs; ++k) {
       if (cur_kind == EvKind::CornerArc && k == cur_a) {
         const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
         if (sgi == c.tread || sgi == c.riser) continue;  // touchdown handled above
       }
-      if (cur_kind == EvKind::VertexSeg && sgi == cur_b) {
-        const auto& vv = body.vertices[static_cast<std::size_t>(cur_a)];
-        if (vv.spoke == k && vv.part != WheelPart::Hub) continue;
-      }
-      const double d = line_crossing(to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre), q.n, q.seg.a, r2);
-      if (d <= limit && arc_seg_valid(pose_at(ph, r2, d), k, sgi)) consider({d, EvKind::ArcSeg, k, sgi, 1});
+      // An arc's own end vertex pivoting on a face: the arc's touchdown is the Tangent event.
+      if (cur_kind == EvKind::VertexSeg && sgi == cur_b && body.vertices[static_cast<std::size_t>(cur_a)].arc == k)
+        continue;
+      const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+      const double d = line_crossing(to_world(p0, arc.centre), q.n, q.seg.a, arc.radius_mm);
+      if (d <= limit && arc_seg_valid(pose_at(ph, d), k, sgi)) consider({d, EvKind::ArcSeg, k, sgi, 1});
     }
   }
   for (int ci = 0; ci < static_cast<int>(geom.corners.size()); ++ci) {
@@ -231,35 +234,40 @@ void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose
     if (planar::norm(K - P) > reach) continue;
     const Vec2 D = P - K;
     const double delta = planar::norm(D), beta = std::atan2(D.y, D.x);
-    for (int k = 0; k < 3; ++k) {
-      // Corner on the arc's circle: |C(d) - K| = r2 with C(d) on a circle about P:
-      // delta rho cos(theta - beta) = (r2^2 - delta^2 - rho^2) / 2, theta = psi_c - d.
-      if (!is_current(EvKind::CornerArc, k, ci) && delta > 1e-12) {
-        const Vec2 v = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre) - P;
+    // Arcs and links interleaved (arc k, then link k): the order in which equal roots are kept.
+    for (int k = 0; k < std::max(n_arcs, n_links); ++k) {
+      // Corner on the arc's circle: |C(d) - K| = r with C(d) on a circle about P (r: this
+      // arc's radius): delta rho cos(theta - beta) = (r^2 - delta^2 - rho^2) / 2, theta = psi_c - d.
+      if (k < n_arcs && !is_current(EvKind::CornerArc, k, ci) && delta > 1e-12) {
+        const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+        const Vec2 v = to_world(p0, arc.centre) - P;
         const double rho = planar::norm(v), psic = std::atan2(v.y, v.x);
         if (rho > 1e-12) {
-          const double c = (r2 * r2 - delta * delta - rho * rho) / (2 * delta * rho);
+          const double r = arc.radius_mm;
+          const double c = (r * r - delta * delta - rho * rho) / (2 * delta * rho);
           if (c >= -1 && c <= 1) {
             const double g0 = gap_corner_arc(p0, ci, k);
             for (double sgn : {1.0, -1.0}) {
               double d = norm_d(psic - (beta + sgn * std::acos(c)));
               if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;  // the touch we start from
-              if (d <= limit && corner_arc_valid(pose_at(ph, r2, d), ci, k)) {
+              if (d <= limit && corner_arc_valid(pose_at(ph, d), ci, k)) {
                 consider({d, EvKind::CornerArc, k, ci, g0 >= 0 ? 1 : -1});
               }
             }
           }
         }
       }
-      // Corner on the link's line (body frame): the corner turns counter-clockwise about
-      // the pivot's body point p: cross(e, p + R(d) w) = 0.
-      if (!is_current(EvKind::CornerLink, k, ci)) {
-        const Vec2 e0 = body.link_end[static_cast<std::size_t>(k)];
+      // Corner on the link's line (body frame, through the link's start a along e): the corner
+      // turns counter-clockwise about the pivot's body point p, K(d) = p + R(d) w, and
+      // cross(e, p - a + R(d) w) = 0 is |w| sin(omega + d - epsilon) = -cross(e, p - a).
+      if (k < n_links && !is_current(EvKind::CornerLink, k, ci)) {
+        const planar::Segment& link = body.links[static_cast<std::size_t>(k)];
+        const Vec2 e0 = link.b - link.a;
         const Vec2 e = (1.0 / planar::norm(e0)) * e0;
         const Vec2 pb = to_body(p0, P), w = to_body(p0, K) - pb;
         const double wl = planar::norm(w);
         if (wl > 1e-12) {
-          const double sv = -planar::cross(e, pb) / wl;
+          const double sv = -planar::cross(e, pb - link.a) / wl;
           if (sv >= -1 && sv <= 1) {
             const double om = std::atan2(w.y, w.x), ep = std::atan2(e.y, e.x);
             const double g0 = gap_corner_link(p0, ci, k);
@@ -267,7 +275,7 @@ void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose
             for (double x : {a0, kPi - a0}) {
               double d = norm_d(x - om + ep);
               if (d < 1e-12 && std::fabs(g0) < 1e-9) continue;
-              if (d <= limit && corner_link_valid(pose_at(ph, r2, d), ci, k))
+              if (d <= limit && corner_link_valid(pose_at(ph, d), ci, k))
                 consider({d, EvKind::CornerLink, k, ci, g0 >= 0 ? 1 : -1});
             }
           }
@@ -283,8 +291,8 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
   auto consider = [&](Event e) {
     if (e.d < best.d - 1e-12) best = e;
   };
-  const double V = 3.0 * body.r_max + 2.0;
-  const PhasePose p0 = pose_at(ph, r2, 0.0);
+  const double V = 3.0 * body.reach_mm + 2.0;
+  const PhasePose p0 = pose_at(ph, 0.0);
 
   // Closed-form events of the current contact.
   if ((ph.motion == MotionKind::Roll)) {
@@ -292,12 +300,16 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     const auto& arc = body.arcs[static_cast<std::size_t>(cur_a)];
     const auto& q = geom.segs[static_cast<std::size_t>(cur_b)];
     const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p0.cos_theta, -p0.sin_theta);
-    double off = arc.offset_of(std::atan2(dir.y, dir.x));
-    if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
-    consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
+    // A whole circle (the hub plate) has no end to roll off.
+    if (!body.closed_arc(cur_a)) {
+      double off = arc.offset_of(std::atan2(dir.y, dir.x));
+      if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
+      consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
+    }
+    // The contact runs along the face at the arc's radius per rad.
     const Vec2 c0 = to_world(p0, arc.centre);
-    const double t = planar::dot(q.e, c0 - r2 * q.n - q.seg.a);
-    consider({std::max(0.0, (q.len - t) / r2), EvKind::SegEnd, cur_a, cur_b, 1});
+    const double t = planar::dot(q.e, c0 - arc.radius_mm * q.n - q.seg.a);
+    consider({std::max(0.0, (q.len - t) / arc.radius_mm), EvKind::SegEnd, cur_a, cur_b, 1});
   } else {
     // Pivot: an arc through the pivot becomes tangent to a segment through the pivot when
     // the direction (arc centre - pivot), which turns clockwise at 1 rad/rad, is the
@@ -322,7 +334,7 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
       tangency(cur_a, c.riser);
     } else if (cur_kind == EvKind::VertexSeg) {
       const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
-      if (v.part == WheelPart::Tip || v.part == WheelPart::Root) tangency(v.spoke, cur_b);
+      if (v.arc >= 0) tangency(v.arc, cur_b);
     }
   }
   const double limit = std::min(d_limit, best.d);
@@ -336,27 +348,31 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
   std::vector<double> v_vertex, v_arc;
   if (ph.motion == MotionKind::Roll) {
     const Vec2 cr = ph.arc_centre_body;
-    for (const auto& vx : body.vertices) v_vertex.push_back((planar::norm(vx.b - cr) + r2) * (1 + 1e-9) + 1e-9);
-    for (const auto& arc : body.arcs) v_arc.push_back((planar::norm(arc.centre - cr) + r2) * (1 + 1e-9) + 1e-9);
+    const double rr = ph.roll_radius_mm;
+    for (const auto& vx : body.vertices) v_vertex.push_back((planar::norm(vx.b - cr) + rr) * (1 + 1e-9) + 1e-9);
+    for (const auto& arc : body.arcs) v_arc.push_back((planar::norm(arc.centre - cr) + rr) * (1 + 1e-9) + 1e-9);
   }
   // Root-isolated events, window by window.
   for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
     const double w1 = std::min(limit, w0 + kWindowRad);
-    const PhasePose pw = pose_at(ph, r2, w0);
+    const PhasePose pw = pose_at(ph, w0);
     const double reach = 1.5 * body.r_max + 1.0;
-    // A bound on |d gap / d d| of one pair over the window. Generally 3 r_max + 2 (V). While
-    // rolling, the wheel turns at 1 rad/rad about the rolling contact ic, and a body point b is
-    // |R (b - c_roll) + r2 n| <= |b - c_roll| + r2 from ic for all d (c_roll: the rolling
-    // arc's centre, body frame); a fixed corner K moves in the body frame at |K - ic|, and ic
-    // moves at r2 per rad. Pruning with a smaller valid bound visits fewer intervals and finds
-    // the same first root (the same leaves are bisected).
+    // A bound on |d gap / d d| of one pair over the window (derivation in events.hpp).
+    // Generally 3 R + 2 (V). While rolling, the wheel turns at 1 rad/rad about the rolling
+    // contact ic, and a body point b is |R (b - c_roll) + r_c n| <= |b - c_roll| + r_c from ic
+    // for all d (c_roll, r_c: the rolling arc's centre, body frame, and radius); a fixed corner
+    // K moves in the body frame at |K - ic|, and ic moves at r_c per rad. Pruning with a smaller
+    // valid bound visits fewer intervals and finds the same first root (the same leaves are
+    // bisected).
     auto lipschitz = [&](EvKind kind, int a, int b) {
       if (ph.motion != MotionKind::Roll) return V;
       double v = V;
       if (kind == EvKind::VertexSeg) v = v_vertex[static_cast<std::size_t>(a)];
       else if (kind == EvKind::ArcSeg || kind == EvKind::CornerArc) v = v_arc[static_cast<std::size_t>(a)];
       else if (kind == EvKind::CornerLink)
-        v = (planar::norm(geom.corners[static_cast<std::size_t>(b)].p - pw.ic) + r2 * (w1 - w0)) * (1 + 1e-9) + 1e-9;
+        v = (planar::norm(geom.corners[static_cast<std::size_t>(b)].p - pw.ic) + ph.roll_radius_mm * (w1 - w0)) *
+                (1 + 1e-9) +
+            1e-9;
       return std::min(V, v);
     };
     auto run = [&](EvKind kind, int a, int b, int side) {
@@ -364,20 +380,20 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
       std::function<double(double)> f;
       std::function<bool(double)> valid;
       if (kind == EvKind::VertexSeg) {
-        f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, r2, d), a, b) ; };
+        f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, d), a, b) ; };
         valid = [&, a, b](double d) {
           return in_seg(geom.segs[static_cast<std::size_t>(b)],
-                        to_world(pose_at(ph, r2, d), body.vertices[static_cast<std::size_t>(a)].b));
+                        to_world(pose_at(ph, d), body.vertices[static_cast<std::size_t>(a)].b));
         };
       } else if (kind == EvKind::ArcSeg) {
-        f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, r2, d), a, b) ; };
-        valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, r2, d), a, b); };
+        f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, d), a, b) ; };
+        valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, d), a, b); };
       } else if (kind == EvKind::CornerArc) {
-        f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, r2, d), b, a) ; };
-        valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, r2, d), b, a); };
+        f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, d), b, a) ; };
+        valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, d), b, a); };
       } else {
-        f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, r2, d), b, a) ; };
-        valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, r2, d), b, a); };
+        f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, d), b, a) ; };
+        valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, d), b, a); };
       }
       const double d = first_root(f, valid, w0, w1, lipschitz(kind, a, b));
       if (d < kInf) consider({d, kind, a, b, side});
@@ -387,21 +403,19 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
       if (planar::distance(pw.hub, q.seg) > reach) continue;
       for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
         // The rolling arc's own ends meet its line only at the closed-form ArcEnd event.
-        if ((ph.motion == MotionKind::Roll) && s == cur_b && body.vertices[static_cast<std::size_t>(v)].spoke == cur_a &&
-            body.vertices[static_cast<std::size_t>(v)].part != WheelPart::Hub)
+        if ((ph.motion == MotionKind::Roll) && s == cur_b && body.vertices[static_cast<std::size_t>(v)].arc == cur_a)
           continue;
         run(EvKind::VertexSeg, v, s, 1);
       }
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < static_cast<int>(body.arcs.size()); ++k) {
         // Tangency of the pivoting arc to the pivot's own segments is closed-form above.
         if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::CornerArc && k == cur_a) {
           const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
           if (s == c.tread || s == c.riser) continue;
         }
-        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::VertexSeg && s == cur_b) {
-          const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
-          if (v.spoke == k && v.part != WheelPart::Hub) continue;
-        }
+        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::VertexSeg && s == cur_b &&
+            body.vertices[static_cast<std::size_t>(cur_a)].arc == k)
+          continue;
         run(EvKind::ArcSeg, k, s, 1);
       }
     }
@@ -413,11 +427,15 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
         const double g0 = gap(pw);
         if (g0 > 1e-9) return 1;
         if (g0 < -1e-9) return -1;
-        return gap(pose_at(ph, r2, w0 + 1e-6)) >= 0 ? 1 : -1;
+        return gap(pose_at(ph, w0 + 1e-6)) >= 0 ? 1 : -1;
       };
-      for (int k = 0; k < 3; ++k) {
-        run(EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }));
-        run(EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }));
+      // Arcs and links interleaved, as in the closed forms.
+      const int n_arcs = static_cast<int>(body.arcs.size()), n_links = static_cast<int>(body.links.size());
+      for (int k = 0; k < std::max(n_arcs, n_links); ++k) {
+        if (k < n_arcs)
+          run(EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }));
+        if (k < n_links)
+          run(EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }));
       }
     }
     if (best.d <= w1) break;

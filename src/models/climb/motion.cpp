@@ -37,18 +37,19 @@ SlideConstraint slide_constraint(const climb::Scene& s, const climb::ContactPair
       c.kind = SlideConstraint::Kind::Line;
       c.b = s.wheel.arcs[ix(p.wheel)].centre;
       c.n = q.n;
-      c.offset = planar::dot(q.n, q.seg.a) + s.wheel.r2;
+      c.offset = planar::dot(q.n, q.seg.a) + s.wheel.arcs[ix(p.wheel)].radius_mm;
       break;
     }
     case PairKind::CornerCircle:
       c.kind = SlideConstraint::Kind::Circle;
       c.b = s.wheel.arcs[ix(p.wheel)].centre;
       c.K = s.stair.corners[ix(p.stair)].p;
-      c.radius = s.wheel.r2;
+      c.radius = s.wheel.arcs[ix(p.wheel)].radius_mm;
       break;
     case PairKind::CornerLine:
       c.kind = SlideConstraint::Kind::Link;
-      c.e = s.wheel.link_end[ix(p.wheel)];
+      c.b = s.wheel.links[ix(p.wheel)].a;
+      c.e = s.wheel.links[ix(p.wheel)].b - c.b;
       c.K = s.stair.corners[ix(p.stair)].p;
       break;
   }
@@ -79,7 +80,7 @@ Form form_at(const SlideConstraint& c, double theta) {
     case SlideConstraint::Kind::Link: {
       const Vec2 e = planar::rotate(c.e, theta);
       f.a = planar::perp(e);
-      f.rhs = planar::dot(f.a, c.K);
+      f.rhs = planar::dot(f.a, c.K - planar::rotate(c.b, theta));
       break;
     }
   }
@@ -136,7 +137,7 @@ int branch_of(const std::array<SlideConstraint, 2>& c, double theta, Vec2 hub) {
   return planar::norm(hub - x0) <= planar::norm(hub - x1) ? 1 : -1;
 }
 
-PhasePose pose_at(const ClimbPhase& ph, double r2, double d) {
+PhasePose pose_at(const ClimbPhase& ph, double d) {
   PhasePose p;
   p.theta_rad = ph.motion == MotionKind::Drop ? ph.theta_start_rad : ph.theta_start_rad - d;
   p.cos_theta = std::cos(p.theta_rad);
@@ -147,9 +148,10 @@ PhasePose pose_at(const ClimbPhase& ph, double r2, double d) {
       p.ic = ph.pivot;
       break;
     case MotionKind::Roll: {
-      const Vec2 c = ph.roll_centre_start + (r2 * d) * ph.roll_dir;
+      const double r = ph.roll_radius_mm;
+      const Vec2 c = ph.roll_centre_start + (r * d) * ph.roll_dir;
       p.hub = c - planar::rotate_cs(ph.arc_centre_body, p.cos_theta, p.sin_theta);
-      p.ic = c - r2 * planar::perp(ph.roll_dir);
+      p.ic = c - r * planar::perp(ph.roll_dir);
       break;
     }
     case MotionKind::DoubleSlide:

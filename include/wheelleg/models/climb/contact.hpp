@@ -56,16 +56,36 @@ struct WheelVertex {
   planar::Vec2 b;
   WheelPart part = WheelPart::Hub;
   int spoke = 0;
+  int arc = -1;   ///< index of the arc this vertex ends (tip, root), -1 for none (hub)
 };
 
-/// The wheel's contact features in its body frame: vertices (hub, then tip and root of each
-/// spoke), the three spoke arcs, and the three links hub -> root.
+/// Which part of the wheel an arc or a link is, and the spoke it belongs to (-1: the hub).
+struct FeatureOwner {
+  WheelPart part = WheelPart::Arc;
+  int spoke = 0;
+};
+
+/// The wheel's contact features in its body frame, in a fixed order (the order in which the
+/// event search and the transitions consider them):
+///   - vertices: the hub centre when the wheel has no hub plate, then tip and root of each spoke;
+///   - arcs: each spoke's arc, then the hub plate (a full circle of radius hub_radius_mm about
+///     the hub, part Hub) when the wheel has one. Every arc has its own radius (radius_mm);
+///   - links: one straight segment a -> b per spoke (a: the point the spoke hangs on, the hub
+///     centre or a pivot on the hub plate; b: the spoke's root).
+/// `r_max` is the largest distance of any wheel point from the hub; `reach_mm` also covers
+/// every arc centre (max(r_max, |centre|)), the length the Lipschitz bounds of the event
+/// search are built on (climb/events.hpp).
 struct WheelFeatures {
   std::vector<WheelVertex> vertices;
   std::vector<planar::Arc> arcs;
-  std::vector<planar::Vec2> link_end;
+  std::vector<FeatureOwner> arc_owner;   ///< one per arc
+  std::vector<planar::Segment> links;
+  std::vector<FeatureOwner> link_owner;  ///< one per link
   double r_max = 0;
-  double r2 = 0;
+  double reach_mm = 0;
+  int spoke_count = 3;
+  /// True when arc k is a whole circle (no ends: it cannot roll off its end).
+  bool closed_arc(int k) const;
 };
 WheelFeatures wheel_features(const Pro3Wheel& wheel);
 
@@ -88,7 +108,7 @@ planar::Vec2 to_body(const WheelPose& p, planar::Vec2 world);
 ///   CornerCircle : nosing `stair` on arc `wheel`; side +1 when the corner lies outside the
 ///                  arc's circle before contact, -1 inside;
 ///   CornerLine   : nosing `stair` on link `wheel`; side +1 when the corner lies to the left
-///                  of the link (hub -> root), -1 right.
+///                  of the link (a -> b), -1 right.
 enum class PairKind { VertexLine, CircleLine, CornerCircle, CornerLine };
 struct ContactPair {
   PairKind kind = PairKind::VertexLine;

@@ -35,19 +35,32 @@ EvKind kind_of(PairKind k);
 
 /// Event search over one scene. `set_current` names the pair in force, which the search
 /// leaves out (it is touching by construction).
+///
+/// Lipschitz bounds (rolling phases, and pivots when closed_form_pivots is false). Every gap
+/// function g of a pair changes with the wheel angle d no faster than the material point of
+/// the wheel where the stair feature is (vertex-line: the vertex; circle-line and
+/// corner-circle: the arc's centre; corner-line: the point of the link's line at the corner)
+/// moves. The wheel turns at 1 rad/rad about its instantaneous centre ic, a contact point
+/// within r_max of the hub, so a body point b moves at |b - ic| <= |b| + r_max. With R =
+/// reach_mm (every vertex and arc centre within R of the hub): vertices and arc centres move
+/// at <= 2 R; a corner within 1.5 r_max + 1 of the hub at the start of a 0.5 rad window, while
+/// the hub moves at <= r_max per rad, is within 2 r_max + 1 of it and 3 r_max + 1 of ic. So
+/// V = 3 R + 2 bounds every pair, whatever the arcs' radii and wherever the links start.
+/// While rolling arc c (centre c_roll, radius r_c) the tighter per-pair bounds
+/// |b - c_roll| + r_c (vertices, arc centres) and |K - ic(window start)| + r_c (window width)
+/// (corner on a link) hold, because ic = c_roll + r_c n and ic moves at r_c per rad.
 struct EventSearch {
   const WheelFeatures& body;
   const StairGeom& geom;
-  double r2;
   EvKind cur_kind = EvKind::VertexSeg;
   int cur_a = -1, cur_b = -1, cur_side = 1;
   bool closed_form_pivots = true;
 
-  std::array<double, 3> link_len{};  ///< |link_end[k]|, the links' lengths
+  std::vector<double> link_len;  ///< |b - a| of each link
 
   EventSearch(const Scene& scene, bool closed_form)
-      : body(scene.wheel), geom(scene.stair), r2(scene.wheel.r2), closed_form_pivots(closed_form) {
-    for (std::size_t k = 0; k < link_len.size() && k < body.link_end.size(); ++k) link_len[k] = planar::norm(body.link_end[k]);
+      : body(scene.wheel), geom(scene.stair), closed_form_pivots(closed_form) {
+    for (const auto& l : body.links) link_len.push_back(planar::norm(l.b - l.a));
   }
   void set_current(EvKind kind, int a, int b, int side) { cur_kind = kind, cur_a = a, cur_b = b, cur_side = side; }
 

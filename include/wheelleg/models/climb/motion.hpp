@@ -22,7 +22,7 @@ namespace wheelleg {
 /// What touches the stair, for reports: wheel part and stair part.
 struct ContactInfo {
   WheelPart wheel_part = WheelPart::Arc;
-  int spoke = 0;                 ///< 0..2
+  int spoke = 0;                 ///< 0 .. spoke count - 1; -1 for the hub plate
   StairPart stair_part = StairPart::Ground;
   int step = 0;                  ///< 0 = approach, s = step s (tread / riser / nosing s)
   bool rolling = false;          ///< arc rolling on a segment (else pivot)
@@ -34,13 +34,13 @@ std::string to_string(MotionKind m);
 
 /// One contact equation of a double slide, in a form solvable for the hub at a given wheel
 /// angle theta (R = rotation by theta):
-///   Line   : n . (hub + R b) = offset          (a vertex, or an arc centre at r2 off a face)
+///   Line   : n . (hub + R b) = offset          (a vertex, or an arc centre at its radius off a face)
 ///   Circle : |hub + R b - K| = radius          (a nosing K on an arc of centre b)
-///   Link   : cross(R e, K - hub) = 0           (a nosing K on the link through the hub along e)
+///   Link   : cross(R e, K - hub - R b) = 0     (a nosing K on the link through body point b along e)
 struct SlideConstraint {
   enum class Kind { Line, Circle, Link };
   Kind kind = Kind::Line;
-  planar::Vec2 b;          ///< body point (vertex or arc centre)
+  planar::Vec2 b;          ///< body point (vertex, arc centre, or the link's start)
   planar::Vec2 n;          ///< Line: unit normal of the face
   double offset = 0;       ///< Line
   planar::Vec2 K;          ///< Circle / Link: the nosing
@@ -72,6 +72,7 @@ struct ClimbPhase {
   planar::Vec2 roll_centre_start;///< Roll: arc centre (world) at phi_start
   planar::Vec2 roll_dir;         ///< Roll: unit direction the arc centre moves along
   planar::Vec2 arc_centre_body;  ///< Roll: the rolling arc's centre in the body frame
+  double roll_radius_mm = 0;     ///< Roll: the rolling arc's radius (its centre moves this far per rad)
   std::array<SlideConstraint, 2> constraints{};  ///< DoubleSlide
   int branch = 1;                                ///< DoubleSlide
   std::array<double, 2> slip_sign{{1, 1}};       ///< DoubleSlide: direction each contact slips (t . u)
@@ -99,6 +100,6 @@ struct PhasePose {
   planar::Vec2 to_world(planar::Vec2 b) const { return hub + planar::rotate_cs(b, cos_theta, sin_theta); }
   planar::Vec2 to_body(planar::Vec2 w) const { return planar::rotate_cs(w - hub, cos_theta, -sin_theta); }
 };
-PhasePose pose_at(const ClimbPhase& ph, double r2_mm, double d);
+PhasePose pose_at(const ClimbPhase& ph, double d);
 
 }  // namespace wheelleg

@@ -1,8 +1,8 @@
 #pragma once
 /// @file steady.hpp
 /// Steady state of a climb: the part of the trajectory that repeats exactly, step after
-/// step, hub(phi + 120 deg) = hub(phi) + (L, H) (three spokes: one step per third of a turn).
-/// No I/O; lengths mm, angles rad.
+/// step, hub(phi + p) = hub(phi) + (L, H), p the spoke pitch 2 pi / spoke count (the paper's
+/// three spokes: one step per third of a turn, 120 deg). No I/O; lengths mm, angles rad.
 #include <functional>
 #include <vector>
 
@@ -28,18 +28,19 @@ struct SteadyState {
   double drift_mm = 0;      ///< residual at the last sample pair on the stair proper
 };
 
-/// The longest run of samples i with |hub_{i + shift} - hub_i - (L, H)| <= tol, both ends on
-/// the stair proper (not the approach or landing; `x_last_nosing_mm` is the top nosing), is
-/// steady when it is longer than one cycle (so two whole cycles of trajectory repeat).
-/// `hub_at` gives the exact hub where the output step does not divide 120 deg.
+/// The longest run of samples i with |hub_{i + shift} - hub_i - (L, H)| <= tol (shift: one
+/// spoke pitch `pitch_rad`), both ends on the stair proper (not the approach or landing;
+/// `x_last_nosing_mm` is the top nosing), is steady when it is longer than one cycle (so two
+/// whole cycles of trajectory repeat). `hub_at` gives the exact hub where the output step does
+/// not divide the pitch.
 SteadyState analyse_steady_state(const std::vector<SteadySample>& samples, double output_step_rad,
                                  double tread_mm, double riser_mm, double x_last_nosing_mm, double tol_mm,
-                                 const std::function<planar::Vec2(double)>& hub_at);
+                                 const std::function<planar::Vec2(double)>& hub_at, double pitch_rad);
 
-/// Incremental form for stopping a climb once it is steady: true when hub(phi + 120 deg) -
-/// hub(phi) = (L, H) within `tol_mm` for every phi in [phi_now - 240 deg - 4 steps, phi_now - 120 deg]
-/// sampled at `step_rad` (two whole cycles of trajectory repeat).
+/// Incremental form for stopping a climb once it is steady: true when hub(phi + p) -
+/// hub(phi) = (L, H) within `tol_mm` for every phi in [phi_now - 2 p - 4 steps, phi_now - p]
+/// sampled at `step_rad` (two whole cycles of trajectory repeat; p = `pitch_rad`).
 bool repeats_over_two_cycles(const std::function<planar::Vec2(double)>& hub_at, double phi_now_rad,
-                             double step_rad, double tread_mm, double riser_mm, double tol_mm);
+                             double step_rad, double tread_mm, double riser_mm, double tol_mm, double pitch_rad);
 
 }  // namespace wheelleg::climb
