@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "wheelleg/errors.hpp"
@@ -141,34 +143,99 @@ void install_output_cleanup_handlers() {
   });
 }
 
-// ---- AtomicFile ------------------------------------------------------------------------
+// ---- output targets ----------------------------------------------------------------------
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  require_utf8(path_);
-  fs::path target(path_);
-  fs::path dir = target.parent_path();
+namespace {
+
+/// The folder `path` would be created in: it must exist, be a folder and be writable.
+void require_writable_folder_of(const std::string& shown, const fs::path& path) {
+  fs::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(path_ + ": folder does not exist");
-  // rename() would replace whatever is there: refuse anything but a regular file (a folder,
-  // a device such as /dev/null, a socket), so a write can never destroy it.
-  if (fs::exists(fs::symlink_status(target, ec)) && !fs::is_regular_file(fs::symlink_status(target, ec)))
-    throw InputError(path_ + ": exists and is not a regular file");
-  tmp_path_ = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid())))
-                  .string();
+  const auto st = fs::status(dir, ec);
+  if (!fs::exists(st)) throw InputError(shown + ": folder " + dir.string() + " does not exist");
+  if (!fs::is_directory(st)) throw InputError(shown + ": " + dir.string() + " is not a folder");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError(shown + ": folder " + dir.string() + " is not writable");
+}
+
+/// True when `st` is the file open on descriptor `fd`.
+bool same_file_as_fd(const struct stat& st, int fd) {
+  struct stat f {};
+  return ::fstat(fd, &f) == 0 && f.st_dev == st.st_dev && f.st_ino == st.st_ino;
+}
+
+}  // namespace
+
+OutputTarget check_output_file(const std::string& path) {
+  if (path.empty()) throw InputError("output file: empty name");
+  require_utf8(path);
+  OutputTarget t{OutputKind::Replace, path};
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0) {  // nothing there yet: a new file
+    require_writable_folder_of(path, fs::path(path));
+    return t;
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(path + ": a symbolic link to a path that does not exist; give the file name itself");
+  // The same file as stdout or stderr (/dev/stdout, or the file stdout is redirected to):
+  // write through the stream, so nothing is truncated or replaced under the shell's feet.
+  if (same_file_as_fd(st, 1)) return {OutputKind::Stdout, path};
+  if (same_file_as_fd(st, 2)) return {OutputKind::Stderr, path};
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a folder; give a file name (e.g. " + path + "/NAME)");
+  if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) return {OutputKind::Direct, path};
+  if (S_ISBLK(st.st_mode))
+    throw InputError(path + ": is a block device (a disk); refusing to write it (a file, a FIFO or /dev/null work)");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path + ": exists and is not a regular file, a FIFO or a character device (a socket?)");
+  if (S_ISLNK(link.st_mode)) {
+    // Replace the file the link names, in its own folder; the link itself stays.
+    std::error_code ec;
+    const fs::path real = fs::canonical(path, ec);
+    if (ec) throw InputError(path + ": cannot resolve the symbolic link: " + ec.message());
+    t.path = real.string();
+  }
+  require_writable_folder_of(path, fs::path(t.path));
+  return t;
+}
+
+// ---- AtomicFile ------------------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(check_output_file(path_)) {
+  switch (target_.kind) {
+    case OutputKind::Stdout: os_ = &std::cout; return;
+    case OutputKind::Stderr: os_ = &std::cerr; return;
+    case OutputKind::Direct:
+      // A FIFO or device: opened in place (no O_CREAT race matters: it exists).
+      out_.open(target_.path, std::ios::binary | std::ios::out);
+      if (!out_) throw InputError(path_ + ": cannot open for writing");
+      return;
+    case OutputKind::Replace: break;
+  }
+  const fs::path target(target_.path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  tmp_path_ = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
   guard_ = TempPathGuard(tmp_path_, false);
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(path_ + ": cannot create file for writing");
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
+  if (!committed_ && target_.kind == OutputKind::Replace) {
     out_.close();
     std::remove(tmp_path_.c_str());
   }
 }
 
 void AtomicFile::commit() {
+  if (target_.kind != OutputKind::Replace) {
+    committed_ = true;
+    os_->flush();
+    if (out_.is_open()) out_.close();
+    if (os_->fail()) throw InputError(path_ + ": write failed");
+    return;
+  }
   out_.flush();
   out_.close();
   if (out_.fail()) {
@@ -178,9 +245,9 @@ void AtomicFile::commit() {
   }
   // Inside a stage the finished file stays guarded until the stage is committed; guard it
   // before the rename, so no signal can find it unguarded.
-  StagedFolder::adopt(path_, false);
+  StagedFolder::adopt(target_.path, false);
   std::error_code ec;
-  fs::rename(tmp_path_, path_, ec);
+  fs::rename(tmp_path_, target_.path, ec);
   committed_ = true;
   if (ec) {
     std::remove(tmp_path_.c_str());
@@ -214,15 +281,25 @@ void StagedFolder::check_target(const std::string& target) {
   require_utf8(target);
   std::error_code ec;
   const auto st = fs::status(target, ec);
-  if (fs::exists(st) && !fs::is_directory(st)) throw InputError(target + ": exists and is not a folder");
-  // The nearest existing ancestor must be a folder too ("file.txt/sub" can never be made).
-  for (fs::path p = fs::path(target).parent_path(); !p.empty(); p = p.parent_path()) {
-    const auto pst = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_directory(st)) {
+    const bool device = fs::is_character_file(st) || fs::is_fifo(st) || fs::is_block_file(st);
+    throw InputError(target + ": exists and is not a folder" +
+                     (device ? std::string(" (a folder of results has no device to discard it into; to throw the "
+                                           "results away, write them to a temporary folder, e.g. \"$(mktemp -d)\")")
+                             : std::string()));
+  }
+  if (fs::exists(st) && ::access(target.c_str(), W_OK | X_OK) != 0)
+    throw InputError(target + ": folder is not writable");
+  // The nearest existing ancestor must be a writable folder ("file.txt/sub" can never be made).
+  for (fs::path p = fs::path(target).parent_path();; p = p.parent_path()) {
+    const fs::path here = p.empty() ? fs::path(".") : p;
+    const auto pst = fs::status(here, ec);
     if (fs::exists(pst)) {
-      if (!fs::is_directory(pst)) throw InputError(target + ": " + p.string() + " is not a folder");
+      if (!fs::is_directory(pst)) throw InputError(target + ": " + here.string() + " is not a folder");
+      if (::access(here.c_str(), W_OK | X_OK) != 0) throw InputError(target + ": folder " + here.string() + " is not writable");
       break;
     }
-    if (p == p.parent_path()) break;
+    if (p.empty() || p == p.parent_path()) break;
   }
 }
 

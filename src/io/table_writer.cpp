@@ -382,6 +382,12 @@ std::unique_ptr<TableWriter> make_table_writer(TableFormat format, std::ostream&
   throw std::logic_error("unknown table format");
 }
 
+void check_table_output(const std::string& path, TableFormat format) {
+  if (path.empty()) return;
+  const OutputTarget t = check_output_file(path);
+  if (format == TableFormat::Csv && t.kind == OutputKind::Replace) (void)check_output_file(path + ".meta.json");
+}
+
 void write_table_output(const std::string& path, TableFormat format, const TableMeta& meta,
                         const std::vector<TableColumn>& columns,
                         const std::function<void(TableWriter&)>& rows, std::ostream& out,
@@ -391,20 +397,24 @@ void write_table_output(const std::string& path, TableFormat format, const Table
     rows(*w);
     w->finish();
   };
+  // CSV where no sidecar can go: its facts on one line of `diag`.
+  auto facts_to_diag = [&](const std::string& where) {
+    if (format != TableFormat::Csv || meta.facts.empty()) return;
+    std::string line = meta.name + ":";
+    for (std::size_t i = 0; i < meta.facts.size(); ++i)
+      line += (i ? ", " : " ") + meta.facts[i].first + " = " + json_scalar_text(meta.facts[i].second);
+    diag << line << " (CSV " << where << " carries no metadata; -o FILE with a regular file writes a .meta.json sidecar)\n";
+  };
   if (path.empty()) {
     emit(out);
-    if (format == TableFormat::Csv && !meta.facts.empty()) {
-      std::string line = meta.name + ":";
-      for (std::size_t i = 0; i < meta.facts.size(); ++i)
-        line += (i ? ", " : " ") + meta.facts[i].first + " = " + json_scalar_text(meta.facts[i].second);
-      diag << line << " (CSV on stdout carries no metadata; use -o for a .meta.json sidecar)\n";
-    }
+    facts_to_diag("on stdout");
     return;
   }
   AtomicFile file(path);
   emit(file.stream());
-  if (format != TableFormat::Csv) {
+  if (format != TableFormat::Csv || file.kind() != OutputKind::Replace) {
     file.commit();
+    if (file.kind() != OutputKind::Replace) facts_to_diag("written to " + path);
     return;
   }
   AtomicFile sidecar(path + ".meta.json");

@@ -38,11 +38,34 @@ class TempPathGuard {
 /// so the exit status still says which signal ended the process. Idempotent; main() calls it.
 void install_output_cleanup_handlers();
 
-/// Stream to a temporary sibling of `path`; commit() renames it onto `path`. Destroying an
-/// uncommitted AtomicFile removes the temporary file, and so does a signal. Failures throw
-/// InputError naming the path: the folder does not exist or is not writable, the target
-/// exists and is not a regular file (a folder, a device, a socket: rename() would replace
-/// it), or the name is not valid UTF-8 (it could not be reported in JSON output).
+/// How an output file is written (check_output_file decides, AtomicFile follows it).
+enum class OutputKind {
+  Replace,  ///< a new or regular file: a temporary sibling, then rename() (atomic). A symbolic
+            ///< link to a regular file is followed: the file it names is replaced, the link stays
+  Direct,   ///< a FIFO or character device (/dev/null, a terminal): opened and written in place;
+            ///< there is nothing to make atomic and nothing to remove on failure
+  Stdout,   ///< the very file this process's stdout is (/dev/stdout, /proc/self/fd/1, however
+            ///< stdout is redirected): written to std::cout
+  Stderr,   ///< likewise for stderr (/dev/stderr): written to std::cerr
+};
+
+/// Where and how an output file goes.
+struct OutputTarget {
+  OutputKind kind = OutputKind::Replace;
+  std::string path;  ///< the path written (a symbolic link resolved), or the path given
+};
+
+/// The checks every output file gets before any work starts (the CLI runs them while parsing
+/// the command line, so a bad target fails at once, not after the computation). Throws
+/// InputError "<path>: <why>" for: an empty name or one that is not valid UTF-8; a folder; a
+/// block device (a disk: refused, never written); a socket; a symbolic link that leads nowhere;
+/// a path whose folder does not exist, is not a folder or is not writable.
+OutputTarget check_output_file(const std::string& path);
+
+/// Stream to an output file. For OutputKind::Replace (see check_output_file) the stream goes to
+/// a temporary sibling of the target and commit() renames it onto the target; destroying an
+/// uncommitted AtomicFile removes the temporary file, and so does a signal. The other kinds are
+/// written in place. Failures throw InputError naming the path.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -50,15 +73,18 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  std::ostream& stream() { return out_; }
-  /// Flushes, closes and renames onto the target path.
+  std::ostream& stream() { return *os_; }
+  /// Flushes and closes; for Replace, renames onto the target path.
   void commit();
   const std::string& path() const { return path_; }
+  OutputKind kind() const { return target_.kind; }
 
  private:
   std::string path_;
+  OutputTarget target_;
   std::string tmp_path_;
   std::ofstream out_;
+  std::ostream* os_ = &out_;
   TempPathGuard guard_;
   bool committed_ = false;
 };
@@ -90,8 +116,10 @@ class StagedFolder {
   /// Moves the staged content into place. Failures throw InputError naming the target.
   void commit();
 
-  /// The checks the constructor makes on `target` (valid UTF-8; a folder if it exists), for
-  /// a command to run before its computation, so a bad --out fails at once.
+  /// The checks the constructor makes on `target`, for a command to run before its
+  /// computation, so a bad --out fails at once: a non-empty, valid UTF-8 name; a folder if it
+  /// exists (anything else, /dev/null included, is refused: a folder of results has no
+  /// "discard" device); the nearest existing ancestor a writable folder.
   static void check_target(const std::string& target);
 
   /// Called by AtomicFile and ensure_directory: keeps `path` (inside a live stage) guarded

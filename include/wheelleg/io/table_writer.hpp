@@ -87,8 +87,14 @@ nlohmann::json table_meta_json(const TableMeta& meta, const std::vector<TableCol
 /// atomically and, for CSV, its metadata to `<path>.meta.json`; both files are complete before
 /// either is renamed into place, the table first, so a failure never leaves a sidecar without
 /// its table. With an empty `path` the table goes to `out`; CSV then has nowhere to state its
-/// facts, so they go to `diag` as one line "<meta.name>: <fact> = <value>, ...".
+/// facts, so they go to `diag` as one line "<meta.name>: <fact> = <value>, ...". The same holds
+/// for a `path` that is no regular file (a FIFO, /dev/null, /dev/stdout: io::check_output_file):
+/// it is written directly and gets no sidecar.
 /// `rows` streams the rows into the writer it is given; finish() is called here.
+/// The checks write_table_output's targets get, for a command to run before its computation:
+/// io::check_output_file on `path` and, for CSV into a regular file, on its sidecar.
+void check_table_output(const std::string& path, TableFormat format);
+
 void write_table_output(const std::string& path, TableFormat format, const TableMeta& meta,
                         const std::vector<TableColumn>& columns,
                         const std::function<void(TableWriter&)>& rows, std::ostream& out,
