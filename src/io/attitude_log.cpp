@@ -58,19 +58,25 @@ AttitudeLog parse_attitude_log(std::string_view text, const std::string& path) {
     if (cells.size() != header.size())
       fail(line_no, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()) +
                         " (a comma used as a decimal point?)");
-    auto num = [&](std::size_t idx, const char* name) {
+    auto num = [&](std::size_t idx, const char* name, double lo, double hi, const char* what) {
       const std::string& s = cells[idx];
+      const std::string shown = s.size() > 40 ? s.substr(0, 37) + "..." : s;
       double v = 0;
       auto res = std::from_chars(s.data(), s.data() + s.size(), v);
       if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
-        fail(line_no, std::string("column '") + name + "': expected a finite number, got \"" +
-                          (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "\"");
+        fail(line_no, std::string("column '") + name + "': expected a finite number, got \"" + shown + "\"");
+      if (v < lo || v > hi)
+        fail(line_no, std::string("column '") + name + "': " + shown + " is outside [" + format_number(lo, 6) + ", " +
+                          format_number(hi, 6) + "] (" + what + ")");
       return v;
     };
+    constexpr const char* kTilt = "an attitude angle in rad, at most one turn";
     if (log.samples.size() >= kMaxAttitudeSamples)
       fail(line_no, "more than " + std::to_string(kMaxAttitudeSamples) + " samples (the limit of a log)");
-    log.samples.push_back({num(*roll, "roll"), num(*pitch, "pitch"), num(*yaw, "yaw")});
-    if (cost) log.logged_cost.push_back(num(*cost, "cost"));
+    log.samples.push_back({num(*roll, "roll", -kMaxTiltAngle_rad, kMaxTiltAngle_rad, kTilt),
+                           num(*pitch, "pitch", -kMaxTiltAngle_rad, kMaxTiltAngle_rad, kTilt),
+                           num(*yaw, "yaw", -kMaxYawAngle_rad, kMaxYawAngle_rad, "a heading in rad, at most 10,000 turns unwrapped")});
+    if (cost) log.logged_cost.push_back(num(*cost, "cost", 0, kMaxLoggedCost, "1000 (pitch^2 + roll^2), angles in rad"));
   }
   if (log.samples.empty()) throw InputError(path + ": no samples after the header row");
   return log;

@@ -25,6 +25,9 @@ const char* leg_clock_problem(const LegClock& c) {
   if (!(std::isfinite(c.period_s) && c.period_s > 0)) return "period T_c must be positive";
   if (!(std::isfinite(c.stance_s) && c.stance_s > 0 && c.stance_s < c.period_s))
     return "stance time t_s must lie strictly between 0 and T_c";
+  if (c.stance_s < kMinLegPhase_s) return "stance time t_s must be at least 1 ms (one period of the M3508 motor controller's 1 kHz loop)";
+  if (c.period_s - c.stance_s < kMinLegPhase_s)
+    return "flight time T_c - t_s must be at least 1 ms (one period of the M3508 motor controller's 1 kHz loop)";
   const double sweep = c.theta_f_rad - c.theta_s_rad;
   if (!(std::isfinite(sweep) && sweep > 0 && sweep < turn_per_period(c)))
     return "stance arc theta_f - theta_s must lie strictly between 0 and the turn per period (2 pi RHex, pi SWheg)";

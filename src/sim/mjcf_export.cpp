@@ -71,10 +71,15 @@ const DynamicsParams& require_dynamics(const Robot& robot) {
 
 void check_stair(const StairScene& s, const std::string& tread_flag, const std::string& riser_flag,
                  const std::string& steps_flag) {
-  if (!std::isfinite(s.tread_mm) || s.tread_mm <= 0 || s.tread_mm > 1e4)
-    throw InputError(tread_flag + ": expected a tread in (0, 10000] mm, got " + io::format_number(s.tread_mm));
-  if (!std::isfinite(s.riser_mm) || s.riser_mm <= 0 || s.riser_mm > 1e3)
-    throw InputError(riser_flag + ": expected a riser in (0, 1000] mm, got " + io::format_number(s.riser_mm));
+  auto range = [](double lo, double hi) {
+    return "[" + io::format_number(lo) + ", " + io::format_number(hi) + "] mm";
+  };
+  if (!(s.tread_mm >= kMinStairTread_mm && s.tread_mm <= kMaxSceneTread_mm))
+    throw InputError(tread_flag + ": expected a tread in " + range(kMinStairTread_mm, kMaxSceneTread_mm) + ", got " +
+                     io::format_number(s.tread_mm) + " (" + kStairLimitsReason + ")");
+  if (!(s.riser_mm >= kMinStairRiser_mm && s.riser_mm <= kMaxStairRiser_mm))
+    throw InputError(riser_flag + ": expected a riser in " + range(kMinStairRiser_mm, kMaxStairRiser_mm) + ", got " +
+                     io::format_number(s.riser_mm) + " (" + kStairLimitsReason + ")");
   if (s.steps < 0 || s.steps > kMaxStairSteps)
     throw InputError(steps_flag + ": expected 0 to " + std::to_string(kMaxStairSteps) + " steps, got " + std::to_string(s.steps));
 }

@@ -96,14 +96,29 @@ int id_or_throw(const mjModel* m, int type, const std::string& name) {
   return id;
 }
 
+}  // namespace
+
+double min_wheel_speed_rad_s(const Robot& robot) {
+  const DynamicsParams& dyn = require_dynamics(robot);
+  return dyn.stall_min_progress_mm / (dyn.stall_window_s * robot.specs.max_radius_mm);
+}
+
+namespace {
+
 void validate(const Robot& robot, const SimRequest& req, double speed, double duration) {
   check_stair(req.stair, "--tread", "--riser", "--steps");
   const double max_speed = robot.dynamics->motor_max_speed_rad_s / (robot.drive.reduction_ratio * robot.drive.belt_ratio);
   if (!std::isfinite(speed) || speed <= 0 || speed > max_speed)
     throw InputError("--speed: " + io::format_number(speed) + " rad/s is unreachable: the motors reach at most " +
                      io::format_number(max_speed) + " rad/s at the wheel (motor_max_speed_rad_s / reduction / belt)");
-  if (!std::isfinite(duration) || duration <= 0 || duration > kMaxDuration_s)
-    throw InputError("--duration: expected (0, " + io::format_number(kMaxDuration_s) + "] s, got " + io::format_number(duration));
+  const double slowest = min_wheel_speed_rad_s(robot);
+  if (speed < slowest)
+    throw InputError("--speed: " + io::format_number(speed) + " rad/s cannot be told from a stall: below " +
+                     io::format_number(slowest, 4) + " rad/s a hub on the robot's max_radius_mm advances less than "
+                     "stall_min_progress_mm per stall_window_s (robot file), so every run would end \"stalled\"");
+  if (!std::isfinite(duration) || duration < kMinDuration_s || duration > kMaxDuration_s)
+    throw InputError("--duration: expected [" + io::format_number(kMinDuration_s) + ", " + io::format_number(kMaxDuration_s) +
+                     "] s (at least one attitude sample), got " + io::format_number(duration));
   const double stride = 1.0 / (kAttitudeRate_hz * robot.dynamics->timestep_s);
   if (std::fabs(stride - std::round(stride)) > 1e-9 || std::round(stride) < 1)
     throw InputError("--robot: dynamics/timestep_s must divide the " + io::format_number(1.0 / kAttitudeRate_hz) +

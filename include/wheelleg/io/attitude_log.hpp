@@ -33,9 +33,20 @@ std::string attitude_log_csv(const std::vector<AttitudeSample>& samples);
 /// Most samples a log may hold (about 14 h at 100 Hz); a longer log is an input error.
 inline constexpr std::size_t kMaxAttitudeSamples = 5'000'000;
 
+/// Physical bounds of a cell (checked on reading, so no metric ever squares a 1e308).
+/// Pitch and roll: at most one turn in magnitude, rad. ZYX Euler angles give pitch in
+/// [-pi/2, pi/2] and roll in (-pi, pi]; some IMUs report [0, 2 pi).
+inline constexpr double kMaxTiltAngle_rad = 2 * 3.14159265358979323846;
+/// Yaw: an unwrapped heading of at most 10,000 turns in magnitude, rad.
+inline constexpr double kMaxYawAngle_rad = 1e4 * kMaxTiltAngle_rad;
+/// The cost column, 1000 (pitch^2 + roll^2): at most 1e5 (two angles of one turn give 79,000),
+/// and not negative.
+inline constexpr double kMaxLoggedCost = 1e5;
+
 /// Reads a log. A missing file, a missing column, a row whose cell count differs from the
 /// header's (a comma decimal "0,5" splits a cell in two), a non-numeric / non-finite cell
-/// (plain decimal or exponent form only: no spaces, no "inf", no hex) or more than
+/// (plain decimal or exponent form only: no spaces, no "inf", no hex), a cell outside its
+/// physical bound (kMaxTiltAngle_rad, kMaxYawAngle_rad, [0, kMaxLoggedCost]) or more than
 /// kMaxAttitudeSamples rows throws InputError "<file>: line N: ...".
 AttitudeLog read_attitude_log(const std::string& path);
 

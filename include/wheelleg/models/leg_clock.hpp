@@ -24,7 +24,15 @@ struct LegClock {
   double theta_f_rad = 0;   ///< lift-off angle, theta_s < theta_f < theta_s + 2 pi / k
 };
 
-/// Why a LegClock is invalid, or nullptr when it is valid.
+/// Shortest stance and shortest flight a clock may have, s: one period of the 1 kHz control
+/// loop of the M3508 motors' controller (DJI C620, an assumption: the paper names the motor,
+/// not its controller's rate); a shorter phase cannot be commanded, and the leg speed, sweep / phase time, would grow
+/// without bound as the phase shrinks.
+inline constexpr double kMinLegPhase_s = 1e-3;
+
+/// Why a LegClock is invalid, or nullptr when it is valid. Stance and flight (T_c - t_s) must
+/// each last at least kMinLegPhase_s; the messages start with "stance time" or "flight time"
+/// for those, with "stance arc" for the angles.
 const char* leg_clock_problem(const LegClock& c);
 
 /// Unwrapped leg angle at time t (s) for a leg with phase offset `offset_s` (the paper's t_k):

@@ -11,6 +11,29 @@ struct Stair {
   double riser_mm = 0;
 };
 
+/// The stairs every command and file takes, mm: tread in [kMinStairTread_mm, kMaxStairTread_mm],
+/// riser in [kMinStairRiser_mm, kMaxStairRiser_mm] (`simulate` allows longer treads, up to
+/// 10 m, for its landings).
+///
+/// The lower bound is physical. A step under 10 mm is finer than the wheels themselves: a
+/// SWhegPro3 spoke's centre line and outer edge lie 12.9 mm apart (robot file, spoke_readings)
+/// and its PVC pad is several mm thick, so the planar rigid outline the climb models use does
+/// not resolve such a step; the wheel meets it as surface roughness. Below it the exact climb
+/// also tracks hundreds of nosings under the wheel at once (1 x 1 mm for 1000 steps took 10.5 s;
+/// the slowest climb with both sizes at least 10 mm, about 3 s). It also keeps the slope
+/// atan(H / L) and every ratio of the sizes away from denormal inputs.
+inline constexpr double kMinStairTread_mm = 10;
+inline constexpr double kMinStairRiser_mm = 10;
+/// Longer "stairs" are flat ground, and the wheelbase sweep over one stair period would grow
+/// without bound.
+inline constexpr double kMaxStairTread_mm = 2000;
+/// A riser above a metre is no stair.
+inline constexpr double kMaxStairRiser_mm = 1000;
+/// Why the lower bounds hold, one line for --help and error messages.
+inline constexpr const char* kStairLimitsReason =
+    "at least 10 mm: a finer step is thinner than a spoke (12.9 mm from its centre line to its outer edge), "
+    "which the rigid planar outline does not resolve";
+
 enum class StairType { A, B, C, None };
 
 /// Slope of the flight, radians: S = atan(H / L).

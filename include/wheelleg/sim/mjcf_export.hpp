@@ -26,12 +26,16 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelleg/models/planar.hpp"
+#include "wheelleg/models/stair.hpp"
 #include "wheelleg/robot.hpp"
 
 namespace wheelleg::sim {
 
 /// Bounds every scene count up front.
 inline constexpr int kMaxStairSteps = 20;
+/// Longest tread of a simulated stair, mm (a long tread is a landing between flights). The
+/// shortest tread and riser, and the highest riser, are every command's (models/stair.hpp).
+inline constexpr double kMaxSceneTread_mm = 1e4;
 
 /// A straight flight: `steps` risers of `riser_mm`, treads of `tread_mm` between them, then a
 /// landing. steps = 0 is flat ground only.

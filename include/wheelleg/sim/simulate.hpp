@@ -39,6 +39,14 @@ inline constexpr double kMaxDuration_s = 120.0;
 inline constexpr double kDefaultDuration_s = 60.0;
 /// Attitude sample rate, Hz (the SWheg logs' rate).
 inline constexpr double kAttitudeRate_hz = 100.0;
+/// Shortest duration a request may ask for, s: one attitude sample.
+inline constexpr double kMinDuration_s = 1.0 / kAttitudeRate_hz;
+/// Slowest commanded wheel speed that can be told from a stall, rad/s: at it, a hub on the
+/// robot's largest radius (specs.max_radius_mm) advances exactly the stall rule's
+/// stall_min_progress_mm per stall_window_s. Slower runs could only end "stalled", and the
+/// measured spoke period (divided by the turn rate) would grow without bound. swhegpro3:
+/// 20 / (3 x 220) = 0.0303 rad/s. Throws InputError without a "dynamics" section.
+double min_wheel_speed_rad_s(const Robot& robot);
 
 struct SimRequest {
   StairScene stair;                       ///< steps = 0: flat ground (library only)
