@@ -69,7 +69,7 @@ void setup_climb(CLI::App& app) {
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
-  sub->add_option("--csv", opt->csv, "Also write the trajectory CSV to this file (atomically)");
+  add_output_file_option(*sub, "--csv", opt->csv, "Also write the trajectory CSV to this file");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_climb(*opt); });
 }

@@ -9,6 +9,9 @@
 namespace wheelleg::cli {
 
 namespace {
+/// Slowest turn `drive` takes, rad/s (one turn in 73 days); 0 drives straight.
+constexpr double kMinYawRate_rad_s = 1e-6;
+
 struct DriveOptions {
   std::string robot;
   double v_m_s = 0, omega_rad_s = 0;
@@ -51,7 +54,9 @@ void setup_drive(CLI::App& app) {
   auto* sub = app.add_subcommand("drive", "Wheeled-mode joint speeds and turning radius (differential drive)");
   add_robot_option(*sub, opt->robot, "swhegpro");
   sub->add_option("--v", opt->v_m_s, "Forward speed, m/s")->required()->check(number_in("a speed", -100, 100, "m/s", true));
-  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(number_in("a yaw rate", -1000, 1000, "rad/s", true));
+  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(zero_or_magnitude_in("a yaw rate", kMinYawRate_rad_s, 1000, "rad/s",
+                                    "a slower turn is straight driving: the wheel speeds would differ by under 1e-7 m/s, "
+                                    "which no encoder resolves, and the turning radius would pass 100,000 km; give 0"));
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_drive(*opt); });
 }

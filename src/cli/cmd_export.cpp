@@ -72,8 +72,9 @@ void setup_export(CLI::App& app) {
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: the robot's hip_to_hip_mm)")
       ->check(kWheelbaseMm);
-  sub->add_option("--stair", opt->stair, "Staircase TREAD:RISER:STEPS (mm, mm, 0-20 steps)");
-  sub->add_option("-o,--output", opt->output, "MJCF file to write (atomically)")->required();
+  sub->add_option("--stair", opt->stair, "Staircase TREAD:RISER:STEPS (tread 10-10000 mm, riser 10-1000 mm, 0-20 steps; sizes " +
+                                             std::string(kStairLimitsReason) + ")");
+  add_output_file_option(*sub, "-o,--output", opt->output, "MJCF file to write")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_mjcf(*opt); });
   setup_export_outline(*ex);

@@ -51,7 +51,7 @@ void setup_export_outline(CLI::App& export_app) {
   sub->add_option("--format", opt->format, "svg, dxf or csv")
       ->required()
       ->check(one_of({"svg", "dxf", "csv"}));
-  sub->add_option("-o,--output", opt->output, "File to write (atomically)")->required();
+  add_output_file_option(*sub, "-o,--output", opt->output, "File to write")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_outline(*opt); });
 }

@@ -68,12 +68,14 @@ void write_table(const GaitOptions& o, const LegClock& clock, const std::array<d
 }
 
 void run_gait(const GaitOptions& o) {
+  if (!o.json) io::check_table_output(o.output, io::parse_table_format("--format", o.format));  // the sidecar too
   const Robot robot = load_robot_option(o.robot);
   auto wave = named_wave_gait(o.gait);
   LegClock clock{o.mode == "rhex" ? LegMode::RHex : LegMode::SWheg, o.period_s, o.stance_s,
                  deg_to_rad(o.theta_s_deg), deg_to_rad(o.theta_f_deg)};
   if (const char* why = leg_clock_problem(clock)) {
-    std::string flag = std::string(why).find("stance time") == 0 ? "--stance-s" : "--theta-f-deg";
+    const std::string w = why;
+    std::string flag = w.find("stance time") == 0 || w.find("flight time") == 0 ? "--stance-s" : "--theta-f-deg";
     throw InputError(flag + ": " + why);
   }
   const auto phases = wave_gait_phases(*wave);
@@ -113,14 +115,14 @@ void setup_gait(CLI::App& app) {
   sub->add_option("--gait", opt->gait, "Gait")->check(one_of({"tripod", "ripple"}))->capture_default_str();
   sub->add_option("--mode", opt->mode, "Leg mode: rhex (one leg per turn) or swheg (two S-leg halves)")
       ->check(one_of({"rhex", "swheg"}))->capture_default_str();
-  sub->add_option("--period-s", opt->period_s, "Gait period T_c, s")->required()->check(number_in("a period", 0, 3600, "s"));
-  sub->add_option("--stance-s", opt->stance_s, "Stance time t_s, s (0 < t_s < T_c)")->required()->check(number_in("a stance time", 0, 3600, "s"));
+  sub->add_option("--period-s", opt->period_s, "Gait period T_c, s")->required()->check(number_in("a period", 2 * kMinLegPhase_s, 3600, "s", true, "stance and flight each last at least 1 ms, one period of the M3508 motor controller's 1 kHz loop"));
+  sub->add_option("--stance-s", opt->stance_s, "Stance time t_s, s (stance t_s and flight T_c - t_s each at least 1 ms)")->required()->check(number_in("a stance time", kMinLegPhase_s, 3600, "s", true, "one period of the M3508 motor controller's 1 kHz loop"));
   sub->add_option("--theta-s-deg", opt->theta_s_deg, "Touchdown angle theta_s, deg (0 = straight down)")->required()->check(number_in("an angle", -360, 360, "deg", true));
   sub->add_option("--theta-f-deg", opt->theta_f_deg, "Lift-off angle theta_f, deg")->required()->check(number_in("an angle", -360, 360, "deg", true));
   sub->add_option("--rate-hz", opt->rate_hz, "Table sample rate, Hz (one period holds at most " + std::to_string(kMaxGaitSamples) + " samples)")
       ->check(number_in("a sample rate", 0, 100000, "Hz"))->capture_default_str();
   add_table_format_option(*sub, opt->format);
-  sub->add_option("-o,--output", opt->output, "Output file (default: stdout), written atomically");
+  add_output_file_option(*sub, "-o,--output", opt->output, "Output file (default: stdout)");
   sub->add_flag("--json", opt->json, "Print a JSON summary (duty factor, speeds, legs in stance) instead of the table");
   sub->callback([opt]() { run_gait(*opt); });
 }

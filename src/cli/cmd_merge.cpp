@@ -59,7 +59,7 @@ void setup_merge(CLI::App& app) {
   auto opt = std::make_shared<MergeOptions>();
   auto* sub = app.add_subcommand("merge", "Combine the partial results of `optimize --shard K/N` into the unsharded files");
   sub->add_option("dirs", opt->dirs, "Folders holding partial-K-of-N.json files")->required();
-  sub->add_option("--out", opt->out_dir, "Folder for the merged files")->required();
+  add_output_folder_option(*sub, "--out", opt->out_dir, "Folder for the merged files")->required();
   add_json_flag(*sub, opt->json);
   sub->add_option("--threads", opt->threads, "Threads for the final evaluations (default: all cores)")->check(CLI::Range(1, 256));
   sub->callback([opt]() { run_merge(*opt); });

@@ -93,7 +93,7 @@ void setup_optimize(CLI::App& app) {
   auto opt = std::make_shared<OptimizeOptions>();
   auto* sub = app.add_subcommand("optimize", "Design optimisation over a stair population (problem of study type \"design\")");
   sub->add_option("problem", opt->problem, "Problem file (JSON), or the name of a built-in problem")->required();
-  sub->add_option("--out", opt->out_dir, "Folder for design.json, per_stair.csv, pareto.* (or the shard's partial)");
+  add_output_folder_option(*sub, "--out", opt->out_dir, "Folder for design.json, per_stair.csv, pareto.* (or the shard's partial)");
   add_json_flag(*sub, opt->json);
   sub->add_option("--pareto", opt->pareto, "Trace the epsilon-constraint front with N points (2..1000)")
       ->check(CLI::Range(2, design::kMaxParetoPoints));

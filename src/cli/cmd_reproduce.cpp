@@ -38,7 +38,7 @@ void run_reproduce(const ReproduceOptions& o) {
 void setup_reproduce(CLI::App& app) {
   auto opt = std::make_shared<ReproduceOptions>();
   auto* sub = app.add_subcommand("reproduce", "Run every study and compare with the paper's claims");
-  sub->add_option("--out", opt->out_dir, "Output folder")->capture_default_str();
+  add_output_folder_option(*sub, "--out", opt->out_dir, "Output folder")->capture_default_str();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_reproduce(*opt); });
 }

@@ -101,7 +101,7 @@ void setup_rim(CLI::App& app) {
   e->callback([opt]() { run_evaluate(*opt); });
   auto* t = rim->add_subcommand("tradeoff", "Best compliant arc as the maximum-radius limit sweeps");
   t->add_option("--problem", opt->problem, "rim_compliance problem file (default: built-in swhegpro_rim)");
-  t->add_option("--csv", opt->csv, "Also write the curve as CSV (atomically)");
+  add_output_file_option(*t, "--csv", opt->csv, "Also write the curve as CSV");
   add_json_flag(*t, opt->json);
   t->callback([opt]() { run_tradeoff(*opt); });
 }

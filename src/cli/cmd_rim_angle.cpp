@@ -55,6 +55,7 @@ constexpr std::size_t kMaxRimAngleRows = 1'000'000;
 
 void write_table(const RimAngleOptions& o, const Robot& robot) {
   const auto fmt = io::parse_table_format("--format", o.format);
+  io::check_table_output(o.out, fmt);  // the sidecar too, before any work
   const GridRange g = parse_grid_range("--rod", o.rod, kMaxRimTableRows);
   const RimTriangle t = rim_triangle(robot);
   const auto range = assemblable_range(t);
@@ -148,7 +149,7 @@ void setup_rim_angle(CLI::App& app) {
   sub->add_flag("--table", opt->table, "Write a table over --rod LO:HI:STEP");
   add_table_format_option(*sub, opt->format);
   sub->footer("Limits: at most " + std::to_string(kMaxRimTableRows) + " table rows (docs/formats.md, \"Limits\").");
-  sub->add_option("-o,--output", opt->out, "Table output file (written atomically; CSV also writes FILE.meta.json)");
+  add_output_file_option(*sub, "-o,--output", opt->out, "Table output file (CSV into a regular file also writes FILE.meta.json)");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_rim_angle(*opt); });
 }

@@ -36,9 +36,11 @@ struct RodTableOptions {
   std::optional<double> friction;
 };
 
-RodTableAxis to_axis(const std::string& flag, const std::string& text, double max_mm) {
+RodTableAxis to_axis(const std::string& flag, const std::string& text, double min_mm, double max_mm) {
   const GridRange g = parse_grid_range(flag, text, kMaxRodTableCells);
-  if (!(g.lo > 0)) throw InputError(flag + ": every value must be a positive length in mm, got LO = " + text.substr(0, text.find(':')));
+  if (!(g.lo >= min_mm))
+    throw InputError(flag + ": every value must be at least " + io::format_number(min_mm) + " mm, got LO = " +
+                     text.substr(0, text.find(':')) + " (" + kStairLimitsReason + ")");
   if (g.hi > max_mm)
     throw InputError(flag + ": every value must be at most " + io::format_number(max_mm) + " mm, got HI = " + io::format_number(g.hi));
   return {g.lo, g.step, g.count};
@@ -46,8 +48,8 @@ RodTableAxis to_axis(const std::string& flag, const std::string& text, double ma
 
 void run_rod_table(const RodTableOptions& o) {
   RodTableSpec spec;
-  spec.tread = to_axis("--tread", o.tread, kMaxStairTread_mm);
-  spec.riser = to_axis("--riser", o.riser, kMaxStairRiser_mm);
+  spec.tread = to_axis("--tread", o.tread, kMinStairTread_mm, kMaxStairTread_mm);
+  spec.riser = to_axis("--riser", o.riser, kMinStairRiser_mm, kMaxStairRiser_mm);
   validate_rod_table_spec(spec);
   // Bounded before any work: the cells of the table, and of the climb verdicts.
   const double cells = static_cast<double>(spec.tread.count) * static_cast<double>(spec.riser.count);
@@ -60,6 +62,7 @@ void run_rod_table(const RodTableOptions& o) {
                      " cells; this grid has " + std::to_string(spec.tread.count * spec.riser.count) +
                      "; use --no-climb for larger tables");
   const io::TableFormat format = io::parse_table_format("--format", o.format);
+  io::check_table_output(o.output, format);  // the sidecar too, before any work
   const Robot robot = load_robot_option(o.robot);
   const SpanInverse inv(*robot.pro3, robot_pro3_interval(robot, "--robot"));
 
@@ -95,13 +98,13 @@ void run_rod_table(const RodTableOptions& o) {
 void setup_rod_table(CLI::App& app) {
   auto opt = std::make_shared<RodTableOptions>();
   auto* sub = app.add_subcommand("rod-table", "SWhegPro3 push-rod extension table over a (tread, riser) grid, for firmware");
-  sub->add_option("--tread", opt->tread, "Tread grid LO:HI:STEP, mm; values in (0, 2000], HI on the grid")->required();
-  sub->add_option("--riser", opt->riser, "Riser grid LO:HI:STEP, mm; values in (0, 1000], HI on the grid")->required();
+  sub->add_option("--tread", opt->tread, "Tread grid LO:HI:STEP, mm; values in [10, 2000], HI on the grid; " + std::string(kStairLimitsReason))->required();
+  sub->add_option("--riser", opt->riser, "Riser grid LO:HI:STEP, mm; values in [10, 1000], HI on the grid; " + std::string(kStairLimitsReason))->required();
   sub->footer("Limits: at most " + std::to_string(kMaxRodTableCells) +
               " cells with --no-climb, 20000 with the climb verdicts (docs/formats.md, \"Limits\").");
   add_table_format_option(*sub, opt->format);
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");
+  add_output_file_option(*sub, "-o,--output", opt->output, "Output file (stdout when absent; CSV into a regular file also writes FILE.meta.json)");
   sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 20000 cells)");
   add_contact_option(*sub, opt->contact, "Contact model of the climb verdicts");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);

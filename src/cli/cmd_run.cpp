@@ -59,7 +59,7 @@ void setup_run(CLI::App& app) {
   sub->add_option("problem", opt->problem,
                   "Problem file (JSON), or the name of a built-in problem (`wheelleg problems` lists them; "
                   "names work from any directory)")->required();
-  sub->add_option("--out", opt->out_dir, "Folder to write result.json (and study files) into");
+  add_output_folder_option(*sub, "--out", opt->out_dir, "Folder to write result.json (and study files) into");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_run(*opt); });
 }

@@ -53,16 +53,17 @@ void setup_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Dynamic stair climb in MuJoCo at a constant commanded wheel speed");
   add_robot_option(*sub, opt->robot, "swhegpro3");
-  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(number_in("a stair tread", 0, 10000, "mm"));
+  sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(stair_size_in("a stair tread", kMinStairTread_mm, sim::kMaxSceneTread_mm));
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
   sub->add_option("--steps", opt->steps, "Stair steps (risers), 1 to 20")->check(whole_number_in(1, sim::kMaxStairSteps))->capture_default_str();
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: hip_to_hip_mm)")->check(kWheelbaseMm);
-  sub->add_option("--speed", opt->speed_rad_s, "Commanded wheel speed, rad/s (default: the robot file's; at most the motors' no-load speed)")
+  sub->add_option("--speed", opt->speed_rad_s, "Commanded wheel speed, rad/s (default: the robot file's; at most the motors' no-load speed, at least the "
+                  "speed the stall rule can tell from a stall: 0.0303 rad/s for swhegpro3)")
       ->check(number_in("a wheel speed", 0, 1000, "rad/s"));
   sub->add_option("--duration", opt->duration_s, "Longest simulated time, s (default 60, at most 120); the run ends at its status")
-      ->check(number_in("a duration", 0, 120, "s"));
-  sub->add_option("--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz (written atomically)");
+      ->check(number_in("a duration", sim::kMinDuration_s, sim::kMaxDuration_s, "s", true, "one 100 Hz attitude sample at least"));
+  add_output_file_option(*sub, "--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_simulate(*opt); });
 }

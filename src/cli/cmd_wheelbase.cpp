@@ -109,7 +109,7 @@ void setup_wheelbase(CLI::App& app) {
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_json_flag(*sub, opt->json);
-  sub->add_option("--csv", opt->csv, "Write the sweep as CSV to FILE (atomically)");
+  add_output_file_option(*sub, "--csv", opt->csv, "Write the sweep as CSV to FILE");
   sub->callback([opt]() { run_wheelbase(*opt); });
 }
 

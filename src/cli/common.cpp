@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
@@ -56,17 +57,41 @@ const CLI::Validator kFinite(
     },
     "NUMBER", "finite");
 
-CLI::Validator number_in(const std::string& what, double lo, double hi, const std::string& unit, bool lo_closed) {
+CLI::Validator number_in(const std::string& what, double lo, double hi, const std::string& unit, bool lo_closed,
+                         const std::string& why_low) {
   const std::string range = std::string(lo_closed ? "[" : "(") + io::format_number(lo, 10) + ", " +
                             io::format_number(hi, 10) + "]" + (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
       [=](std::string& s) -> std::string {
         double v = 0;
-        if (!parse_double(s, v) || !std::isfinite(v) || v > hi || v < lo || (!lo_closed && v == lo))
-          return "expected " + what + " in " + range + ", got " + s;
+        if (!parse_double(s, v) || !std::isfinite(v) || v > hi || v < lo || (!lo_closed && v == lo)) {
+          const bool low = parse_double(s, v) && std::isfinite(v) && v >= 0 && v <= lo && !why_low.empty();
+          return "expected " + what + " in " + range + ", got " + s + (low ? " (" + why_low + ")" : "");
+        }
         return "";
       },
       "NUMBER in " + range, what);
+}
+
+CLI::Validator zero_or_magnitude_in(const std::string& what, double min_magnitude, double max_magnitude,
+                                    const std::string& unit, const std::string& why_small) {
+  const std::string range = "0 or +-[" + io::format_number(min_magnitude, 10) + ", " + io::format_number(max_magnitude, 10) +
+                            "]" + (unit.empty() ? "" : " " + unit);
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        double v = 0;
+        if (!parse_double(s, v) || !std::isfinite(v) || std::fabs(v) > max_magnitude)
+          return "expected " + what + " of " + range + ", got " + s;
+        if (v != 0 && std::fabs(v) < min_magnitude) return "expected " + what + " of " + range + ", got " + s + " (" + why_small + ")";
+        return "";
+      },
+      "NUMBER " + range, what);
+}
+
+CLI::Validator stair_size_in(const std::string& what, double lo, double hi) {
+  CLI::Validator v = number_in(what, lo, hi, "mm", true, kStairLimitsReason);
+  v.name(kStairSizeValidator);
+  return v;
 }
 
 CLI::Validator whole_number_in(long lo, long hi) {
@@ -101,9 +126,11 @@ CLI::Validator one_of(const std::vector<std::string>& choices) {
 }
 
 const CLI::Validator kLengthMm = number_in("a length", 0, kMaxLength_mm, "mm");
-const CLI::Validator kFrictionCoefficient = number_in("a friction coefficient", 0, 10, "");
-const CLI::Validator kStairTreadMm = number_in("a stair tread", 0, kMaxStairTread_mm, "mm");
-const CLI::Validator kStairRiserMm = number_in("a stair riser", 0, kMaxStairRiser_mm, "mm");
+const CLI::Validator kFrictionCoefficient =
+    number_in("a friction coefficient", 0.01, 10, "", true,
+              "the robot file's bound: no surface a wheel meets is that slippery (wet ice is about 0.02, PTFE on steel 0.04)");
+const CLI::Validator kStairTreadMm = stair_size_in("a stair tread", kMinStairTread_mm, kMaxStairTread_mm);
+const CLI::Validator kStairRiserMm = stair_size_in("a stair riser", kMinStairRiser_mm, kMaxStairRiser_mm);
 const CLI::Validator kWheelbaseMm = number_in("a wheelbase", 0, kMaxWheelbase_mm, "mm");
 
 void set_full_precision(bool full) { g_full_precision = full; }
@@ -164,6 +191,51 @@ CLI::Option* add_table_format_option(CLI::App& sub, std::string& target) {
 
 CLI::Option* add_json_flag(CLI::App& sub, bool& target) {
   return sub.add_flag("--json", target, "Print exactly one JSON object on stdout");
+}
+
+namespace {
+/// A validator that runs `check` on the value and reports its InputError.
+CLI::Validator path_check(void (*check)(const std::string&), const std::string& desc) {
+  return CLI::Validator(
+      [check](std::string& s) -> std::string {
+        try {
+          check(s);
+        } catch (const InputError& e) {
+          return e.what();
+        }
+        return "";
+      },
+      desc, desc);
+}
+}  // namespace
+
+const CLI::Validator kOutputFile = path_check([](const std::string& p) { (void)io::check_output_file(p); }, "OUTPUT_FILE");
+const CLI::Validator kOutputFolder = path_check(&io::StagedFolder::check_target, "OUTPUT_FOLDER");
+
+CLI::Option* add_output_file_option(CLI::App& sub, const std::string& name, std::string& target,
+                                    const std::string& description) {
+  return sub.add_option(name, target,
+                        description + " (written atomically; a FIFO or device such as /dev/null directly, "
+                                      "/dev/stdout to stdout)")
+      ->check(kOutputFile);
+}
+
+CLI::Option* add_output_folder_option(CLI::App& sub, const std::string& name, std::string& target,
+                                      const std::string& description) {
+  return sub.add_option(name, target, description + " (created if missing; the files appear only when the run succeeds)")
+      ->check(kOutputFolder);
+}
+
+void annotate_help(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    try {
+      (void)o->get_validator(kStairSizeValidator);
+    } catch (const CLI::OptionNotFound&) {
+      continue;
+    }
+    o->description(o->get_description() + "; " + kStairLimitsReason);
+  }
+  for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; })) annotate_help(*s);
 }
 
 Robot load_robot_option(const std::string& value) { return io::load_robot(value); }

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "wheelleg/models/stair.hpp"
 #include "wheelleg/robot.hpp"
 
 namespace wheelleg::cli {
@@ -20,23 +21,30 @@ extern const CLI::Validator kPositiveFinite;
 extern const CLI::Validator kLengthMm;
 /// A finite number.
 extern const CLI::Validator kFinite;
-/// A Coulomb friction coefficient: finite, 0 < mu <= 10.
+/// A Coulomb friction coefficient: finite, 0.01 <= mu <= 10 (the robot file's contact bounds).
 extern const CLI::Validator kFrictionCoefficient;
-/// Largest tread `plan` takes, mm: longer "stairs" are flat ground, and the wheelbase sweep
-/// over one stair period would grow without bound.
-inline constexpr double kMaxStairTread_mm = 2000;
-/// A stair tread: finite, 0 < v <= kMaxStairTread_mm.
+/// A stair tread: finite, in [kMinStairTread_mm, kMaxStairTread_mm] (models/stair.hpp states
+/// why). Every option checked with a stair validator gets the reason in its --help
+/// (annotate_help), and a value below the minimum gets it in the error.
 extern const CLI::Validator kStairTreadMm;
-
-/// A stair riser: finite, 0 < v <= kMaxStairRiser_mm. A riser above a metre is no stair.
-inline constexpr double kMaxStairRiser_mm = 1000;
+/// A stair riser: finite, in [kMinStairRiser_mm, kMaxStairRiser_mm].
 extern const CLI::Validator kStairRiserMm;
+/// A stair size validator in [lo, hi] mm (what: "a stair tread"), named kStairSizeValidator.
+CLI::Validator stair_size_in(const std::string& what, double lo, double hi);
+inline constexpr const char* kStairSizeValidator = "stair size";
 /// A wheelbase: finite, 0 < v <= kMaxWheelbase_mm (3 m: several body lengths of either robot).
 inline constexpr double kMaxWheelbase_mm = 3000;
 extern const CLI::Validator kWheelbaseMm;
 /// A number in (lo, hi] (or [lo, hi] when `lo_closed`), in `unit`: "expected <what> in (lo, hi]
-/// unit, got X". The help shows the range.
-CLI::Validator number_in(const std::string& what, double lo, double hi, const std::string& unit, bool lo_closed = false);
+/// unit, got X". The help shows the range. `why_low`, when given, is added to the message of a
+/// value below lo: the physical reason for the lower bound.
+CLI::Validator number_in(const std::string& what, double lo, double hi, const std::string& unit, bool lo_closed = false,
+                         const std::string& why_low = "");
+/// 0, or a number of magnitude in [min_magnitude, max_magnitude]: for a flag a result divides by
+/// where 0 has its own meaning (a yaw rate of 0 drives straight). `why_small` says why a
+/// magnitude below min_magnitude is refused.
+CLI::Validator zero_or_magnitude_in(const std::string& what, double min_magnitude, double max_magnitude,
+                                    const std::string& unit, const std::string& why_small);
 /// A whole number in [lo, hi]; the help shows the range.
 CLI::Validator whole_number_in(long lo, long hi);
 /// One of `choices`; the help lists them ({a,b,c}).
@@ -93,6 +101,26 @@ CLI::Option* add_contact_option(CLI::App& sub, std::string& target, const std::s
 CLI::Option* add_table_format_option(CLI::App& sub, std::string& target);
 /// Adds `--json`.
 CLI::Option* add_json_flag(CLI::App& sub, bool& target);
+
+// ---- outputs: every target checked while the command line is parsed, before any work ------
+/// An output file (io::check_output_file): a new or regular file is written atomically, a FIFO
+/// or character device (/dev/null) directly, /dev/stdout through stdout; a folder, a disk, a
+/// socket or a missing folder is refused while parsing. Help type OUTPUT_FILE.
+extern const CLI::Validator kOutputFile;
+/// An output folder (io::StagedFolder::check_target). Help type OUTPUT_FOLDER.
+extern const CLI::Validator kOutputFolder;
+/// Adds an output-file option `name` ("--csv", "-o,--output") checked with kOutputFile; the
+/// help adds how the file is written. Every flag that names a file to write is added this way
+/// (the bad-input suite finds output flags by their OUTPUT_FILE type).
+CLI::Option* add_output_file_option(CLI::App& sub, const std::string& name, std::string& target,
+                                    const std::string& description);
+/// The same for a folder to write into ("--out"), checked with kOutputFolder.
+CLI::Option* add_output_folder_option(CLI::App& sub, const std::string& name, std::string& target,
+                                      const std::string& description);
+
+/// Called by main once every subcommand is set up: adds the reasons for shared bounds to the
+/// help of every option that has them (the stair minimum), so a new option inherits them.
+void annotate_help(CLI::App& app);
 
 /// Loads the robot named by --robot (errors name the flag).
 Robot load_robot_option(const std::string& value);

@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
   cli::setup_optimize(app);
   cli::setup_merge(app);
   cli::setup_problems(app);
+  cli::annotate_help(app);
 
   try {
     // Fault injection for the end-to-end test of the internal-failure path (exit 1).
