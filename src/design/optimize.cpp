@@ -37,6 +37,8 @@ LoadedProblem load_design_problem_doc(const nlohmann::json& doc, const std::stri
   root.at("schema").string_of({"wheelleg.problem/1"});
   root.at("study").string_of({"design"});
   if (root.has("description")) root.at("description").string();
+  // Every key is checked, even one `optimize` does not use (the paper comparison is `run`'s).
+  if (root.has("compare_with_paper")) (void)root.at("compare_with_paper").boolean();
   LoadedProblem lp;
   lp.document = doc;
   lp.file = file;

@@ -7,6 +7,9 @@
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/builtin_data.hpp"
+#include "wheelleg/io/json_out.hpp"
+#include "wheelleg/studies/study.hpp"
+#include "wheelleg/units.hpp"
 
 namespace wheelleg::design {
 
@@ -20,16 +23,26 @@ double unit_draw(std::uint64_t u) { return static_cast<double>(u >> 11) * (1.0 /
 
 namespace {
 
-double stair_size(const io::JsonNode& n) { return n.number_in(1e-3, kMaxStairSize_mm); }
+// Stair sizes: every command's bounds (models/stair.hpp), through the problem reader.
+using SizeReader = double (*)(const io::JsonNode&);
+constexpr SizeReader kTread = &problem_stair_tread;
+constexpr SizeReader kRiser = &problem_stair_riser;
 
 struct Interval {
   double lo = 0, hi = 0;
 };
 
-Interval size_pair(const io::JsonNode& n) {
+Interval size_pair(const io::JsonNode& n, SizeReader size) {
+  (void)n.numbers(2);
+  const Interval v{size(n.at(0)), size(n.at(1))};
+  if (v.lo > v.hi) n.fail_expected("[lo, hi] with lo <= hi");
+  return v;
+}
+
+Interval positive_pair(const io::JsonNode& n) {
   const auto v = n.numbers(2);
-  if (!(v[0] > 0) || v[1] > kMaxStairSize_mm || v[0] > v[1])
-    n.fail_expected("[lo, hi] with 0 < lo <= hi <= " + std::to_string(static_cast<int>(kMaxStairSize_mm)) + " mm");
+  if (!(v[0] > 0) || v[1] > kMaxLength_mm || v[0] > v[1])
+    n.fail_expected("[lo, hi] with 0 < lo <= hi <= " + io::format_number(kMaxLength_mm) + " mm");
   return {v[0], v[1]};
 }
 
@@ -49,7 +62,7 @@ Rule rule_of(const io::JsonNode& parent) {
   Rule r;
   if (parent.has("rule_2r_plus_g_mm")) {
     r.present = true;
-    r.range = size_pair(parent.at("rule_2r_plus_g_mm"));
+    r.range = positive_pair(parent.at("rule_2r_plus_g_mm"));
   }
   if (parent.has("max_pitch_deg")) r.max_pitch_rad = parent.at("max_pitch_deg").number_in(1, 89) * 3.14159265358979323846 / 180.0;
   return r;
@@ -70,8 +83,8 @@ void append_list(const io::JsonNode& spec, Population& pop) {
     s.only_keys({"id", "tread_mm", "riser_mm", "weight"});
     PopulationStair st;
     st.id = s.has("id") ? s.at("id").string() : "s" + std::to_string(i);
-    st.tread_mm = stair_size(s.at("tread_mm"));
-    st.riser_mm = stair_size(s.at("riser_mm"));
+    st.tread_mm = kTread(s.at("tread_mm"));
+    st.riser_mm = kRiser(s.at("riser_mm"));
     st.weight = s.has("weight") ? s.at("weight").number_in(1e-12, 1e6) : 1.0;
     pop.stairs.push_back(st);
   }
@@ -81,9 +94,9 @@ struct Axis {
   double from = 0, step = 0;
   std::size_t count = 0;
 };
-Axis axis_of(const io::JsonNode& n) {
+Axis axis_of(const io::JsonNode& n, SizeReader size) {
   n.only_keys({"from", "to", "step"});
-  const double a = stair_size(n.at("from")), b = stair_size(n.at("to")), st = n.at("step").positive();
+  const double a = size(n.at("from")), b = size(n.at("to")), st = n.at("step").positive();
   if (a > b) n.at("from").fail_expected("a value <= /to");
   const double c = std::floor((b - a) / st + 1e-9) + 1;
   if (c > static_cast<double>(kMaxPopulation)) n.fail("more than " + std::to_string(kMaxPopulation) + " grid values");
@@ -92,7 +105,7 @@ Axis axis_of(const io::JsonNode& n) {
 
 void append_grid(const io::JsonNode& spec, Population& pop) {
   spec.only_keys({"kind", "tread_mm", "riser_mm", "rule_2r_plus_g_mm", "max_pitch_deg"});
-  const Axis t = axis_of(spec.at("tread_mm")), r = axis_of(spec.at("riser_mm"));
+  const Axis t = axis_of(spec.at("tread_mm"), kTread), r = axis_of(spec.at("riser_mm"), kRiser);
   if (static_cast<double>(t.count) * static_cast<double>(r.count) > static_cast<double>(kMaxPopulation))
     spec.fail("grid of " + std::to_string(t.count) + " x " + std::to_string(r.count) +
               " stairs exceeds the limit of " + std::to_string(kMaxPopulation));
@@ -127,7 +140,7 @@ void append_sampled(const io::JsonNode& spec, Population& pop) {
     r.only_keys({"name", "weight", "tread_mm", "riser_mm", "rule_2r_plus_g_mm", "max_pitch_deg", "source"});
     if (r.has("source")) r.at("source").string();
     Region g{r.at("name").string(), r.has("weight") ? r.at("weight").number_in(1e-12, 1e6) : 1.0,
-             size_pair(r.at("tread_mm")), size_pair(r.at("riser_mm")), rule_of(r)};
+             size_pair(r.at("tread_mm"), kTread), size_pair(r.at("riser_mm"), kRiser), rule_of(r)};
     total += g.weight;
     regions.push_back(g);
   }

@@ -166,6 +166,7 @@ double JsonNode::number() const {
 }
 
 double JsonNode::number_in(double lo, double hi) const {
+  if (value_->is_object()) return scalar().number_in(lo, hi);  // the message names /value
   double v = number();
   if (v < lo || v > hi) {
     std::ostringstream os;

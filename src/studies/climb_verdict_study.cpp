@@ -34,10 +34,12 @@ struct Range {
 
 Range parse_range(const io::JsonNode& n) {
   n.only_keys({"tread_mm", "riser_mm", "step_mm"});
-  const auto t = n.at("tread_mm").numbers(2), r = n.at("riser_mm").numbers(2);
-  Range g{t[0], t[1], r[0], r[1], n.at("step_mm").number_in(0.1, 100)};
-  if (!(g.t0 > 0 && g.t1 >= g.t0)) n.at("tread_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
-  if (!(g.r0 > 0 && g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
+  (void)n.at("tread_mm").numbers(2), (void)n.at("riser_mm").numbers(2);
+  Range g{problem_stair_tread(n.at("tread_mm").at(0)), problem_stair_tread(n.at("tread_mm").at(1)),
+          problem_stair_riser(n.at("riser_mm").at(0)), problem_stair_riser(n.at("riser_mm").at(1)),
+          n.at("step_mm").number_in(0.1, 100)};
+  if (!(g.t1 >= g.t0)) n.at("tread_mm").fail_expected("[lo, hi] with lo <= hi");
+  if (!(g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with lo <= hi");
   if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4) n.at("step_mm").fail_expected("a step giving at most 2e4 stairs");
   return g;
 }
@@ -62,10 +64,36 @@ Decision climb_decision(const ClimbResult& c) {
 StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "shrink", "shrink_ratio_min", "climbable_fraction_min",
                "ranges", "reading_step_mm"});
-  // Every bound first: the climbs below take minutes, a bad value must fail before them.
-  (void)p.at("climbable_fraction_min").number_in(0.0, 1.0);
-  (void)p.at("reading_step_mm").number_in(0.5, 50);
-  for (const auto& name : p.at("ranges").keys()) (void)parse_range(p.at("ranges").at(name));
+  // Every key first: the climbs below take minutes, a bad value must fail before them.
+  const double frac_min = p.at("climbable_fraction_min").number_in(0.0, 1.0);
+  const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
+  const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
+  const auto ranges = p.at("ranges");
+  ranges.only_keys({"A", "B", "C"});
+  std::map<std::string, Range> range_of;
+  for (const auto& name : ranges.keys()) range_of[name] = parse_range(ranges.at(name));
+  if (range_of.count("A")) {
+    Range g = range_of.at("A");
+    g.step = rstep;
+    if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4)
+      p.at("reading_step_mm").fail_expected("a step giving at most 2e4 stairs over the A range");
+  }
+  const std::vector<ProblemStair> stair_list = parse_problem_stairs(p.at("stairs"));
+  // The lists name stairs of /stairs.
+  auto list = [&](const char* key) {
+    std::vector<std::string> v;
+    const auto n = p.at(key);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string id = n.at(i).string();
+      bool known = false;
+      for (const auto& s : stair_list) known = known || s.id == id;
+      if (!known) n.at(i).fail_expected("an id listed in /stairs");
+      v.push_back(id);
+    }
+    return v;
+  };
+  const auto fully_opened_ids = list("fully_opened"), t_aim_ids = list("t_aim"), unstable_ids = list("unstable"),
+             shrink_ids = list("shrink");
   const Robot robot = study_robot(ctx, "swhegpro3");
   const ClimbableStroke stroke = climbable_stroke(robot);
   const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");
@@ -84,19 +112,15 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   out.result["climbable_stroke_mm"] = {stroke.lo_mm, stroke.hi_mm};
   // The paper's stairs, fully opened and at T_Aim.
   std::map<std::string, std::pair<double, double>> stair_of;
-  auto stairs = p.at("stairs");
   nlohmann::json rows = nlohmann::json::array();
   struct StairRun {
     ClimbResult open, aim;
     double x_aim = 0;
   };
   std::vector<std::string> ids;
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    auto s = stairs.at(i);
-    s.only_keys({"id", "tread_mm", "riser_mm"});
-    const std::string id = s.at("id").string();
-    stair_of[id] = {s.at("tread_mm").positive(), s.at("riser_mm").positive()};
-    ids.push_back(id);
+  for (const ProblemStair& s : stair_list) {
+    stair_of[s.id] = {s.tread_mm, s.riser_mm};
+    ids.push_back(s.id);
   }
   const auto runs = parallel_map<StairRun>(ids.size(), [&](std::size_t i) {
     const auto [L, H] = stair_of.at(ids[i]);
@@ -123,43 +147,33 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
                                {"pitch", pitch_metrics_json(pa)}}}});
   }
   out.result["stairs"] = rows;
-  auto need = [&](const std::string& id, const io::JsonNode& where) -> const StairRun& {
-    if (!run_of.count(id)) where.fail_expected("an id listed in /stairs");
-    return *run_of.at(id);
-  };
-  auto list = [&](const char* key) {
-    std::vector<std::pair<std::string, io::JsonNode>> v;
-    const auto n = p.at(key);
-    for (std::size_t i = 0; i < n.size(); ++i) v.emplace_back(n.at(i).string(), n.at(i));
-    return v;
-  };
+  auto need = [&](const std::string& id) -> const StairRun& { return *run_of.at(id); };
   const auto& ref = paper_data("claims").at("swhegpro3_climbed_stairs");
   const std::string src = ref.at("source").get<std::string>();
   const std::string verdict_reason = "the friction climb model's verdict (paper-notes section 15): the hub reaches the "
                                      "landing and settles into a periodic gait";
-  for (const auto& [id, node] : list("fully_opened")) {
-    const StairRun& r = need(id, node);
+  for (const auto& id : fully_opened_ids) {
+    const StairRun& r = need(id);
     out.claims.push_back(boolean_claim("climb.fully_opened." + id, "the fully opened wheel climbs " + id + " and settles into a periodic gait",
                                        "the robot climbs " + id + " (field and simulation)", true, climb_decision(r.open),
                                        verdict_reason, src));
   }
-  for (const auto& [id, node] : list("t_aim")) {
-    const StairRun& r = need(id, node);
+  for (const auto& id : t_aim_ids) {
+    const StairRun& r = need(id);
     out.claims.push_back(boolean_claim("climb.t_aim." + id,
                                        "at the paper's T_Aim extension (" + io::format_number(r.x_aim, 5) + " mm) the wheel climbs " + id,
                                        "the robot climbs " + id + " with the wheel shrunk to T_Aim (simulation)", true,
                                        climb_decision(r.aim), verdict_reason, paper_source::kVerification));
   }
-  for (const auto& [id, node] : list("unstable")) {
-    const StairRun& r = need(id, node);
+  for (const auto& id : unstable_ids) {
+    const StairRun& r = need(id);
     out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
                                        "climbing " + id + " is not stable: the spokes are too short and miss a step", false,
                                        climb_decision(r.open), verdict_reason, paper_source::kSmoothness,
                                        {{"drift_mm", r.open.drift_mm}}));
   }
-  const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
-  for (const auto& [id, node] : list("shrink")) {
-    const StairRun& r = need(id, node);
+  for (const auto& id : shrink_ids) {
+    const StairRun& r = need(id);
     const PitchMetrics po = pitch_metrics(r.open, W), pa = pitch_metrics(r.aim, W);
     const bool both = po.available && pa.available && pa.delta_J_deg > 0;
     const double ratio = both ? po.delta_J_deg / pa.delta_J_deg : std::nan("");
@@ -182,8 +196,6 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   // Fractions of the stair ranges that climb: the quadtree verdict map of climb_table.hpp
   // (exact climbs on a lattice and wherever the verdict changes, checked on a sample).
-  auto ranges = p.at("ranges");
-  ranges.only_keys({"A", "B", "C"});
   nlohmann::json fr = nlohmann::json::object();
   // Every stair of the grid is climbed (verdict only), on both cores: climbs[i] says whether
   // stair i of g.stairs() climbs; the fraction counts them.
@@ -213,8 +225,8 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   auto aim_climbs = [&](double L, double H) { return climb_at(robot, L, H, t_aim_x(L, H), ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
   double a_fraction = 0;
   for (const char* name : {"A", "B", "C"}) {
-    if (!ranges.has(name)) continue;
-    const Range g = parse_range(ranges.at(name));
+    if (!range_of.count(name)) continue;
+    const Range g = range_of.at(name);
     nlohmann::json fj = {{"tread_mm", {g.t0, g.t1}}, {"riser_mm", {g.r0, g.r1}}, {"step_mm", g.step}};
     nlohmann::json info;
     const auto open = climb_map(g, [&](std::size_t, double L, double H) { return open_climbs(L, H); });
@@ -237,7 +249,6 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
     fr[name] = fj;
   }
   out.result["climbable_fraction"] = fr;
-  const double frac_min = p.at("climbable_fraction_min").number_in(0.0, 1.0);
   out.claims.push_back(bound_claim(
       "climb.fraction.A.fully_opened",
       "the fully opened wheel climbs at least " + std::to_string(static_cast<int>(frac_min * 100)) +
@@ -246,9 +257,8 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
       Decision{"climbing_fraction_of_A_range", a_fraction, Comparator::AtLeast, frac_min, 0, "", ""},
       "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", paper_source::kSmoothness));
   // The A range under every spoke reading of the robot file.
-  const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
-  if (ranges.has("A") && robot.pro3) {
-    Range g = parse_range(ranges.at("A"));
+  if (range_of.count("A") && robot.pro3) {
+    Range g = range_of.at("A");
     g.step = rstep;
     nlohmann::json rj = nlohmann::json::array();
     for (const auto& [name, off] : robot.pro3->spoke_readings) {

@@ -22,15 +22,13 @@ const nlohmann::json* find_by_id(const nlohmann::json& list, const std::string& 
 
 StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&) {
   p.only_keys({"stairs"});
-  auto stairs = p.at("stairs");
+  const std::vector<ProblemStair> stairs = parse_problem_stairs(p.at("stairs"));
   StudyOutput out;
   out.result["stairs"] = nlohmann::json::array();
   const auto& paper = paper_data("stair_cases").at("stairs");
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    auto s = stairs.at(i);
-    s.only_keys({"id", "tread_mm", "riser_mm"});
-    const std::string id = s.at("id").string();
-    Stair st{s.at("tread_mm").positive(), s.at("riser_mm").positive()};
+  for (const ProblemStair& s : stairs) {
+    const std::string& id = s.id;
+    Stair st{s.tread_mm, s.riser_mm};
     const double slope_deg = rad_to_deg(stair_slope_rad(st));
     const std::string type = to_string(classify_stair(st));
     out.result["stairs"].push_back(
@@ -59,19 +57,28 @@ StudyOutput run_stair_taxonomy_study(const io::JsonNode& p, const StudyContext&)
 
 StudyOutput run_specific_resistance_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"runs"});
+  // The whole list first (the CLI's bounds: a power in [1e-6, 1e5] W, a speed in [1e-6, 100] m/s).
+  struct Run {
+    std::string id;
+    double power_w, v;
+  };
+  std::vector<Run> list;
+  const auto runs = p.at("runs");
+  if (runs.size() > kMaxProblemListEntries) runs.fail_expected("at most " + std::to_string(kMaxProblemListEntries) + " runs");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto r = runs.at(i);
+    r.only_keys({"id", "power_w", "velocity_m_s"});
+    list.push_back({r.at("id").string(), r.at("power_w").number_in(1e-6, 1e5), r.at("velocity_m_s").number_in(1e-6, 100)});
+  }
   const Robot robot = study_robot(ctx, "swhegpro");
-  auto runs = p.at("runs");
   StudyOutput out;
   out.result["robot"] = robot.name;
   out.result["mass_kg"] = robot.specs.total_mass_kg;
   out.result["runs"] = nlohmann::json::array();
   const auto& paper = paper_data("velocity_energy").at("runs");
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    auto r = runs.at(i);
-    r.only_keys({"id", "power_w", "velocity_m_s"});
-    const std::string id = r.at("id").string();
-    const double power_w = r.at("power_w").positive();
-    const double v = r.at("velocity_m_s").positive();
+  for (const Run& run : list) {
+    const std::string& id = run.id;
+    const double power_w = run.power_w, v = run.v;
     const double sr = specific_resistance(power_w, robot.specs.total_mass_kg, v);
     out.result["runs"].push_back(
         {{"id", id}, {"power_w", power_w}, {"velocity_m_s", v}, {"specific_resistance", sr}});
@@ -110,18 +117,25 @@ StudyOutput run_max_load_study(const io::JsonNode& p, const StudyContext& ctx) {
 
 StudyOutput run_drive_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"commands"});
-  const Robot robot = study_robot(ctx, "swhegpro");
-  auto cmds = p.at("commands");
-  StudyOutput out;
-  out.result["robot"] = robot.name;
-  out.result["track_m"] = robot.specs.leg_to_leg_mm / 1000.0;
-  out.result["wheel_radius_m"] = robot.specs.rim_radius_mm / 1000.0;
-  out.result["commands"] = nlohmann::json::array();
+  // The whole list first. A yaw rate is 0 or at least 1e-6 rad/s in magnitude (as `drive`).
+  std::vector<std::pair<double, double>> list;
+  const auto cmds = p.at("commands");
+  if (cmds.size() > kMaxProblemListEntries) cmds.fail_expected("at most " + std::to_string(kMaxProblemListEntries) + " commands");
   for (std::size_t i = 0; i < cmds.size(); ++i) {
     auto c = cmds.at(i);
     c.only_keys({"v_m_s", "omega_rad_s"});
     const double v = c.at("v_m_s").number_in(-100, 100);
     const double w = c.at("omega_rad_s").number_in(-100, 100);
+    if (w != 0 && std::fabs(w) < 1e-6) c.at("omega_rad_s").fail_expected("0 or a yaw rate of at least 1e-6 rad/s in magnitude");
+    list.emplace_back(v, w);
+  }
+  const Robot robot = study_robot(ctx, "swhegpro");
+  StudyOutput out;
+  out.result["robot"] = robot.name;
+  out.result["track_m"] = robot.specs.leg_to_leg_mm / 1000.0;
+  out.result["wheel_radius_m"] = robot.specs.rim_radius_mm / 1000.0;
+  out.result["commands"] = nlohmann::json::array();
+  for (const auto& [v, w] : list) {
     auto d = differential_drive(v, w, robot.specs.leg_to_leg_mm / 1000.0,
                                 robot.specs.rim_radius_mm / 1000.0, robot.drive.reduction_ratio,
                                 robot.drive.belt_ratio);
@@ -140,14 +154,18 @@ StudyOutput run_drive_study(const io::JsonNode& p, const StudyContext& ctx) {
 
 StudyOutput run_gait_phase_study(const io::JsonNode& p, const StudyContext&) {
   p.only_keys({"gaits"});
-  auto gaits = p.at("gaits");
-  StudyOutput out;
-  const auto& paper = paper_data("gait_phases").at("gaits");
+  std::vector<std::pair<std::string, WaveGait>> list;
+  const auto gaits = p.at("gaits");
+  if (gaits.size() > kMaxProblemListEntries) gaits.fail_expected("at most " + std::to_string(kMaxProblemListEntries) + " gaits");
   for (std::size_t i = 0; i < gaits.size(); ++i) {
     auto g = gaits.at(i);
     g.only_keys({"name", "leg_step_cycles", "side_offset_cycles"});
-    const std::string name = g.at("name").string();
-    WaveGait wg{g.at("leg_step_cycles").number_in(0, 1), g.at("side_offset_cycles").number_in(0, 1)};
+    list.emplace_back(g.at("name").string(),
+                      WaveGait{g.at("leg_step_cycles").number_in(0, 1), g.at("side_offset_cycles").number_in(0, 1)});
+  }
+  StudyOutput out;
+  const auto& paper = paper_data("gait_phases").at("gaits");
+  for (const auto& [name, wg] : list) {
     auto phases = wave_gait_phases(wg);
     nlohmann::json row = nlohmann::json::object();
     for (std::size_t k = 0; k < phases.size(); ++k) {

@@ -202,10 +202,10 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
                "clearly_worse_ratio", "phase_series_points", "check_stairs"});
   const Robot robot = study_robot(ctx, "swhegpro3");
   WheelbaseRequest req;
-  // Bounded as the CLI bounds them: a tread up to 2000 mm (longer is flat ground), a riser up
-  // to 1000 mm, and a sweep of at most kMaxStudySweepPoints wheelbases.
-  req.tread_mm = p.at("tread_mm").number_in(1e-3, 2000.0);
-  req.riser_mm = p.at("riser_mm").number_in(1e-3, 1000.0);
+  // Bounded as the CLI bounds them: the stair sizes of models/stair.hpp, and a sweep of at most
+  // kMaxStudySweepPoints wheelbases.
+  req.tread_mm = problem_stair_tread(p.at("tread_mm"));
+  req.riser_mm = problem_stair_riser(p.at("riser_mm"));
   if (p.has("extension_mm")) {
     try {
       req.extension_mm = p.at("extension_mm").number();
@@ -226,6 +226,8 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
   if (p.has("samples_per_cycle")) req.samples = p.at("samples_per_cycle").integer_in(8, 100000);
   const double worse_ratio = p.at("clearly_worse_ratio").number_in(1.0, 100.0);
   const int series_points = p.has("phase_series_points") ? p.at("phase_series_points").integer_in(8, 100000) : 120;
+  const std::vector<ProblemStair> check_stairs =
+      p.has("check_stairs") ? parse_problem_stairs(p.at("check_stairs")) : std::vector<ProblemStair>{};
 
   StudyOutput out;
   WheelbaseStudy s;
@@ -294,20 +296,17 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
   // Spoke-riser check over the listed stairs (paper figure "Situations should be considered
   // to determine the wheel parameters").
   if (p.has("check_stairs")) {
-    auto list = p.at("check_stairs");
     nlohmann::json checks = nlohmann::json::array();
     const Pro3Wheel wheel = pro3_wheel_for(robot, req.extension_mm);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      auto e = list.at(i);
-      e.only_keys({"id", "tread_mm", "riser_mm"});
+    for (const ProblemStair& e : check_stairs) {
       StairProfile st;
-      st.tread_mm = e.at("tread_mm").positive();
-      st.riser_mm = e.at("riser_mm").positive();
+      st.tread_mm = e.tread_mm;
+      st.riser_mm = e.riser_mm;
       st.steps = req.steps.value_or(kClimbStepCap);
       const ClimbResult c =
           simulate_climb(wheel, st, pro3_climb_options(robot, st.tread_mm, st.riser_mm, req.contact, req.friction, !req.steps));
       nlohmann::json cj = climb_summary_json(c);
-      cj["id"] = e.at("id").string();
+      cj["id"] = e.id;
       checks.push_back(cj);
     }
     out.result["spoke_riser_check"] = checks;
@@ -317,15 +316,15 @@ StudyOutput run_pro3_wheelbase_study(const io::JsonNode& p, const StudyContext& 
 
 StudyOutput run_pro3_max_step_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"extension_mm", "landing_mm", "scan_step_mm", "resolution_mm"});
-  const Robot robot = study_robot(ctx, "swhegpro3");
   std::optional<double> ext;
   if (p.has("extension_mm")) ext = p.at("extension_mm").number();
-  const Pro3Wheel wheel = pro3_wheel_for(robot, ext, p.file() + ": " + p.pointer() + "/extension_mm");
   MaxStepOptions o;
   // Each scanned riser is a climb over the landing: both bounded (the paper's landing is 600 mm).
   o.landing_mm = p.at("landing_mm").number_in(1.0, 10000.0);
   o.scan_step_mm = p.at("scan_step_mm").number_in(0.01, 100.0);
   o.resolution_mm = p.at("resolution_mm").number_in(1e-4, 10.0);
+  const Robot robot = study_robot(ctx, "swhegpro3");
+  const Pro3Wheel wheel = pro3_wheel_for(robot, ext, p.file() + ": " + p.pointer() + "/extension_mm");
   const MaxStepResult r = max_single_step(wheel, o);
   StudyOutput out;
   out.result = {{"robot", robot.name},

@@ -246,6 +246,11 @@ nlohmann::json rim_evaluation_json(const RimEvaluation& e) {
           {"constraints", cs}, {"violated", violated}};
 }
 
+namespace {
+/// Most seeds of one solver list, and most trade-off limits (each one optimisation run).
+constexpr std::size_t kMaxRimSeeds = 1000;
+}  // namespace
+
 RimSetup parse_rim_setup(const io::JsonNode& p, const Robot& robot) {
   p.only_keys({"bounds", "limits", "path_steps", "solver", "tradeoff"});
   RimSetup s;
@@ -288,6 +293,7 @@ RimSetup parse_rim_setup(const io::JsonNode& p, const Robot& robot) {
   pb.max_evaluations = sv.at("max_evaluations").integer_in(10, 1000000);
   pb.xtol_rel = sv.at("xtol_rel").number_in(1e-14, 1e-1);
   auto seeds = sv.at("seeds");
+  if (seeds.size() > kMaxRimSeeds) seeds.fail_expected("at most " + std::to_string(kMaxRimSeeds) + " seeds");
   for (std::size_t i = 0; i < seeds.size(); ++i)
     pb.seeds.push_back(static_cast<std::uint64_t>(seeds.at(i).integer_in(0, 1000000000)));
   auto tr = p.at("tradeoff");
@@ -296,8 +302,11 @@ RimSetup parse_rim_setup(const io::JsonNode& p, const Robot& robot) {
   lim.only_keys({"from", "to", "step"});
   const double lo = lim.at("from").positive(), hi = lim.at("to").positive(), st = lim.at("step").positive();
   if (lo > hi) lim.at("from").fail_expected("a value <= /to");
+  if ((hi - lo) / st + 1 > static_cast<double>(kMaxRimSeeds))
+    lim.at("step").fail_expected("a step giving at most " + std::to_string(kMaxRimSeeds) + " limits");
   for (int i = 0; lo + st * i <= hi + 1e-9; ++i) s.tradeoff_limits_mm.push_back(lo + st * i);
   auto ts = tr.at("seeds");
+  if (ts.size() > kMaxRimSeeds) ts.fail_expected("at most " + std::to_string(kMaxRimSeeds) + " seeds");
   for (std::size_t i = 0; i < ts.size(); ++i)
     s.tradeoff_seeds.push_back(static_cast<std::uint64_t>(ts.at(i).integer_in(0, 1000000000)));
   // The paper's design in the same model: 55 mm, B = (98.4, -21.5) mm. The paper gives no

@@ -4,7 +4,9 @@
 #include "wheelleg/design/report.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/builtin_data.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/robot_io.hpp"
+#include "wheelleg/models/stair.hpp"
 #include "wheelleg/studies/foundation_studies.hpp"
 #include "wheelleg/studies/climb_verdict_study.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
@@ -60,6 +62,33 @@ std::vector<BuiltinProblem> builtin_problems() {
   return list;
 }
 
+namespace {
+double stair_size_at(const io::JsonNode& n, const char* what, double lo, double hi) {
+  const double v = n.number();
+  if (!(v >= lo && v <= hi))
+    n.fail_expected(std::string(what) + " in [" + io::format_number(lo) + ", " + io::format_number(hi) + "] mm (" +
+                    kStairLimitsReason + ")");
+  return v;
+}
+}  // namespace
+
+double problem_stair_tread(const io::JsonNode& n) { return stair_size_at(n, "a stair tread", kMinStairTread_mm, kMaxStairTread_mm); }
+double problem_stair_riser(const io::JsonNode& n) { return stair_size_at(n, "a stair riser", kMinStairRiser_mm, kMaxStairRiser_mm); }
+
+std::vector<ProblemStair> parse_problem_stairs(const io::JsonNode& list) {
+  if (list.size() > kMaxProblemListEntries) list.fail_expected("at most " + std::to_string(kMaxProblemListEntries) + " stairs");
+  std::vector<ProblemStair> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto s = list.at(i);
+    s.only_keys({"id", "tread_mm", "riser_mm"});
+    ProblemStair st{s.at("id").string(), problem_stair_tread(s.at("tread_mm")), problem_stair_riser(s.at("riser_mm"))};
+    for (const auto& o : out)
+      if (o.id == st.id) s.at("id").fail_expected("an id no other stair of the list has");
+    out.push_back(st);
+  }
+  return out;
+}
+
 Robot study_robot(const StudyContext& ctx, const std::string& default_name) {
   if (ctx.robot) return *ctx.robot;
   return io::load_robot(default_name);
@@ -81,6 +110,9 @@ StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
     for (const auto& s : study_registry()) known += (known.empty() ? "" : ", ") + std::string(s.type);
     root.at("study").fail_expected("a known study type (" + known + ")");
   }
+  // Every key of the file is read before the study starts (each runner parses its whole
+  // "parameters" before its first computation, docs/hardening.md).
+  const bool asked = root.has("compare_with_paper") && root.at("compare_with_paper").boolean();
   StudyContext ctx;
   ctx.problem_file = file;
   ctx.out_dir = out_dir;
@@ -90,7 +122,6 @@ StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
   StudyOutput out = info->run(root.at("parameters"), ctx);
   // Paper verdicts only where the paper's numbers belong: the problem asks for them, and its
   // study, robot and parameters are those of a built-in paper problem.
-  const bool asked = root.has("compare_with_paper") && root.at("compare_with_paper").boolean();
   if (!asked) {
     out.claims.clear();
     out.paper_comparison = "not requested (the problem file has no \"compare_with_paper\": true)";

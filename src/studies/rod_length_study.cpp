@@ -70,11 +70,19 @@ namespace {
 // "Essentially fully opened" and "little adjustment": the rod retracts from the top of the
 // valid interval by at most this fraction of the interval's length. Fixed before computing.
 constexpr double kLittleFraction = 0.10;
+/// Most grid stairs of the type-range scan (about a second of extension solves).
+constexpr double kMaxTypeScanPoints = 1e6;
 }  // namespace
 
 StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx) {
   p.only_keys({"stairs", "type_range_step_mm"});
   const double scan_step = p.has("type_range_step_mm") ? p.at("type_range_step_mm").number_in(0.01, 50) : 1.0;
+  const std::vector<ProblemStair> stairs = parse_problem_stairs(p.at("stairs"));
+  // The type-range scan below: tread 240-450 mm by riser 80-165 mm at this step.
+  const double scan_points = (std::floor(210.0 / scan_step + 1e-9) + 1) * (std::floor(85.0 / scan_step + 1e-9) + 1);
+  if (scan_points > kMaxTypeScanPoints)
+    p.at("type_range_step_mm").fail_expected("a step giving at most 1e6 grid stairs over the A/B/C ranges (" +
+                                             io::format_number(scan_points, 4) + " at this step)");
   const Robot robot = study_robot(ctx, "swhegpro3");
   const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");
   const Pro3Linkage& k = *robot.pro3;
@@ -87,14 +95,11 @@ StudyOutput run_rod_length_study(const io::JsonNode& p, const StudyContext& ctx)
   out.result["little_adjustment_threshold_mm"] = little_mm;
   out.result["stairs"] = nlohmann::json::array();
 
-  auto stairs = p.at("stairs");
   nlohmann::json high_stairs = nlohmann::json::object();
   std::size_t high_count = 0;
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    auto s = stairs.at(i);
-    s.only_keys({"id", "tread_mm", "riser_mm"});
-    const std::string id = s.at("id").string();
-    const double tread = s.at("tread_mm").positive(), riser = s.at("riser_mm").positive();
+  for (const ProblemStair& s : stairs) {
+    const std::string& id = s.id;
+    const double tread = s.tread_mm, riser = s.riser_mm;
     const RodLengthResult r = solve_rod_length(k, iv, tread, riser);
     const std::string type = to_string(classify_stair({tread, riser}));
     nlohmann::json row = rod_length_to_json(r);

@@ -157,15 +157,17 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   sim::SimRequest base;
   base.stair.steps = p.at("steps").integer_in(1, sim::kMaxStairSteps);
   base.duration_s = p.at("duration_s").number_in(1.0, sim::kMaxDuration_s);
-  if (p.has("speed_rad_s")) base.speed_rad_s = p.at("speed_rad_s").positive();
+  if (p.has("speed_rad_s")) {
+    base.speed_rad_s = p.at("speed_rad_s").positive();
+    if (*base.speed_rad_s < sim::min_wheel_speed_rad_s(robot))
+      p.at("speed_rad_s").fail_expected("a wheel speed of at least " + io::format_number(sim::min_wheel_speed_rad_s(robot), 4) +
+                                        " rad/s (slower cannot be told from a stall; sim/simulate.hpp)");
+  }
   const int steps = base.stair.steps;
   const auto tol = p.at("tolerance");
   tol.only_keys({"D_bar_deg", "delta_J_bar_deg", "reason"});
   const double tol_D = tol.at("D_bar_deg").positive(), tol_gap = tol.at("delta_J_bar_deg").positive();
   const std::string tol_reason = tol.at("reason").string();
-  auto stair_ok = [](const io::JsonNode& n, double L, double H) {
-    if (L > 1e4 || H > 1e3) n.fail_expected("a stair with tread at most 10000 mm and riser at most 1000 mm");
-  };
 
   StudyOutput out;
   out.result["robot"] = robot.name;
@@ -177,8 +179,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   // ---- parse everything and list the runs (each simulated once, below)
   const auto wb = p.at("wheelbase");
   wb.only_keys({"tread_mm", "riser_mm", "compare_mm", "sweep_mm", "paper_best_mm"});
-  const double wb_L = wb.at("tread_mm").positive(), wb_H = wb.at("riser_mm").positive();
-  stair_ok(wb, wb_L, wb_H);
+  const double wb_L = problem_stair_tread(wb.at("tread_mm")), wb_H = problem_stair_riser(wb.at("riser_mm"));
   const double paper_best = wb.at("paper_best_mm").positive();
   std::vector<double> wheelbases;
   for (const char* key : {"compare_mm", "sweep_mm"}) {
@@ -191,6 +192,8 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     }
   }
   std::sort(wheelbases.begin(), wheelbases.end());
+  std::vector<double> compare_wheelbases;
+  for (std::size_t i = 0; i < wb.at("compare_mm").size(); ++i) compare_wheelbases.push_back(wb.at("compare_mm").at(i).number());
   std::vector<std::size_t> wjob;
   for (double w : wheelbases) wjob.push_back(batch.add({wb_L, wb_H, open_mm, w}));
 
@@ -198,17 +201,24 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     std::string id, paper_case;
     double L = 0, H = 0;
     std::size_t job = 0;
-    io::JsonNode node;
+    const nlohmann::json* paper_ref = nullptr;  ///< the paper's case (data/paper/claims.json), when named
   };
+  const auto& cases = paper_data("claims").at("deviation_and_gap_deg");
   std::vector<SimStair> stairs;
   const auto sl = p.at("stairs");
   if (sl.size() > 50) sl.fail_expected("at most 50 stairs");
   for (std::size_t i = 0; i < sl.size(); ++i) {
     const auto e = sl.at(i);
     e.only_keys({"id", "tread_mm", "riser_mm", "paper_case"});
-    SimStair st{e.at("id").string(), e.has("paper_case") ? e.at("paper_case").string() : "", e.at("tread_mm").positive(),
-             e.at("riser_mm").positive(), 0, e};
-    stair_ok(e, st.L, st.H);
+    SimStair st{e.at("id").string(), e.has("paper_case") ? e.at("paper_case").string() : "",
+                problem_stair_tread(e.at("tread_mm")), problem_stair_riser(e.at("riser_mm")), 0, nullptr};
+    for (const auto& o : stairs)
+      if (o.id == st.id) e.at("id").fail_expected("an id no other stair of the list has");
+    if (!st.paper_case.empty()) {
+      for (const auto& c : cases.at("cases"))
+        if (c.at("id") == st.paper_case) st.paper_ref = &c;
+      if (!st.paper_ref) e.at("paper_case").fail_expected("a case id of data/paper/claims.json deviation_and_gap_deg");
+    }
     st.job = batch.add({st.L, st.H, open_mm, robot_wb});
     stairs.push_back(st);
   }
@@ -254,8 +264,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     if (ts.size() * rs.size() > 36) g.fail_expected("at most 36 grid stairs");
     for (std::size_t i = 0; i < ts.size(); ++i)
       for (std::size_t j = 0; j < rs.size(); ++j) {
-        const double L = ts.at(i).positive(), H = rs.at(j).positive();
-        stair_ok(g, L, H);
+        const double L = problem_stair_tread(ts.at(i)), H = problem_stair_riser(rs.at(j));
         bool listed = false;
         for (const auto& c : compare) listed = listed || (c.L == L && c.H == H);
         if (!listed)
@@ -263,6 +272,10 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
       }
   }
 
+  // The stair the paper finds unstable, one of "stairs".
+  const SimStair* unstable_stair = p.has("unstable_stair") ? &stair_named(p.at("unstable_stair").string(), p.at("unstable_stair")) : nullptr;
+
+  // ---- every key is read: the work starts.
   // ---- phase 1 (both cores, each task taken when a core is free): the objectives'
   // extensions (the slowest tasks, first), every simulation listed so far, the comparison climbs
   struct Task {
@@ -315,9 +328,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     return NAN;
   };
   const double g_best = gap_at(paper_best);
-  const auto cmp = wb.at("compare_mm");
-  for (std::size_t i = 0; i < cmp.size(); ++i) {
-    const double w = cmp.at(i).positive();
+  for (const double w : compare_wheelbases) {
     if (w == paper_best) continue;
     const double g = gap_at(w);
     const std::string id = "sim.wheelbase." + std::to_string(static_cast<int>(std::lround(w)));
@@ -342,7 +353,6 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
       {{"delta_J_bar_deg", num_or_null(best_g)}}));
 
   // ---- stairs: fully opened D_bar and DeltaJ_bar against the paper's simulated values
-  const auto& cases = paper_data("claims").at("deviation_and_gap_deg");
   nlohmann::json srows = nlohmann::json::array();
   for (const auto& st : stairs) {
     const SimPoint& pt = batch.at(st.job);
@@ -351,11 +361,8 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     r["tread_mm"] = st.L;
     r["riser_mm"] = st.H;
     srows.push_back(r);
-    if (st.paper_case.empty()) continue;
-    const nlohmann::json* ref = nullptr;
-    for (const auto& c : cases.at("cases"))
-      if (c.at("id") == st.paper_case) ref = &c;
-    if (!ref) st.node.at("paper_case").fail_expected("a case id of data/paper/claims.json deviation_and_gap_deg");
+    if (!st.paper_ref) continue;
+    const nlohmann::json* ref = st.paper_ref;
     const std::string src = cases.at("source").get<std::string>() + " (" + st.paper_case + ")";
     const bool ok = pt.status == "climbed";
     Claim d = numeric_claim("sim.stair." + st.id + ".D_bar", "MuJoCo, fully opened: D_bar on " + st.id + " (the climb must succeed)",
@@ -374,8 +381,8 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
 
   // ---- the stair the paper finds unstable (spokes too short), against the stairs the paper
   // climbs fully opened (data/paper/claims.json swhegpro3_climbed_stairs)
-  if (p.has("unstable_stair")) {
-    const SimStair& u_st = stair_named(p.at("unstable_stair").string(), p.at("unstable_stair"));
+  if (unstable_stair) {
+    const SimStair& u_st = *unstable_stair;
     const SimPoint& u = batch.at(u_st.job);
     double worst_other = -INFINITY;
     std::vector<std::string> others;

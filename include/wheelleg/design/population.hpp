@@ -18,8 +18,8 @@
 ///   {"file": "data/stairs/NAME.json", "population": "KEY"}  (a named population of a stair file:
 ///       a readable path relative to the problem file, else the built-in file of that name)
 ///   {"kind": "union", "parts": [{...spec..., "weight": w}, ...]}  (each part's weights scaled by w)
-/// Bounds (checked before any stair is generated): at most kMaxPopulation stairs; tread and
-/// riser in (0, kMaxStairSize_mm]; weights in (0, 1e6]; a sampled region's rule must leave
+/// Bounds (checked before any stair is generated): at most kMaxPopulation stairs; tread in
+/// [10, 2000] mm and riser in [10, 1000] mm (models/stair.hpp); weights in (0, 1e6]; a sampled region's rule must leave
 /// room (an exhausted rejection budget is an InputError naming the region).
 /// Errors: InputError "<file>: <json-pointer>: ...". Lengths mm.
 #include <cstdint>
@@ -31,6 +31,8 @@
 namespace wheelleg::design {
 
 inline constexpr std::size_t kMaxPopulation = 1000000;
+/// Largest tread of a population, mm (every stair size follows models/stair.hpp: tread 10 to
+/// 2000 mm, riser 10 to 1000 mm).
 inline constexpr double kMaxStairSize_mm = 2000;
 inline constexpr int kMaxRejections = 10000;
 

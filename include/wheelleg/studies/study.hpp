@@ -56,7 +56,11 @@ std::vector<BuiltinProblem> builtin_problems();
 std::string paper_problem_like(const nlohmann::json& doc);
 
 /// A runner validates its "parameters" node (InputError with the JSON path on bad input)
-/// and computes. It must be deterministic.
+/// and computes. It must be deterministic. Bounded before work: a runner reads and checks
+/// EVERY key of its parameters (types, ranges, stair sizes, the ids one key names in another,
+/// the counts of work they ask for) before its first computation, so a malformed key anywhere
+/// fails in milliseconds, not after minutes of climbs or simulations; the bad-input suite
+/// mutates every key of every built-in problem and bounds the CPU time of the failure.
 using StudyRunner = StudyOutput (*)(const io::JsonNode& parameters, const StudyContext& ctx);
 
 struct StudyInfo {
@@ -76,6 +80,25 @@ StudyOutput run_problem(const nlohmann::json& doc, const std::string& file,
 /// Loads and runs a problem file from disk, or a built-in problem by name
 /// ("stair_taxonomy" = problems/stair_taxonomy.json) when no such file exists.
 StudyOutput run_problem_file(const std::string& path_or_name, const std::string& out_dir);
+
+/// Most entries one list of a problem file may hold (stairs, runs, commands; a stair may cost
+/// climbs of a second each).
+inline constexpr std::size_t kMaxProblemListEntries = 1000;
+
+/// A stair size of a problem file, mm: a tread in [kMinStairTread_mm, kMaxStairTread_mm] or a
+/// riser in [kMinStairRiser_mm, kMaxStairRiser_mm] (models/stair.hpp, with the reason in the
+/// message); anything else fails on `n`.
+double problem_stair_tread(const io::JsonNode& n);
+double problem_stair_riser(const io::JsonNode& n);
+
+/// One stair of a problem file's list.
+struct ProblemStair {
+  std::string id;
+  double tread_mm = 0, riser_mm = 0;
+};
+/// A list of {"id", "tread_mm", "riser_mm"} objects: at most kMaxProblemListEntries, sizes through
+/// problem_stair_tread/riser, ids unique (a repeated id fails on its "id").
+std::vector<ProblemStair> parse_problem_stairs(const io::JsonNode& list);
 
 /// Robot for a study: ctx.robot, or the built-in `default_name` when the problem names none.
 Robot study_robot(const StudyContext& ctx, const std::string& default_name);
