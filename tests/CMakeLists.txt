@@ -26,6 +26,7 @@ add_executable(wheelleg_tests
   test_design.cpp
   test_robot_schema.cpp
   test_hardening.cpp
+  test_bounds.cpp
   # The fuzz harness (replayed on the committed corpora) calls the CLI's range parser.
   ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/messages.cpp
@@ -70,6 +71,7 @@ set(WHEELLEG_E2E_SCRIPTS
   design
   formats
   messages
+  outputs
   tutorial
   determinism
   reproduce

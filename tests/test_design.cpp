@@ -128,8 +128,8 @@ TEST(DesignPopulation, UnionScalesWeightsAndErrorsNamePointers) {
                 .find("pop.json: /stairs/0/tread_mm"),
             std::string::npos);
   EXPECT_NE(error_of([] {
-              population({{"kind", "grid"}, {"tread_mm", {{"from", 1}, {"to", 2000}, {"step", 0.01}}},
-                          {"riser_mm", {{"from", 1}, {"to", 2000}, {"step", 1}}}});
+              population({{"kind", "grid"}, {"tread_mm", {{"from", 10}, {"to", 2000}, {"step", 0.01}}},
+                          {"riser_mm", {{"from", 10}, {"to", 1000}, {"step", 1}}}});
             }).find("exceeds the limit"),
             std::string::npos);
   EXPECT_NE(error_of([] { population({{"file", "data/stairs/paper_stairs.json"}, {"population", "six"}}); })

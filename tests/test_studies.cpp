@@ -18,7 +18,7 @@ TEST(Studies, ProblemValidationNamesPaths) {
     run_problem(doc, "p.json", "", "");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "p.json: /parameters/runs/0/velocity_m_s: expected a positive number, got -1");
+    EXPECT_STREQ(e.what(), "p.json: /parameters/runs/0/velocity_m_s: expected a number in [1e-06, 100], got -1");
   }
   doc["robot"] = "missing-robot.json";
   EXPECT_THROW(run_problem(doc, "p.json", "/nonexistent", ""), InputError);

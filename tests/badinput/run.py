@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Table-driven bad-input suite (issue 9).
+"""Table-driven bad-input suite (issues 9 and 24).
 
 Cases are generated, not written one by one:
   * from the built-in files by mutation: every number of both robot files and of every
@@ -9,14 +9,28 @@ Cases are generated, not written one by one:
   * from the flag table by boundary values: the flags of every subcommand are read from
     its --help, and every numeric flag gets NaN, infinities, overflow, empty, padded,
     comma-decimal and hex text; every range flag and every file flag its own set;
-  * plus every example of the issue text and the kill tests (SIGTERM/SIGINT mid-write).
+  * plus every example of the issue text and the kill tests (SIGTERM/SIGINT mid-write);
+  * issue 24, by class (the case id starts with it):
+      - "denormal": the smallest positive double, its negative and 0 for every numeric flag of
+        every subcommand (the flags read from --help, so a new flag is covered at once), and
+        as each number of every range flag: exit 0 or 2, never 1;
+      - "late": every value of every built-in problem file replaced by one of the wrong type,
+        and a table of deep semantic mistakes (an id no stair has, a stair beyond the bounds):
+        exit 2 naming the file and pointer within 100 ms of CPU (user + sys of the child, from
+        wait4, scaled with --timeout-scale), i.e. before any study starts;
+      - "output": every output flag (type OUTPUT_FILE / OUTPUT_FOLDER in --help) with bad
+        targets, refused before any work (CPU-bounded on expensive commands), and with /dev/null
+        and a FIFO, which are written directly; a flag whose help says it writes a file but
+        is not declared as an output flag is itself a failure;
+      - "issue24": the measured cases of the issue.
 
 Each case runs in a fresh empty folder with a fixed time bound and must:
   * exit 2 (invalid input) or 0 (answered; a JSON answer must parse with no NaN/null
     numbers standing for a non-finite result), never 1, never a signal;
   * on exit 2: print nothing on stdout and name the flag or "file: /pointer" on stderr,
     and leave no file or folder behind;
-  * never leave a temporary file (".tmp.") or a staged folder (".stage.") behind.
+  * never leave a temporary file (".tmp.") or a staged folder (".stage.") behind;
+  * with a CPU bound: answer within it (user + sys time of the child process).
 
 Usage: run.py --wheelleg BIN --source SRC_DIR [--jobs N] [--timeout-scale F] [--list]
 """
@@ -31,6 +45,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 DEFAULT_TIMEOUT_S = 120  # per case; a hang is what this catches, not slowness
@@ -40,7 +55,7 @@ DEFAULT_TIMEOUT_S = 120  # per case; a hang is what this catches, not slowness
 
 class Case:
     def __init__(self, cid, args, expect="error", names=None, files=None, timeout=DEFAULT_TIMEOUT_S,
-                 kill=None):
+                 kill=None, cpu=None, fifo=None, static_failure=None):
         self.id = cid
         self.args = args            # list of str/bytes (bytes for non-UTF-8 arguments)
         self.expect = expect        # "error" (exit 2), "ok" (exit 0) or "either"
@@ -48,6 +63,9 @@ class Case:
         self.files = files or {}    # name -> bytes, written into the case folder first
         self.timeout = timeout
         self.kill = kill            # (signal, seconds): send the signal after that long
+        self.cpu = cpu              # seconds of CPU (user + sys of the child) the answer may take
+        self.fifo = fifo            # name of a FIFO to create in the case folder, read to EOF
+        self.static_failure = static_failure  # a failure found while generating the cases
 
 
 def flag_pattern(flag):
@@ -174,22 +192,38 @@ RANGE_TEXT = [" 250:300:25", "250:300:25 ", "nan:300:25", "250:inf:25", "250:300
               "1e999:2e999:1", "250 :300:25"]
 INPUT_PATHS = ["missing.json", ".", "/dev/zero", "empty.json", "notjson.json", "array.json",
                b"\xff\xfe.json"]
-OUTPUT_PATHS = ["nofolder/x.out", ".", "/dev/null", b"\xff.out", "existing_folder"]
+OUTPUT_PATHS = ["nofolder/x.out", ".", b"\xff.out", "existing_folder", "dangling.out", "empty.json/x.out"]
 OUTPUT_FOLDERS = ["/dev/null", b"\xff.out", "empty.json", "empty.json/sub"]  # --out: a folder, created if missing
 
 RANGE_FLAGS = {("rod-table", "--tread"), ("rod-table", "--riser"), ("rim-angle", "--rod")}
 INPUT_FLAGS = {"--robot", "--log", "--design", "--problem"}
-OUTPUT_FLAGS = {"--csv", "-o", "--output", "--out"}
+# Output flags are found by their type in --help (cli::add_output_file_option and
+# add_output_folder_option); a flag whose help says it writes but has neither type fails.
+OUTPUT_FILE_KIND, OUTPUT_FOLDER_KIND = "OUTPUT_FILE", "OUTPUT_FOLDER"
+WRITES = re.compile(r"\b(write|writes|written)\b", re.I)
+CPU_BOUND_S = 0.1  # issue 24: a malformed input fails within 100 ms of CPU
+DENORMALS = ["5e-324", "-5e-324", "0"]
 
 
-def parse_help(wheelleg, sub):
+def parse_help(wheelleg, sub, descriptions=None):
+    """(flag, type) of every option in `sub --help`; `descriptions`, when a dict, gets each
+    flag's help text."""
     out = subprocess.run([wheelleg] + sub.split() + ["--help"], capture_output=True, text=True,
                          timeout=60).stdout
     flags = []
+    current = None
     for line in out.splitlines():
         m = re.match(r"\s+(?:-\w,)?(--[a-z0-9-]+)(?:\s+([A-Z]{3,}\S*))?", line)
-        if not m or m.group(1) in ("--help", "--version"):
+        if not m:
+            if current and descriptions is not None and line.startswith(" " * 10):
+                descriptions[current] = descriptions.get(current, "") + " " + line.strip()
             continue
+        current = None
+        if m.group(1) in ("--help", "--version"):
+            continue
+        current = m.group(1)
+        if descriptions is not None:
+            descriptions[current] = line[m.end():].strip()
         flags.append((m.group(1), m.group(2) or ""))
     return flags
 
@@ -198,17 +232,56 @@ def rotate(values, start, count):
     return [values[(start + k) % len(values)] for k in range(min(count, len(values)))]
 
 
+# Flags that exclude one of the base invocation's: (subcommand, flag) -> the base to use.
+ALT_BASE = {
+    ("rim-angle", "--angle"): ["--json"],
+    ("export outline", "--rod"): ["--robot", "swhegpro", "--format", "svg", "-o", "outline.svg", "--json"],
+}
+# Numbers inside the range flags, for the denormal class: each position in turn.
+RANGE_DENORMAL = {
+    ("rod-table", "--tread"): "250:300:25", ("rod-table", "--riser"): "120:160:20", ("rim-angle", "--rod"): "100:130:1",
+    ("export mjcf", "--stair"): "300:160:1",
+}
+
+
+def denormal_cases(sub, flag, kind, base):
+    """Issue 24: the smallest positive double, its negative and 0, never exit 1."""
+    cases = []
+    key = "%s %s" % (sub, flag)
+    args = ALT_BASE.get((sub, flag), strip_flag(base, flag))
+    if kind.split(":")[0] in ("FLOAT", "INT", "UINT"):
+        for v in DENORMALS:
+            cases.append(Case("denormal %s=%s" % (key, v), sub.split() + args + [flag + "=" + v], "either", [r"--[a-z]"]))
+    elif (sub, flag) in RANGE_DENORMAL:
+        parts = RANGE_DENORMAL[(sub, flag)].split(":")
+        extra = (["--table"] if sub == "rim-angle" else []) + (["-o", "t.out"] if sub != "export mjcf" else [])
+        for i in range(len(parts)):
+            for v in DENORMALS:
+                text = ":".join(parts[:i] + [v] + parts[i + 1:])
+                cases.append(Case("denormal %s=%s" % (key, text), sub.split() + args + extra + [flag + "=" + text],
+                                  "either", [r"--[a-z]"]))
+    return cases
+
+
 def flag_cases(wheelleg):
     cases = []
     n_numeric = 0
     for sub in SUBCOMMANDS:
         base = BASE[sub]
         expensive = sub in EXPENSIVE
-        for flag, kind in parse_help(wheelleg, sub):
+        descriptions = {}
+        for flag, kind in parse_help(wheelleg, sub, descriptions):
             if flag == "--json" or not kind or kind.startswith("REQUIRED"):
                 continue  # a switch
             key = "%s %s" % (sub, flag)
             name = [flag_pattern(flag)]
+            cases += denormal_cases(sub, flag, kind, base)
+            is_output = OUTPUT_FILE_KIND in kind or OUTPUT_FOLDER_KIND in kind
+            if not is_output and flag not in INPUT_FLAGS and WRITES.search(descriptions.get(flag, "")):
+                # Its targets would not be checked before the work: declare it as an output flag.
+                cases.append(Case("output %s is declared as an output flag" % key, [], static_failure=(
+                    "its help says it writes (%r) but its type is %r, not OUTPUT_FILE or OUTPUT_FOLDER: add it with "
+                    "cli::add_output_file_option, so its target is checked before any work" % (descriptions[flag][:80], kind))))
             numeric = kind.split(":")[0] in ("FLOAT", "INT", "UINT")
             if numeric:
                 # A rotating share of the values per flag; over all flags every value is tried.
@@ -228,21 +301,15 @@ def flag_cases(wheelleg):
                                       sub.split() + strip_flag(base, flag) + table + [flag + "=" + v] +
                                       (["-o", "t.csv"] if sub == "rod-table" else []),
                                       "error", name))
-            elif flag == "--out":
+            elif OUTPUT_FOLDER_KIND in kind:
                 for v in OUTPUT_FOLDERS:
                     label = v.decode("latin-1") if isinstance(v, bytes) else v
                     names = name + ([file_pattern(v)] if isinstance(v, str) else [])
                     cases.append(Case("output %s=%r" % (key, label), sub.split() + strip_flag(base, flag) + [flag, v],
                                       "error", names))
-            elif (sub, flag) == ("simulate", "--log"):
-                continue  # an output of an expensive command: its folder cases are run's and rod-table's
-            elif flag in INPUT_FLAGS:
-                for v in INPUT_PATHS:
-                    label = v.decode("latin-1") if isinstance(v, bytes) else v
-                    names = name + ([file_pattern(v)] if isinstance(v, str) else [])
-                    cases.append(Case("input %s=%r" % (key, label), sub.split() + strip_flag(base, flag) + [flag, v],
-                                      "error", names))
-            elif flag in OUTPUT_FLAGS and not expensive:
+            elif OUTPUT_FILE_KIND in kind:
+                if expensive:
+                    continue  # an output of an expensive command: issue24_cases checks it before the work
                 # Without --json (gait --json prints a summary instead of writing the table);
                 # rim-angle writes files only as a table.
                 obase = [b for b in strip_flag(base, flag) if b != "--json"]
@@ -251,7 +318,17 @@ def flag_cases(wheelleg):
                 for v in OUTPUT_PATHS:
                     label = v.decode("latin-1") if isinstance(v, bytes) else v
                     names = name + ([file_pattern(v)] if isinstance(v, str) else [])
-                    cases.append(Case("output %s=%r" % (key, label), sub.split() + obase + [flag, v],
+                    cases.append(Case("output %s=%r" % (key, label), sub.split() + obase + [flag, v], "error", names))
+                # Non-regular targets are written directly (issue 24).
+                cases.append(Case("output %s=/dev/null (written directly)" % key, sub.split() + obase + [flag, "/dev/null"],
+                                  "ok"))
+                cases.append(Case("output %s=FIFO (written directly)" % key, sub.split() + obase + [flag, "f.fifo"],
+                                  "ok", fifo="f.fifo"))
+            elif flag in INPUT_FLAGS:
+                for v in INPUT_PATHS:
+                    label = v.decode("latin-1") if isinstance(v, bytes) else v
+                    names = name + ([file_pattern(v)] if isinstance(v, str) else [])
+                    cases.append(Case("input %s=%r" % (key, label), sub.split() + strip_flag(base, flag) + [flag, v],
                                       "error", names))
             elif not expensive:
                 # Other text flags (choices, names): junk must be refused.
@@ -368,6 +445,150 @@ def file_cases(src):
     return cases
 
 
+# ---------------------------------------------------------------- late validation (issue 24)
+
+def wrong_type(v):
+    """A value of the wrong type for any key: a string for a number or a flag, a number for a text."""
+    return 12345 if isinstance(v, str) else "x"
+
+
+# Deep semantic mistakes no type check catches: (problem file, pointer, value). "LAST" stands
+# for the last index of the list. Each must fail before the study starts.
+LATE_SEMANTIC = [
+    ("swhegpro3_sim.json", "/parameters/unstable_stair", "x"),  # the issue's 33 s example
+    ("swhegpro3_sim.json", "/parameters/stairs/LAST/paper_case", "x"),
+    ("swhegpro3_sim.json", "/parameters/stairs/LAST/riser_mm", 5),
+    ("swhegpro3_sim.json", "/parameters/stairs/LAST/id", "A1"),
+    ("swhegpro3_sim.json", "/parameters/shrink/stairs/LAST", "x"),
+    ("swhegpro3_sim.json", "/parameters/shrink/objectives/LAST", "x"),
+    ("swhegpro3_sim.json", "/parameters/kinematics/grid/riser_mm/LAST", 1e308),
+    ("swhegpro3_sim.json", "/parameters/wheelbase/sweep_mm/LAST", 1e308),
+    ("swhegpro3_sim.json", "/parameters/wheelbase/tread_mm", 5),
+    ("swhegpro3_sim.json", "/parameters/speed_rad_s", 1e-9),
+    ("swhegpro3_climb.json", "/parameters/shrink/LAST", "x"),
+    ("swhegpro3_climb.json", "/parameters/unstable/LAST", "x"),
+    ("swhegpro3_climb.json", "/parameters/stairs/LAST/tread_mm", 1e308),
+    ("swhegpro3_climb.json", "/parameters/ranges/C/riser_mm/0", 5),
+    ("swhegpro3_rod_length.json", "/parameters/stairs/LAST/tread_mm", 1e308),
+    ("swhegpro3_rod_length.json", "/parameters/stairs/LAST/riser_mm", 1e308),
+    ("swhegpro3_rod_length.json", "/parameters/type_range_step_mm", 0.01),
+    ("swhegpro3_wheelbase.json", "/parameters/check_stairs/LAST/riser_mm", 1e308),
+    ("swhegpro3_wheelbase.json", "/parameters/check_stairs/LAST/id", "A1"),
+    ("swhegpro3_wheelbase.json", "/parameters/tread_mm", 1),
+    ("swhegpro3_max_step.json", "/parameters/resolution_mm", 1e-9),
+    ("stair_taxonomy.json", "/parameters/stairs/LAST/tread_mm", 1e308),
+    ("swhegpro_energy.json", "/parameters/runs/LAST/velocity_m_s", 1e-320),
+    ("swhegpro_drive.json", "/parameters/commands/LAST/omega_rad_s", 1e-320),
+    ("swhegpro_gaits.json", "/parameters/gaits/LAST/side_offset_cycles", 2),
+    ("swhegpro_rim.json", "/parameters/tradeoff/max_radius_mm/step", 1e-9),
+    ("swhegpro_rim.json", "/parameters/tradeoff/seeds/LAST", -1),
+    ("swhegpro_rim_mapping.json", "/parameters/hub_height_samples", 1000000000),
+    ("swhegpro3_design_spokes.json", "/parameters/pareto/metric", "x"),
+    ("swhegpro3_design_spokes.json", "/parameters/population/population", "x"),
+    ("swhegpro3_design_spokes.json", "/parameters/variables/LAST/pointer", "/wheel_linkage/nope_mm"),
+    ("swhegpro3_design_wheelbase.json", "/parameters/constraints/LAST/metric", "x"),
+    ("swhegpro3_design_wheelbase.json", "/parameters/variables/LAST/unit", "deg"),
+    ("swhegpro_design_rim.json", "/parameters/rim/limits/transmission_max_deg/value", 1e308),
+    ("swhegpro_design_rim.json", "/parameters/solver/seeds/LAST", -5),
+]
+
+
+def resolve_last(doc, ptr):
+    parts = ptr.split("/")[1:]
+    node, out = doc, []
+    for p in parts:
+        if p == "LAST":
+            p = str(len(node) - 1)
+        out.append(p)
+        if isinstance(node, list):
+            node = node[int(p)]
+        elif isinstance(node, dict) and p in node:
+            node = node[p]
+    return "/" + "/".join(out)
+
+
+def late_cases(src):
+    """Every value of every built-in problem with the wrong type, and LATE_SEMANTIC: exit 2
+    naming the file and pointer within CPU_BOUND_S of CPU, before the study starts."""
+    cases = []
+    pdir = os.path.join(src, "problems")
+    for fn in sorted(os.listdir(pdir)):
+        doc = json.load(open(os.path.join(pdir, fn)))
+        commands = [["run", "P.json", "--out", "out"]]
+        if doc.get("study") == "design":
+            commands.append(["optimize", "P.json", "--out", "out"])
+        mutations = [(ptr, wrong_type(v)) for ptr, v in leaves(doc)]
+        if "compare_with_paper" not in doc:
+            mutations.append(("/compare_with_paper", "x"))
+        mutations += [(resolve_last(doc, ptr), v) for f, ptr, v in LATE_SEMANTIC if f == fn]
+        for ptr, v in mutations:
+            for cmd in commands:
+                cases.append(Case("late %s %s %s=%s" % (cmd[0], fn, ptr, json.dumps(v)), cmd, "error",
+                                  [re.escape("P.json: " + ptr)], files={"P.json": mutate(doc, ptr, ("v", v))},
+                                  cpu=CPU_BOUND_S))
+    return cases
+
+
+def issue24_cases():
+    c = []
+    add = lambda cid, args, expect="error", names=(), **kw: c.append(Case("issue24 " + cid, args, expect, list(names), **kw))
+    # Exit 1 on invalid input, now exit 2 naming the flag or the file and line.
+    add("drive --omega=1e-320", ["drive", "--v", "0.3", "--omega=1e-320", "--json"], "error", [flag_pattern("--omega")])
+    add("drive --omega=-1e-320", ["drive", "--v", "0.3", "--omega=-1e-320"], "error", [flag_pattern("--omega")])
+    for extra in ([], ["--json"]):
+        add("gait --stance-s=1e-320 %s" % " ".join(extra),
+            ["gait", "--period-s", "1", "--stance-s=1e-320", "--theta-s-deg", "-30", "--theta-f-deg", "30"] + extra,
+            "error", [flag_pattern("--stance-s")])
+    add("gait flight 1e-6 s", ["gait", "--period-s", "1", "--stance-s=0.999999", "--theta-s-deg", "-30", "--theta-f-deg", "30",
+                                "--json"], "error", [flag_pattern("--stance-s")])
+    good = imu_log().decode().split("\n")
+    for column, row in [("yaw", "1.0,1e308,0.05,0.03"), ("pitch", "1.0,0.01,1e308,0.03"), ("roll", "1.0,0.01,0.05,-1e308"),
+                        ("cost", "1e308,0.01,0.05,0.03"), ("pitch 1e20", "1.0,0.01,1e20,0.03")]:
+        lines = list(good)
+        lines[100] = row
+        add("smoothness huge %s cell" % column, ["smoothness", "--log", "L.csv", "--json"], "error",
+            [re.escape("L.csv: line 101: column '%s'" % column.split()[0])], files={"L.csv": "\n".join(lines).encode()})
+    # Slow but bounded: a 1 mm stair is refused at once (a physical minimum, with the reason).
+    add("climb --tread 1 --riser 1 --steps 1000", ["climb", "--tread", "1", "--riser", "1", "--steps", "1000"], "error",
+        [flag_pattern("--tread") + ".*spoke"], cpu=CPU_BOUND_S)
+    add("climb --tread 300 --riser 5", ["climb", "--tread", "300", "--riser", "5"], "error", [flag_pattern("--riser")])
+    add("rod-table LO below 10 mm", ["rod-table", "--tread", "1:300:1", "--riser", "120:160:20", "--no-climb"], "error",
+        [flag_pattern("--tread")])
+    add("simulate --riser=5e-324", ["simulate", "--tread", "300", "--riser=5e-324", "--steps", "1"], "error", [flag_pattern("--riser")])
+    add("simulate --speed=0.01", ["simulate", "--tread", "300", "--riser", "160", "--steps", "1", "--speed=0.01"], "error",
+        [flag_pattern("--speed") + ".*stall"], cpu=CPU_BOUND_S * 3)
+    add("export mjcf --stair 1:1:3", ["export", "mjcf", "--stair", "1:1:3", "-o", "m.xml"], "error", [flag_pattern("--stair")])
+    # Non-regular targets are written directly: rod-table to /dev/null (with the climb verdicts).
+    add("rod-table -o /dev/null", ["rod-table", "--tread", "250:300:25", "--riser", "120:160:20", "-o", "/dev/null"], "ok")
+    add("rod-table -o FIFO", ["rod-table", "--tread", "250:300:25", "--riser", "120:160:20", "-o", "f.fifo"], "ok", fifo="f.fifo")
+    add("run --out /dev/null says how", ["run", "stair_taxonomy", "--out", "/dev/null"], "error", ["--out.*mktemp -d"])
+    # Every output target is checked before the first computation (each of these would
+    # compute for seconds to minutes first): a bounded CPU time proves it.
+    early = [
+        (["rod-table", "--tread", "10:1009:1", "--riser", "10:1009:1", "--no-climb", "-o", "nofolder/x.csv"], "--output"),
+        (["rod-table", "--tread", "250:300:1", "--riser", "120:160:1", "-o", "existing_folder"], "--output"),
+        (["rod-table", "--tread", "250:300:1", "--riser", "120:160:1", "-o", "x.csv"], "x.csv.meta.json"),
+        (["wheelbase", "--tread", "300", "--riser", "160", "--csv", "."], "--csv"),
+        (["simulate", "--tread", "300", "--riser", "160", "--log", "nofolder/log.csv"], "--log"),
+        (["rim", "tradeoff", "--csv", "existing_folder"], "--csv"),
+        (["climb", "--tread", "300", "--riser", "160", "--steps", "1000", "--csv", "dangling.out"], "--csv"),
+        (["export", "mjcf", "-o", "existing_folder"], "--output"),
+        (["export", "outline", "--format", "dxf", "-o", "nofolder/o.dxf"], "--output"),
+        (["gait", "--period-s", "3600", "--stance-s", "1800", "--theta-s-deg", "-30", "--theta-f-deg", "30", "--rate-hz", "270",
+          "-o", "nofolder/g.csv"], "--output"),
+        (["rim-angle", "--table", "--rod", "100:130:0.001", "-o", "nofolder/r.csv"], "--output"),
+        (["run", "swhegpro3_sim", "--out", "empty.json"], "--out"),
+        (["run", "swhegpro3_sim", "--out", "empty.json/sub"], "--out"),
+        (["reproduce", "--out", "/dev/null"], "--out"),
+        (["optimize", "swhegpro3_design_spokes", "--out", "/dev/null"], "--out"),
+    ]
+    for args, name in early:
+        files = {"x.csv.meta.json": None} if name == "x.csv.meta.json" else {}
+        add("output checked before work: %s" % " ".join(args), args, "error", [re.escape(name)], cpu=CPU_BOUND_S,
+            files=files)
+    return c
+
+
 def imu_log(rows=400, fmt=lambda i, y, p, r: "%.6f,%.6f,%.6f,%.6f" % (1000 * (p * p + r * r), y, p, r)):
     lines = ["cost,yaw,pitch,roll"]
     for i in range(rows):
@@ -455,33 +676,71 @@ def issue_cases():
 # ---------------------------------------------------------------- running
 
 
+def wait_child(proc, timeout, kill=None):
+    """Waits for `proc` (stdout/stderr go to files) and returns (exit code, CPU seconds), the CPU
+    time being the child's own user + sys from wait4; None on timeout (the child is killed).
+    `kill` = (signal, seconds): sent once after that long."""
+    t0 = time.monotonic()
+    sent = False
+    while True:
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        if pid == proc.pid:
+            proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
+            return proc.returncode, usage.ru_utime + usage.ru_stime
+        elapsed = time.monotonic() - t0
+        if kill and not sent and elapsed >= kill[1]:
+            proc.send_signal(kill[0])
+            sent = True
+        if elapsed > timeout:
+            proc.kill()
+            os.wait4(proc.pid, 0)
+            proc.returncode = -9
+            return None
+        time.sleep(0.005)
+
+
+def fifo_reader(path, sink):
+    """Reads the FIFO at `path` to EOF into sink (a list), as a consumer such as `cat` would."""
+    with open(path, "rb") as f:
+        sink.append(f.read())
+
+
 def run_case(case, wheelleg, scale):
+    if case.static_failure:
+        return case.static_failure
     work = tempfile.mkdtemp(prefix="badinput-")
+    io_dir = tempfile.mkdtemp(prefix="badinput-io-")
+    reader = None
     try:
         for name, data in case.files.items():
+            if data is None:  # a folder where a file is expected
+                os.mkdir(os.path.join(work, name))
+                continue
             with open(os.path.join(work, name), "wb") as f:
                 f.write(data)
         os.mkdir(os.path.join(work, "existing_folder"))
+        os.symlink("no_such_folder/x.out", os.path.join(work, "dangling.out"))
+        if case.fifo:
+            os.mkfifo(os.path.join(work, case.fifo))
+            got = []
+            reader = threading.Thread(target=fifo_reader, args=(os.path.join(work, case.fifo), got), daemon=True)
+            reader.start()
         before = snapshot(work)
         argv = [os.fsencode(wheelleg)] + [a if isinstance(a, bytes) else a.encode() for a in case.args]
-        t0 = time.monotonic()
         timeout = case.timeout * scale
-        proc = subprocess.Popen(argv, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                stdin=subprocess.DEVNULL)
-        try:
-            if case.kill:
-                try:
-                    out, err = proc.communicate(timeout=case.kill[1] * scale)
-                except subprocess.TimeoutExpired:
-                    proc.send_signal(case.kill[0])
-                    out, err = proc.communicate(timeout=timeout)
-            else:
-                out, err = proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.communicate()
+        with open(os.path.join(io_dir, "out"), "wb") as fo, open(os.path.join(io_dir, "err"), "wb") as fe:
+            proc = subprocess.Popen(argv, cwd=work, stdout=fo, stderr=fe, stdin=subprocess.DEVNULL)
+            done = wait_child(proc, timeout, case.kill and (case.kill[0], case.kill[1] * scale))
+        if case.fifo:
+            # A command that never opened the FIFO leaves the reader blocked: open it to end it.
+            if reader.is_alive():
+                os.close(os.open(os.path.join(work, case.fifo), os.O_WRONLY | os.O_NONBLOCK))
+            reader.join(10)
+        if done is None:
             return "no answer within %.0f s" % timeout
-        rc = proc.returncode
+        rc, cpu = done
+        out = open(os.path.join(io_dir, "out"), "rb").read()
+        err = open(os.path.join(io_dir, "err"), "rb").read()
         after = snapshot(work)
         created = sorted(after - before)
         stray = [p for p in created if ".tmp." in p or ".stage." in p]
@@ -500,6 +759,9 @@ def run_case(case, wheelleg, scale):
             return "exit %d: %s" % (rc, err_text[:400])
         if stray:
             return "left temporary paths %s" % stray
+        if case.cpu is not None and cpu > case.cpu * scale:
+            return "answered (exit %d) after %.3f s of CPU, more than the bound of %.3f s: %s" % (
+                rc, cpu, case.cpu * scale, err_text[:200])
         if rc == 2:
             if case.expect == "ok":
                 return "exit 2 on valid input: %s" % err_text[:300]
@@ -513,6 +775,8 @@ def run_case(case, wheelleg, scale):
         # rc == 0
         if case.expect == "error":
             return "accepted (exit 0) but must be refused; stdout %r" % out[:200]
+        if case.fifo and not (got and got[0]):
+            return "exit 0 but nothing was written to the FIFO"
         if b"--json" in [a if isinstance(a, bytes) else a.encode() for a in case.args]:
             try:
                 json.loads(out.decode("utf-8"), parse_constant=lambda s: (_ for _ in ()).throw(ValueError(s)))
@@ -521,6 +785,7 @@ def run_case(case, wheelleg, scale):
         return None
     finally:
         shutil.rmtree(work, ignore_errors=True)
+        shutil.rmtree(io_dir, ignore_errors=True)
 
 
 def snapshot(root):
@@ -533,7 +798,7 @@ def snapshot(root):
 
 def kill_cases():
     cases = []
-    big = ["rod-table", "--tread", "1:1000:1", "--riser", "1:1000:1", "--no-climb", "-o", "big.csv"]
+    big = ["rod-table", "--tread", "10:1009:1", "--riser", "10:999:1", "--no-climb", "-o", "big.csv"]
     for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
         cases.append(Case("kill rod-table -o mid-write by %s" % signal.Signals(sig).name, big, "either", kill=(sig, 1.0)))
     cases.append(Case("kill run --out mid-study by SIGTERM", ["run", "swhegpro3_wheelbase", "--out", "out"], "either",
@@ -563,6 +828,7 @@ def main():
         elif c.id.endswith("robot Infinity"):
             c.files["R.json"] = mutate(robot3, "/specifications/body_width_mm", ("i", (RAW, "Infinity")))
     cases += kill_cases() + file_cases(a.source) + imu_cases() + flag_cases(a.wheelleg)
+    cases += late_cases(a.source) + issue24_cases()
     log = imu_log()
     design = b'{"centre_rod_mm": 55, "rod_base_x_mm": 98.4, "rod_base_y_mm": -21.5, "open_angle_deg": 17}'
     for c in cases:  # inputs the base invocations and the path cases refer to

@@ -82,7 +82,7 @@ expect_exit 2 "unknown.json: /specifications/colour: unknown key" max-load --rob
 expect_exit 2 "missing.json: /drive_train: missing required key \"push_rod_force_n\"" max-load --robot "$E2E_TMP/missing.json"
 expect_exit 2 "nonint.json: /specifications/drive_motor_count: expected an integer" max-load --robot "$E2E_TMP/nonint.json"
 expect_exit 2 "problem_bad.json: /study: expected a known study type" run "$E2E_TMP/problem_bad.json"
-expect_exit 2 "problem_param.json: /parameters/stairs/0/tread_mm: expected a positive number" run "$E2E_TMP/problem_param.json"
+expect_exit 2 "problem_param.json: /parameters/stairs/0/tread_mm: expected a stair tread in \[10, 2000\] mm \(at least 10 mm: .*spoke" run "$E2E_TMP/problem_param.json"
 expect_exit 2 "no-such-problem" run no-such-problem
 
 # A failed write leaves no file behind and reports the path.

@@ -56,17 +56,17 @@ expect_true "rim-angle text has at most 2 decimals in deg" bash -c "! grep -qE '
 # Issue 9: every number from a flag inside a documented physical range, every loop bounded
 # up front (exit 2 naming the limit, fast).
 expect_exit 2 '^wheelleg: --max: expected a wheelbase in \(0, 3000\] mm, got 1e5' wheelbase --tread 300 --riser 160 --max=1e5
-expect_exit 2 '^wheelleg: --tread: expected a stair tread in \(0, 2000\] mm, got 1e5' wheelbase --tread=1e5 --riser 160
-expect_exit 2 '^wheelleg: --tread: expected a stair tread in \(0, 2000\] mm, got 1e5' climb --tread=1e5 --riser 160 --csv c.csv
+expect_exit 2 '^wheelleg: --tread: expected a stair tread in \[10, 2000\] mm, got 1e5' wheelbase --tread=1e5 --riser 160
+expect_exit 2 '^wheelleg: --tread: expected a stair tread in \[10, 2000\] mm, got 1e5' climb --tread=1e5 --riser 160 --csv c.csv
 expect_true "no CSV from a refused climb" test ! -e c.csv
-expect_exit 2 '^wheelleg: --tread: 1:10000:1 has 1e\+04 points|--tread: every value must be at most 2000' rod-table --tread 1:10000:1 --riser 1:10000:1
-expect_exit 2 'limit of 1e6' rod-table --tread 1:2000:1 --riser 1:1000:1 --no-climb
+expect_exit 2 '^wheelleg: --tread: 10:10009:1 has 1e\+04 points|--tread: every value must be at most 2000' rod-table --tread 10:10009:1 --riser 10:10009:1
+expect_exit 2 'limit of 1e6' rod-table --tread 10:2000:1 --riser 10:1000:1 --no-climb
 expect_exit 2 'climb verdicts are limited to 20000 cells' rod-table --tread 100:1000:1 --riser 100:200:1
 expect_exit 2 '^wheelleg: --rod: 100:130:1e-9 has .* points, more than the limit of 100000' rim-angle --table --rod 100:130:1e-9
 expect_exit 2 'more than the limit of 20000' wheelbase --tread 300 --riser 160 --min 450 --max 2900 --step 0.01
 expect_exit 2 '^wheelleg: --rate-hz: one period must hold between 2 and 1000000 samples' gait --gait tripod --mode swheg --period-s 100 --stance-s 60 --theta-s-deg -30 --theta-f-deg 30 --rate-hz 90000
 expect_exit 2 '^wheelleg: --steps: expected a whole number from 1 to 1000' climb --tread 300 --riser 160 --steps 5000
-expect_exit 2 '^wheelleg: --riser: expected a stair riser in \(0, 1000\] mm' rod-length --tread 300 --riser 5000
+expect_exit 2 '^wheelleg: --riser: expected a stair riser in \[10, 1000\] mm' rod-length --tread 300 --riser 5000
 expect_exit 2 '^wheelleg: --mass: expected a mass in \[0.001, 10000\] kg' specific-resistance --power 30 --velocity 0.3 --mass 1e9
 expect_exit 2 '^wheelleg: --angle: expected an angle in \[-360, 360\] deg' rim-angle --angle 1e9
 
