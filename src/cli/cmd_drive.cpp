@@ -54,7 +54,7 @@ void setup_drive(CLI::App& app) {
   auto* sub = app.add_subcommand("drive", "Wheeled-mode joint speeds and turning radius (differential drive)");
   add_robot_option(*sub, opt->robot, "swhegpro");
   sub->add_option("--v", opt->v_m_s, "Forward speed, m/s")->required()->check(number_in("a speed", -100, 100, "m/s", true));
-  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s")->required()->check(zero_or_magnitude_in("a yaw rate", kMinYawRate_rad_s, 1000, "rad/s",
+  sub->add_option("--omega", opt->omega_rad_s, "Yaw rate, rad/s: 0 drives straight; a turn is at least 1e-6 rad/s (the turning radius divides by it)")->required()->check(zero_or_magnitude_in("a yaw rate", kMinYawRate_rad_s, 1000, "rad/s",
                                     "a slower turn is straight driving: the wheel speeds would differ by under 1e-7 m/s, "
                                     "which no encoder resolves, and the turning radius would pass 100,000 km; give 0"));
   add_json_flag(*sub, opt->json);

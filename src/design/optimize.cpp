@@ -603,6 +603,9 @@ RunOutput merge_partials(const std::vector<std::pair<std::string, nlohmann::json
     n.at("shards").integer_in(1, kMaxShards);
     n.at("pareto_points").integer_in(0, kMaxParetoPoints);
     n.at("results").require_array();
+    // Every key the merge reads, typed before any is compared or used.
+    for (const char* k : {"problem_sha256", "problem_file", "problem_base_dir"}) (void)n.at(k).string();
+    n.at("problem").require_object();
     for (const char* k : {"problem_sha256", "mode"})
       if (str(d, k) != str(first, k)) n.at(k).fail("differs from " + file0 + " (partials of different runs)");
     if (d.at("shards") != first.at("shards") || d.at("pareto_points") != first.at("pareto_points"))
