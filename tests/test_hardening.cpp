@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "harness.hpp"  // fuzz/
+#include "test_support.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/attitude_log.hpp"
@@ -31,32 +32,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-// A fresh empty folder, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "wheelleg-hardening-XXXXXX").string();
-    path = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for (auto it = fs::recursive_directory_iterator(path); it != fs::recursive_directory_iterator(); ++it) ++n;
-    return n;
-  }
-};
+using test_support::input_error;
+using test_support::TempDir;
 
 std::string robot_text(const std::string& name) {
   return std::string(builtin_file_or_throw("data/robots/" + name + ".json"));
