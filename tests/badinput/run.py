@@ -514,14 +514,15 @@ def late_cases(src):
     pdir = os.path.join(src, "problems")
     for fn in sorted(os.listdir(pdir)):
         doc = json.load(open(os.path.join(pdir, fn)))
-        commands = [["run", "P.json", "--out", "out"]]
-        if doc.get("study") == "design":
-            commands.append(["optimize", "P.json", "--out", "out"])
-        mutations = [(ptr, wrong_type(v)) for ptr, v in leaves(doc)]
+        run = ["run", "P.json", "--out", "out"]
+        # `optimize` reads design problems through the same parser: its own cases are the
+        # semantic ones and the root keys (it has its own root reader).
+        optimize = [["optimize", "P.json", "--out", "out"]] if doc.get("study") == "design" else []
+        mutations = [(ptr, wrong_type(v), [run] + (optimize if ptr.count("/") == 1 else [])) for ptr, v in leaves(doc)]
         if "compare_with_paper" not in doc:
-            mutations.append(("/compare_with_paper", "x"))
-        mutations += [(resolve_last(doc, ptr), v) for f, ptr, v in LATE_SEMANTIC if f == fn]
-        for ptr, v in mutations:
+            mutations.append(("/compare_with_paper", "x", [run] + optimize))
+        mutations += [(resolve_last(doc, ptr), v, [run] + optimize) for f, ptr, v in LATE_SEMANTIC if f == fn]
+        for ptr, v, commands in mutations:
             for cmd in commands:
                 cases.append(Case("late %s %s %s=%s" % (cmd[0], fn, ptr, json.dumps(v)), cmd, "error",
                                   [re.escape("P.json: " + ptr)], files={"P.json": mutate(doc, ptr, ("v", v))},
