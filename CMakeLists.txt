@@ -88,6 +88,11 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_design_wheelbase.json
   problems/swhegpro3_design_spokes.json
   problems/swhegpro_design_rim.json
+  # The replay pages' script and style (issue 23), inlined into every page.
+  src/io/replay/replay.css
+  src/io/replay/replay_core.js
+  src/io/replay/replay_2d.js
+  src/io/replay/replay_3d.js
 )
 set(WHEELLEG_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
 set(WHEELLEG_DATA_ABS "")
@@ -157,6 +162,9 @@ add_library(wheelleg
   src/studies/outlines.cpp
   src/io/gnuplot.cpp
   src/studies/figures.cpp
+  src/io/replay_writer.cpp
+  src/studies/replays.cpp
+  src/sim/recording.cpp
   src/design/population.cpp
   src/design/problem.cpp
   src/design/optimize.cpp
