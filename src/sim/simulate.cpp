@@ -181,6 +181,10 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
       r.body_z_mm.push_back(bz);
       r.front_wheel_angle_rad.push_back(d->qpos[wheel_qadr[0]]);
       r.time_s = static_cast<double>(step) * dt;
+      if (req.record) {
+        if (!r.recording) r.recording = start_recording(m, d);
+        record_sample(*r.recording, m, d, r.time_s);
+      }
       body_x_max = std::max(body_x_max, bx);
       double rear_x = INFINITY, rear_z = INFINITY;
       for (std::size_t i = 0; i < nw; ++i) {
@@ -191,6 +195,7 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
       for (int k = 1; k <= steps; ++k)
         if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;
       r.steps_climbed = std::max(r.steps_climbed, climbed);
+      r.steps_climbed_series.push_back(r.steps_climbed);
       const std::size_t n = r.attitude.size();
       if (req.progress)
         req.progress(n - 1, samples_total, std::to_string(r.steps_climbed) + " of " + std::to_string(steps) + " steps climbed");

@@ -30,6 +30,7 @@
 #include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/sim/mjcf_export.hpp"
+#include "wheelleg/sim/recording.hpp"
 
 namespace wheelleg::sim {
 
@@ -47,6 +48,7 @@ struct SimRequest {
   std::optional<double> speed_rad_s;      ///< commanded wheel speed; default dynamics.default_wheel_speed_rad_s
   std::optional<double> duration_s;       ///< default kDefaultDuration_s, at most kMaxDuration_s
   ProgressFn progress;                    ///< simulated time in 100 Hz samples of the duration; never changes the result
+  bool record = false;                    ///< also record the solids and every body's pose per sample (a replay)
 };
 
 struct WheelStats {
@@ -69,6 +71,7 @@ struct SimResult {
   std::vector<AttitudeSample> attitude;   ///< 100 Hz from t = 0
   std::vector<double> body_x_mm, body_z_mm;  ///< body frame origin (hub-line midpoint), per sample
   std::vector<double> front_wheel_angle_rad; ///< first module's hinge angle, per sample
+  std::vector<int> steps_climbed_series;  ///< steps_climbed as it stood at each sample
   /// Hub centre of each module (layout.wheel_names order) per sample: world (x, z), mm,
   /// i.e. the kinematic model's planar frame once x is taken from the first riser.
   std::vector<std::vector<planar::Vec2>> hub_path_mm;
@@ -78,6 +81,7 @@ struct SimResult {
   int mujoco_warnings = 0;                ///< MuJoCo warning count (0 expected)
   double slope_rad = 0;                   ///< stair slope atan(H / L)
   MjcfLayout layout;
+  std::optional<SimRecording> recording;  ///< with SimRequest::record: solids and poses at each sample
 };
 
 /// Runs the simulation. InputError naming the flag for invalid or unreachable settings:
