@@ -154,37 +154,90 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
   return j;
 }
 
-std::string climb_csv(const ClimbResult& c, std::optional<double> wheelbase_mm) {
-  std::ostringstream os;
-  os << "wheel_angle_deg,hub_x_mm,hub_y_mm,contact_x_mm,contact_y_mm,contact_kind,contact_spoke,contact_step";
-  const bool friction = c.contact_model == ContactModel::Friction;
-  if (friction) os << ",motion";
-  std::vector<std::optional<BodySample>> rear;
+io::ReplayTable climb_table(const ClimbResult& c, std::optional<double> wheelbase_mm) {
+  io::ReplayTable t;
+  const std::size_t n = c.samples.size();
+  auto number = [&](const char* name, const char* label, const char* unit, int decimals) -> std::vector<std::optional<double>>& {
+    auto& col = t.add_number(name, label, unit, decimals);
+    col.numbers.reserve(n);
+    return col.numbers;
+  };
+  auto& phi = number("wheel_angle_deg", "wheel angle", "deg", 6);
+  auto& hx = number("hub_x_mm", "front hub x", "mm", 6);
+  auto& hy = number("hub_y_mm", "front hub y", "mm", 6);
+  auto& cx = number("contact_x_mm", "contact x", "mm", 6);
+  auto& cy = number("contact_y_mm", "contact y", "mm", 6);
+  auto& kind = t.add_label("contact_kind", "contact").labels;
+  auto& spoke = number("contact_spoke", "spoke in contact", "", 0);
+  auto& step = number("contact_step", "stair step in contact", "", 0);
+  for (const auto& s : c.samples) {
+    phi.push_back(rad_to_deg(s.phi_rad));
+    hx.push_back(s.hub.x);
+    hy.push_back(s.hub.y);
+    cx.push_back(s.contact.x);
+    cy.push_back(s.contact.y);
+    kind.push_back(s.info.kind());
+    spoke.push_back(s.info.spoke);
+    step.push_back(s.info.step);
+  }
+  if (c.contact_model == ContactModel::Friction) {
+    auto& motion = t.add_label("motion", "motion").labels;
+    for (const auto& s : c.samples) motion.push_back(to_string(s.motion));
+  }
   if (wheelbase_mm) {
-    os << ",rear_wheel_angle_deg,rear_hub_x_mm,rear_hub_y_mm,body_pitch_deg,phase_difference_deg,cost_J_deg";
-    rear = climb_two_wheel(c, *wheelbase_mm);
-  }
-  os << "\n";
-  for (std::size_t i = 0; i < c.samples.size(); ++i) {
-    const auto& s = c.samples[i];
-    os << num(rad_to_deg(s.phi_rad)) << ',' << num(s.hub.x) << ',' << num(s.hub.y) << ','
-       << num(s.contact.x) << ',' << num(s.contact.y) << ',' << s.info.kind() << ','
-       << s.info.spoke << ',' << s.info.step;
-    if (friction) os << ',' << to_string(s.motion);
-    if (wheelbase_mm) {
-      if (rear[i]) {
-        const auto& b = *rear[i];
-        os << ',' << num(rad_to_deg(b.rear_phi_rad)) << ',' << num(b.rear_hub.x) << ','
-           << num(b.rear_hub.y) << ',' << num(rad_to_deg(b.pitch_rad)) << ','
-           << num(rad_to_deg(b.front_phi_rad - b.rear_phi_rad)) << ','
-           << num(rad_to_deg(std::fabs(b.pitch_rad)));
-      } else {
-        os << ",,,,,,";
-      }
+    const std::vector<std::optional<BodySample>> rear = climb_two_wheel(c, *wheelbase_mm);
+    auto& ra = number("rear_wheel_angle_deg", "rear wheel angle", "deg", 6);
+    auto& rx = number("rear_hub_x_mm", "rear hub x", "mm", 6);
+    auto& ry = number("rear_hub_y_mm", "rear hub y", "mm", 6);
+    auto& pitch = number("body_pitch_deg", "body pitch", "deg", 6);
+    auto& phase = number("phase_difference_deg", "phase difference", "deg", 6);
+    auto& cost = number("cost_J_deg", "cost J", "deg", 6);
+    for (const auto& b : rear) {
+      auto cell = [&](double v) { return b ? std::optional<double>(v) : std::nullopt; };
+      ra.push_back(cell(b ? rad_to_deg(b->rear_phi_rad) : 0));
+      rx.push_back(cell(b ? b->rear_hub.x : 0));
+      ry.push_back(cell(b ? b->rear_hub.y : 0));
+      pitch.push_back(cell(b ? rad_to_deg(b->pitch_rad) : 0));
+      phase.push_back(cell(b ? rad_to_deg(b->front_phi_rad - b->rear_phi_rad) : 0));
+      cost.push_back(cell(b ? rad_to_deg(std::fabs(b->pitch_rad)) : 0));
     }
-    os << "\n";
   }
-  return os.str();
+  return t;
+}
+
+std::string climb_csv(const ClimbResult& c, std::optional<double> wheelbase_mm) {
+  return io::replay_table_csv(climb_table(c, wheelbase_mm));
+}
+
+ContactPhase contact_phase(const ClimbSample& s) {
+  if (s.info.stair_part == StairPart::Riser) return ContactPhase::RiserContact;
+  switch (s.motion) {
+    case MotionKind::Pivot:
+    case MotionKind::Roll: return ContactPhase::Stick;
+    case MotionKind::DoubleSlide: return ContactPhase::Slide;
+    case MotionKind::Drop: return ContactPhase::Drop;
+  }
+  return ContactPhase::Stick;
+}
+
+const char* contact_phase_colour(ContactPhase p) {
+  switch (p) {
+    case ContactPhase::Stick: return "#2ca02c";
+    case ContactPhase::Slide: return "#ff7f0e";
+    case ContactPhase::Drop: return "#d62728";
+    case ContactPhase::RiserContact: return "#1f77b4";
+  }
+  return "#000000";
+}
+
+std::string to_string(ContactPhase p) {
+  switch (p) {
+    case ContactPhase::Stick: return "stick";
+    case ContactPhase::Slide: return "slide";
+    case ContactPhase::Drop: return "drop";
+    case ContactPhase::RiserContact: return "riser contact";
+  }
+  return "stick";
 }
 
 std::string sweep_csv(const WheelbaseStudy& s) {

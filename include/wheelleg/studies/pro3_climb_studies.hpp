@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wheelleg/io/replay_writer.hpp"
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
@@ -38,9 +39,25 @@ struct WheelbaseRequest {
 nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
                                 WheelbaseStudy* study = nullptr, ClimbResult* climb = nullptr);
 
-/// Trajectory CSV, one row per output step; with a wheelbase also the rear hub, the body
-/// pitch, the phase difference and the cost J.
+/// The trajectory table, one row per output step (the columns of `climb --csv`,
+/// docs/formats.md), at the CSV's precision (6 decimals); with a wheelbase also the rear
+/// hub, the body pitch, the phase difference and the cost J (empty before the rear wheel has
+/// a sample). The one home of these columns: climb_csv() prints it, the climb replay
+/// (studies/replays.hpp) shows it.
+io::ReplayTable climb_table(const ClimbResult& climb, std::optional<double> wheelbase_mm);
+
+/// Trajectory CSV: climb_table() as CSV.
 std::string climb_csv(const ClimbResult& climb, std::optional<double> wheelbase_mm);
+
+/// A sample's contact phase for people, figures and replays: "riser contact" (the contact
+/// is on a riser face), else by the motion: "stick" (pivot or roll), "slide" (double
+/// slide) or "drop".
+enum class ContactPhase { Stick, Slide, Drop, RiserContact };
+ContactPhase contact_phase(const ClimbSample& s);
+std::string to_string(ContactPhase p);
+/// The colour of each phase in figures and replays ("#2ca02c" stick, "#ff7f0e" slide,
+/// "#d62728" drop, "#1f77b4" riser contact).
+const char* contact_phase_colour(ContactPhase p);
 
 /// Sweep CSV: wheelbase_mm, rmse_mm, pitch_rmse_deg, cost_mean_deviation_deg, cost_gap_deg.
 std::string sweep_csv(const WheelbaseStudy& study);
