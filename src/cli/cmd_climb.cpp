@@ -1,5 +1,5 @@
 // wheelleg climb --tread MM --riser MM [--extension MM] [--wheelbase MM] [--steps N]
-//                [--robot R] --csv FILE [--json]
+//                [--robot R] [--csv FILE] [--html FILE] [--json]
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,6 +9,7 @@
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
+#include "wheelleg/studies/replays.hpp"
 
 namespace wheelleg::cli {
 
@@ -21,7 +22,7 @@ struct ClimbOptionsCli {
   std::optional<int> steps;
   std::string contact = "friction";
   std::optional<double> friction;
-  std::string csv;
+  std::string csv, html;
   bool json = false;
 };
 
@@ -39,12 +40,26 @@ void run_climb(const ClimbOptionsCli& o) {
   st.riser_mm = o.riser_mm;
   st.steps = o.steps.value_or(kClimbStepCap);
   const ClimbOptions copt = pro3_climb_options(robot, o.tread_mm, o.riser_mm, model, o.friction, !o.steps);
+  // The page's target is checked (and its temporary file opened) before the climb.
+  std::optional<io::AtomicFile> html;
+  if (!o.html.empty()) html.emplace(o.html);
   const ClimbResult c = simulate_climb(wheel, st, copt);
   if (!o.csv.empty()) io::write_file_atomic(o.csv, climb_csv(c, o.wheelbase_mm));
   nlohmann::json j = climb_summary_json(c);
   j["robot"] = robot.name;
   if (!o.csv.empty()) j["csv"] = o.csv;
   if (o.wheelbase_mm) j["wheelbase_mm"] = *o.wheelbase_mm;
+  std::optional<ReplayPage> page;
+  if (html) {
+    ClimbReplayOptions ro;
+    ro.robot = robot.name;
+    ro.wheelbase_mm = o.wheelbase_mm;
+    if (robot.dynamics) ro.wheel_speed_rad_s = robot.dynamics->default_wheel_speed_rad_s;
+    page = replay_page_of(climb_replay(c, ro));
+    html->stream() << page->html;
+    html->commit();
+    j["html"] = replay_page_json(*page, o.html);
+  }
   if (o.json) {
     print_json(j);
     return;
@@ -52,6 +67,7 @@ void run_climb(const ClimbOptionsCli& o) {
   std::cout << c.verdict();
   if (c.status != "ok") std::cout << ": " << c.reason;
   if (!o.csv.empty()) std::cout << "; " << c.samples.size() << " rows written to " << o.csv;
+  if (page) std::cout << "; replay of " << page->frames << " frames written to " << o.html;
   std::cout << "\n";
 }
 }  // namespace
@@ -70,6 +86,9 @@ void setup_climb(CLI::App& app) {
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
   sub->add_option("--csv", opt->csv, "Also write the trajectory CSV to this file (atomically)");
+  sub->add_option("--html", opt->html,
+                  "Also write a self-contained page replaying the climb (2-D: stair, exact wheel outline at every output "
+                  "step, hubs, body with --wheelbase, contacts by phase; no network), atomically");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_climb(*opt); });
 }

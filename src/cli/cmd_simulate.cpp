@@ -1,5 +1,5 @@
 // wheelleg simulate --robot R --tread MM --riser MM [--steps N] [--extension MM] [--wheelbase MM]
-//                   [--speed RAD_S] [--duration S] [--log FILE.csv] [--json]
+//                   [--speed RAD_S] [--duration S] [--log FILE.csv] [--html FILE] [--json]
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +10,7 @@
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/sim/simulate.hpp"
+#include "wheelleg/studies/replays.hpp"
 
 namespace wheelleg::cli {
 
@@ -19,7 +20,7 @@ struct SimulateOptions {
   double tread_mm = 0, riser_mm = 0;
   int steps = 6;
   std::optional<double> extension_mm, wheelbase_mm, speed_rad_s, duration_s;
-  std::string log;
+  std::string log, html;
   bool json = false;
 };
 
@@ -32,10 +33,20 @@ void run_simulate(const SimulateOptions& o) {
   req.speed_rad_s = o.speed_rad_s;
   req.duration_s = o.duration_s;
   req.progress = stderr_progress("simulate");
+  req.record = !o.html.empty();
+  // The page's target is checked (and its temporary file opened) before the simulation.
+  std::optional<io::AtomicFile> html;
+  if (!o.html.empty()) html.emplace(o.html);
   const sim::SimResult r = sim::simulate(robot, req);
   if (!o.log.empty()) io::write_file_atomic(o.log, io::attitude_log_csv(r.attitude));
   nlohmann::json j = sim::simulation_summary_json(robot, r);
   j["log"] = o.log.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.log);
+  if (html) {
+    const ReplayPage page = replay_page_of(sim_replay(robot, r));
+    html->stream() << page.html;
+    html->commit();
+    j["html"] = replay_page_json(page, o.html);
+  }
   if (o.json) {
     print_json(j);
     return;
@@ -63,6 +74,9 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--duration", opt->duration_s, "Longest simulated time, s (default 60, at most 120); the run ends at its status")
       ->check(number_in("a duration", 0, 120, "s"));
   sub->add_option("--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz (written atomically)");
+  sub->add_option("--html", opt->html,
+                  "Also write a self-contained page replaying the run in 3-D (the simulated solids posed at 100 Hz, orbit "
+                  "camera, pitch and J plotted; WebGL, no network), atomically");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_simulate(*opt); });
 }
