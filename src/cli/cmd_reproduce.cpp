@@ -20,11 +20,11 @@ void run_reproduce(const ReproduceOptions& o) {
   if (o.json) {
     print_json({{"out", o.out_dir}, {"summary", s},
                 {"files", {o.out_dir + "/results.json", o.out_dir + "/report.md", o.out_dir + "/report.html",
-                           o.out_dir + "/figures/"}}});
+                           o.out_dir + "/figures/", o.out_dir + "/replays/"}}});
   } else {
     std::cout << "reproduce: " << s.at("passed").get<int>() << " of " << s.at("total").get<int>()
               << " claims pass; wrote " << o.out_dir << "/results.json, " << o.out_dir << "/report.md, "
-              << o.out_dir << "/report.html and " << o.out_dir << "/figures/\n";
+              << o.out_dir << "/report.html, " << o.out_dir << "/figures/ and " << o.out_dir << "/replays/\n";
     for (const auto& c : results.at("claims")) {
       if (!c.at("pass").get<bool>())
         std::cout << "  FAIL " << c.at("id").get<std::string>()

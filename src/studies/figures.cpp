@@ -19,9 +19,13 @@
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/models/stair_geometry.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
+#include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/studies/outlines.hpp"
+#include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
+#include "wheelleg/studies/replays.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -191,16 +195,6 @@ Figure fig_sleg(const Robot& robot) {
   return fig;
 }
 
-const char* motion_colour(MotionKind m) {
-  switch (m) {
-    case MotionKind::Pivot:
-    case MotionKind::Roll: return "#2ca02c";
-    case MotionKind::DoubleSlide: return "#ff7f0e";
-    case MotionKind::Drop: return "#d62728";
-  }
-  return "black";
-}
-
 Figure fig_climb(const Robot& robot, const nlohmann::json& rod) {
   const nlohmann::json* c1 = nullptr;
   for (const auto& s : rod.at("stairs"))
@@ -245,8 +239,9 @@ Figure fig_climb(const Robot& robot, const nlohmann::json& rod) {
   for (std::size_t i = 0; i < in.size(); i += 2) {
     const ClimbSample& s = *in[i];
     hub_d += (hub_d.empty() ? "M " : " L ") + fixed(f.scale * s.hub.x + f.dx) + " " + fixed(-f.scale * s.hub.y + f.dy);
-    const bool riser_contact = s.info.stair_part == StairPart::Riser;
-    c.body << dot(s.contact, f, riser_contact ? 4.0 : 2.2, riser_contact ? "#1f77b4" : motion_colour(s.motion));
+    const ContactPhase phase = contact_phase(s);
+    const bool riser_contact = phase == ContactPhase::RiserContact;
+    c.body << dot(s.contact, f, riser_contact ? 4.0 : 2.2, contact_phase_colour(phase));
     csv += f6(rad_to_deg(s.phi_rad)) + "," + f6(s.hub.x) + "," + f6(s.hub.y) + "," + f6(rad_to_deg(s.theta_rad)) + "," +
            f6(s.contact.x) + "," + f6(s.contact.y) + "," + to_string(s.motion) + "," + s.info.kind() + "," +
            (riser_contact ? "1" : "0") + "\n";
@@ -255,10 +250,10 @@ Figure fig_climb(const Robot& robot, const nlohmann::json& rod) {
   c.body << "<defs><clipPath id=\"climb-window\"><rect x=\"0\" y=\"0\" width=\"" << c.width << "\" height=\""
          << c.height << "\"/></clipPath></defs>\n";
   // Legend.
-  const std::pair<const char*, const char*> legend[] = {{"#2ca02c", "stick (pivot / roll)"},
-                                                        {"#ff7f0e", "double slide"},
-                                                        {"#d62728", "drop"},
-                                                        {"#1f77b4", "riser contact"}};
+  const std::pair<const char*, const char*> legend[] = {{contact_phase_colour(ContactPhase::Stick), "stick (pivot / roll)"},
+                                                        {contact_phase_colour(ContactPhase::Slide), "double slide"},
+                                                        {contact_phase_colour(ContactPhase::Drop), "drop"},
+                                                        {contact_phase_colour(ContactPhase::RiserContact), "riser contact"}};
   double ly = 20;
   for (const auto& [colour, label] : legend) {
     c.body << "<circle cx=\"20\" cy=\"" << f1(ly) << "\" r=\"4\" fill=\"" << colour << "\"/>\n"
@@ -487,6 +482,92 @@ std::vector<Figure> fig_swheg_logs(const std::string& dir) {
   return out;
 }
 
+// ------------------------------------------------------------------ replays (issue 23)
+
+/// Report replays keep one kinematic frame per degree of wheel angle and 25 MuJoCo frames per
+/// second of simulated time (a quarter of the 100 Hz samples), numbers to 0.001 (mm, deg, s):
+/// smooth to watch, a fraction of the size.
+constexpr std::size_t kReportClimbStride = 4;   // the climb samples every 0.25 deg
+constexpr std::size_t kReportSimStride = 4;
+constexpr int kReportDecimals = 3;
+
+/// The MuJoCo run of the study, again, with recording: the request from its settings block.
+io::Replay report_sim_replay(const Robot& robot, const std::string& id, const nlohmann::json& summary) {
+  const auto& st = summary.at("settings");
+  sim::SimRequest q;
+  q.stair = {st.at("tread_mm").get<double>(), st.at("riser_mm").get<double>(), st.at("steps").get<int>()};
+  q.extension_mm = st.at("extension_mm").get<double>();
+  q.wheelbase_mm = st.at("wheelbase_mm").get<double>();
+  q.speed_rad_s = st.at("speed_rad_s").get<double>();
+  q.duration_s = st.at("duration_s").get<double>();
+  q.record = true;
+  const sim::SimResult run = sim::simulate(robot, q);
+  if (run.status != summary.at("status").get<std::string>() || run.time_s != summary.at("time_s").get<double>())
+    throw std::runtime_error("figures: the replayed MuJoCo run " + id + " ends " + run.status + " at " + f2(run.time_s) +
+                             " s, the study's " + summary.at("status").get<std::string>() + " at " +
+                             f2(summary.at("time_s").get<double>()) + " s");
+  return io::with_at_most_decimals(io::every_nth_frame(sim_replay(robot, run, id), kReportSimStride), kReportDecimals);
+}
+
+std::vector<ReplaySection> stair_replays(const Robot& pro3, const nlohmann::json& sim) {
+  struct Job {
+    std::string id;
+    double tread_mm, riser_mm;
+    const nlohmann::json* summary;
+  };
+  std::vector<Job> jobs;
+  for (const auto& row : sim.at("stairs")) {
+    const std::string id = row.at("id").get<std::string>();
+    jobs.push_back({id, row.at("tread_mm").get<double>(), row.at("riser_mm").get<double>(), &sim.at("runs").at("stair_" + id)});
+  }
+  // Both cores: job 2k is stair k's kinematic climb, 2k + 1 its MuJoCo run.
+  auto replays = parallel_map<io::Replay>(2 * jobs.size(), [&](std::size_t t) {
+    const Job& j = jobs[t / 2];
+    const auto& st = j.summary->at("settings");
+    if (t % 2 == 1) return report_sim_replay(pro3, "replay-" + j.id + "-mujoco", *j.summary);
+    // The flight MuJoCo climbs: the same steps, each simulated, and the landing.
+    StairProfile flight;
+    flight.tread_mm = j.tread_mm;
+    flight.riser_mm = j.riser_mm;
+    flight.steps = st.at("steps").get<int>();
+    const ClimbResult climb =
+        simulate_climb(pro3_wheel_for(pro3, st.at("extension_mm").get<double>()), flight,
+                       pro3_climb_options(pro3, j.tread_mm, j.riser_mm, ContactModel::Friction, std::nullopt, false));
+    ClimbReplayOptions o;
+    o.id = "replay-" + j.id + "-kinematic";
+    o.robot = pro3.name;
+    o.wheelbase_mm = st.at("wheelbase_mm").get<double>();
+    o.wheel_speed_rad_s = st.at("speed_rad_s").get<double>();
+    return io::with_at_most_decimals(io::every_nth_frame(climb_replay(climb, o), kReportClimbStride), kReportDecimals);
+  });
+  std::vector<ReplaySection> out;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
+    ReplaySection s;
+    s.id = "replays-" + j.id;
+    s.heading = "Stair " + j.id + " (" + fixed(j.tread_mm, 0) + " x " + fixed(j.riser_mm, 0) + " mm): kinematic climb beside MuJoCo";
+    s.caption = "Left, the kinematic climb of the same flight (friction contact model, every step and the landing) with "
+                "both wheels on its trajectory; right, the sim_stairs study's MuJoCo run, run again with its state "
+                "recorded. Fully opened wheels, the robot's wheelbase, the same wheel speed.";
+    s.replays = {std::move(replays[2 * k]), std::move(replays[2 * k + 1])};
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<ReplaySection> make_replays(const nlohmann::json& results, const Robot& pro3, const Robot& pro) {
+  std::vector<ReplaySection> out = stair_replays(pro3, study_result(results, "sim_stairs"));
+  ReplaySection stroke;
+  stroke.id = "replays-stroke";
+  stroke.heading = "The wheels over their push-rod strokes";
+  stroke.caption = "The SWhegPro3 wheel from the closed wheel to fully opened, and the SWhegPro module opening into the "
+                   "S-leg: the exact outline at each push-rod position (the outline `export outline` writes).";
+  stroke.replays = {stroke_replay(pro3, std::nullopt, std::nullopt, 61, "replay-swhegpro3-stroke"),
+                    stroke_replay(pro, std::nullopt, std::nullopt, 61, "replay-swhegpro-stroke")};
+  out.push_back(std::move(stroke));
+  return out;
+}
+
 }  // namespace
 
 FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_logs_dir) {
@@ -503,6 +584,7 @@ FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_l
   set.figures.push_back(fig_rod_theta(pro, study_result(results, "rim_mapping")));
   set.figures.push_back(fig_sleg(pro));
   set.figures.push_back(fig_tradeoff(study_result(results, "rim_compliance")));
+  set.replays = make_replays(results, pro3, pro);
   for (auto& f : design::design_figures(results)) set.figures.push_back(std::move(f));
   std::error_code ec;
   if (!swheg_logs_dir.empty() && std::filesystem::is_directory(swheg_logs_dir, ec)) {
@@ -519,6 +601,12 @@ void write_figures(const FigureSet& set, const std::string& dir) {
     io::write_file_atomic(dir + "/" + f.name + ".svg", f.svg);
     for (const auto& [name, content] : f.data) io::write_file_atomic(dir + "/" + name, content);
   }
+}
+
+void write_replay_data(const FigureSet& set, const std::string& dir) {
+  io::ensure_directory(dir);
+  for (const auto& section : set.replays)
+    for (const auto& r : section.replays) io::write_file_atomic(dir + "/" + r.id + ".csv", io::replay_table_csv(r.table));
 }
 
 }  // namespace wheelleg

@@ -12,6 +12,7 @@
 #include "wheelleg/io/atomic_file.hpp"
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_out.hpp"
+#include "wheelleg/io/replay_writer.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/studies/study.hpp"
 #include "wheelleg/version.hpp"
@@ -152,6 +153,10 @@ bool any_failing(const nlohmann::json& results) {
 constexpr const char* kConsistencyIntro =
     "These claims restate an input (a table read off the paper, a boundary rule chosen to keep the paper's "
     "labels, a solver meeting its own equation). They check the code's internal consistency, not the paper.";
+constexpr const char* kReplaysIntro =
+    "Each paper stair's kinematic climb beside its MuJoCo run, and the wheels over their push-rod strokes, as "
+    "animations to scrub through: the exact wheel outline at every frame, the contacts by phase, pitch and J under the "
+    "3-D view.";
 constexpr const char* kFailingIntro =
     "A failing claim is a place where our models disagree with the paper. The documented ones are listed in "
     "`data/paper/documented_disagreements.json`.";
@@ -201,6 +206,11 @@ std::vector<std::string> summary_lines(const nlohmann::json& results, const Figu
   }
   if (figures) {
     out.push_back(std::to_string(figures->figures.size()) + " figures, each with its data as CSV in `figures/`.");
+    if (!figures->replays.empty()) {
+      std::size_t n = 0;
+      for (const auto& sec : figures->replays) n += sec.replays.size();
+      out.push_back(std::to_string(n) + " replays (animations in `report.html`), each with its data as CSV in `replays/`.");
+    }
     for (const auto& n : figures->notes) out.push_back(n);
   }
   return out;
@@ -282,6 +292,17 @@ std::string render_report(const nlohmann::json& results, const FigureSet* figure
       md << ".\n\n";
     }
   }
+  if (figures && !figures->replays.empty()) {
+    md << "## Replays\n\n" << kReplaysIntro << " They play in `report.html` (JavaScript, no network); each one's data "
+          "is beside it in `replays/`.\n\n";
+    for (const auto& sec : figures->replays) {
+      md << "- [" << sec.heading << "](report.html#" << sec.id << "): ";
+      for (std::size_t i = 0; i < sec.replays.size(); ++i)
+        md << (i ? ", " : "") << sec.replays[i].title << " ([`" << sec.replays[i].id << ".csv`](replays/" << sec.replays[i].id << ".csv))";
+      md << ".\n";
+    }
+    md << "\n";
+  }
   md << "## Robots\n\n| robot | source | sha256 of robot file |\n|---|---|---|\n";
   for (const auto& r : results.at("robots")) {
     md << "| " << r.at("name").get<std::string>() << " | " << r.at("source").get<std::string>()
@@ -308,17 +329,7 @@ std::string render_report(const nlohmann::json& results, const FigureSet* figure
 }
 
 namespace {
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+using io::html_escape;
 // The Markdown of the summary and paragraphs as HTML: `code`, **bold** and [text](url).
 std::string html_inline(const std::string& s) {
   std::string out;
@@ -374,8 +385,8 @@ void claims_table_html(std::ostringstream& h, const nlohmann::json& results, boo
 
 std::string render_report_html(const nlohmann::json& results, const FigureSet& figures) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       "<title>wheelleg reproduction report</title>\n<style>\n"
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n" << io::replay_csp_meta()
+    << "<title>wheelleg reproduction report</title>\n<style>\n"
        "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\n"
        "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid #ccc;padding:2px 6px;vertical-align:top}\n"
        "figure{margin:1.5em 0}figure svg{max-width:100%;height:auto}figcaption{font-size:0.9em;color:#444}\n"
@@ -396,6 +407,20 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
       h << (i ? ", " : "") << "<a href=\"figures/" << f.data[i].first << "\">" << f.data[i].first << "</a>";
     h << ".</figcaption>\n</figure>\n";
   }
+  if (!figures.replays.empty()) {
+    h << "<h2 id=\"replays\">Replays</h2>\n<p>" << html_inline(kReplaysIntro)
+      << " Click a replay, then space plays and pauses and the arrow keys step; the data of each is in "
+         "<code>replays/</code>.</p>\n";
+    for (const auto& sec : figures.replays) {
+      h << "<section class=\"wl-section\" id=\"" << sec.id << "\">\n<h3>" << html_escape(sec.heading) << "</h3>\n<p>"
+        << html_inline(sec.caption) << " Data: ";
+      for (std::size_t i = 0; i < sec.replays.size(); ++i)
+        h << (i ? ", " : "") << "<a href=\"replays/" << sec.replays[i].id << ".csv\">" << sec.replays[i].id << ".csv</a>";
+      h << ".</p>\n<div class=\"wl-pair\">\n";
+      for (const auto& r : sec.replays) h << io::replay_element(r);
+      h << "</div>\n</section>\n";
+    }
+  }
   h << design::design_report_html(results);
   h << "<h2>Claims: reproductions of the paper</h2>\n";
   claims_table_html(h, results, false);
@@ -407,7 +432,9 @@ std::string render_report_html(const nlohmann::json& results, const FigureSet& f
       if (!c.at("pass").get<bool>()) h << "<p>" << html_inline(failing_paragraph_md(c)) << "</p>\n";
   }
   h << "<p>See <code>docs/paper-notes.md</code> for every place where the code departs from the paper's "
-       "printed formulas, and why.</p>\n</body>\n</html>\n";
+       "printed formulas, and why.</p>\n";
+  if (!figures.replays.empty()) h << io::replay_assets(true, true);
+  h << "</body>\n</html>\n";
   return h.str();
 }
 
@@ -423,6 +450,7 @@ nlohmann::json reproduce_to(const std::string& out_dir, const std::string& swheg
   // Staged beside out_dir and moved into place at the end: a failure leaves nothing.
   io::StagedFolder stage(out_dir);
   write_figures(figures, stage.path() + "/figures");
+  write_replay_data(figures, stage.path() + "/replays");
   io::write_file_atomic(stage.path() + "/results.json", io::dump_json(results));
   io::write_file_atomic(stage.path() + "/report.md", render_report(results, &figures));
   io::write_file_atomic(stage.path() + "/report.html", render_report_html(results, figures));

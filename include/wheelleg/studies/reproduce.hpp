@@ -32,15 +32,16 @@ std::string markdown_anchor(const std::string& heading);
 /// `figures` it embeds each figure as `figures/<name>.svg` (relative to the report).
 std::string render_report(const nlohmann::json& results, const FigureSet* figures = nullptr);
 
-/// The same report as one self-contained HTML page: figures inlined as SVG, no network, no
-/// JavaScript.
+/// The same report as one self-contained HTML page: figures inlined as SVG (they need no
+/// JavaScript), the replays with their inlined player (io/replay_writer.hpp), no network (a
+/// Content-Security-Policy forbids every load).
 std::string render_report_html(const nlohmann::json& results, const FigureSet& figures);
 
 /// The SWheg IMU logs folder reproduce reads by default (relative to the working directory).
 inline constexpr const char* kSwhegLogsDir = "../shared/data/swheg-logs";
 
-/// Writes DIR/results.json, DIR/report.md, DIR/report.html and DIR/figures/ (each SVG with
-/// its CSV) atomically, creating the folders. Returns the results.
+/// Writes DIR/results.json, DIR/report.md, DIR/report.html, DIR/figures/ (each SVG with
+/// its CSV) and DIR/replays/ (each replay's CSV) atomically, creating the folders. Returns the results.
 /// Checks that `out_dir` can be created before computing (InputError naming it otherwise).
 nlohmann::json reproduce_to(const std::string& out_dir, const std::string& swheg_logs_dir = kSwhegLogsDir,
                             const ProgressFn& progress = {});
