@@ -26,6 +26,7 @@ add_executable(wheelleg_tests
   test_design.cpp
   test_robot_schema.cpp
   test_hardening.cpp
+  test_replay.cpp
   # The fuzz harness (replayed on the committed corpora) calls the CLI's range parser.
   ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/messages.cpp
@@ -97,11 +98,16 @@ add_test(NAME badinput
           --source ${PROJECT_SOURCE_DIR} --jobs 2 --timeout-scale ${WHEELLEG_BADINPUT_SCALE})
 set_tests_properties(badinput PROPERTIES TIMEOUT 3600)
 
-# The committed report in a real browser (headless Chromium): figures drawn, no console
-# errors, a screenshot that is not blank (issue 12).
+# The committed report in a real browser (headless Chromium): figures drawn, replays built, no
+# console message, no network request, a screenshot that is not blank (issues 12, 23).
 add_test(NAME browser_report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report.sh ${PROJECT_SOURCE_DIR}/reports)
 set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
+# The replay pages of climb, simulate and export outline (issue 23): no console message, no
+# network request, the picture moves with the frame, the readout is the data, size bounded.
+add_test(NAME browser_replay
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay.sh $<TARGET_FILE:wheelleg_cli>)
+set_tests_properties(browser_replay PROPERTIES TIMEOUT 900)
 
 # Install into a temporary prefix, then configure and build a tiny consumer against it.
 # A sanitizer build installs an instrumented library: the consumer is built with the same

@@ -179,7 +179,7 @@ OUTPUT_FOLDERS = ["/dev/null", b"\xff.out", "empty.json", "empty.json/sub"]  # -
 
 RANGE_FLAGS = {("rod-table", "--tread"), ("rod-table", "--riser"), ("rim-angle", "--rod")}
 INPUT_FLAGS = {"--robot", "--log", "--design", "--problem"}
-OUTPUT_FLAGS = {"--csv", "-o", "--output", "--out"}
+OUTPUT_FLAGS = {"--csv", "-o", "--output", "--out", "--html"}
 
 
 def parse_help(wheelleg, sub):
@@ -234,7 +234,7 @@ def flag_cases(wheelleg):
                     names = name + ([file_pattern(v)] if isinstance(v, str) else [])
                     cases.append(Case("output %s=%r" % (key, label), sub.split() + strip_flag(base, flag) + [flag, v],
                                       "error", names))
-            elif (sub, flag) == ("simulate", "--log"):
+            elif (sub, flag) in (("simulate", "--log"), ("simulate", "--html")):
                 continue  # an output of an expensive command: its folder cases are run's and rod-table's
             elif flag in INPUT_FLAGS:
                 for v in INPUT_PATHS:

@@ -25,6 +25,17 @@ expect_true "text names the verdict" grep -q "^ok" "$E2E_OUT"
 cp "$E2E_TMP/c.csv" "$E2E_TMP/c1.csv"
 expect_ok climb --tread 300 --riser 120 --csv "$E2E_TMP/c.csv"
 expect_true "same bytes on every run" cmp -s "$E2E_TMP/c.csv" "$E2E_TMP/c1.csv"
+# --html (issue 23): a self-contained replay page beside the CSV; a bad target fails before the climb.
+expect_ok climb --tread 300 --riser 120 --wheelbase 510 --steps 2 --csv "$E2E_TMP/r.csv" --html "$E2E_TMP/r.html" --json
+expect_json 'd["html"]["file"].endswith("r.html") and d["html"]["frames"] == d["html"]["computed_frames"] and d["html"]["frame_stride"] == 1'
+expect_json 'd["html"]["frames"] + 1 == sum(1 for _ in open(d["csv"]))'
+expect_true "replay page is one HTML file with its data" grep -q 'class="wl-data"' "$E2E_TMP/r.html"
+expect_true "replay page loads nothing" grep -q "default-src 'none'" "$E2E_TMP/r.html"
+expect_ok climb --tread 300 --riser 120 --steps 1 --html "$E2E_TMP/r2.html"
+expect_true "text names the replay" grep -q "frames written to" "$E2E_TMP/stdout"
+expect_exit 2 "no-such-dir" climb --tread 300 --riser 120 --csv "$E2E_TMP/nocsv.csv" --html "$E2E_TMP/no-such-dir/r.html"
+expect_true "no CSV written when the page cannot be" test ! -e "$E2E_TMP/nocsv.csv"
+expect_exit 2 "not a regular file" climb --tread 300 --riser 120 --html "$E2E_TMP"
 expect_exit 2 "--contact" climb --tread 300 --riser 160 --contact soft
 expect_exit 2 "--friction" climb --tread 300 --riser 160 --friction -1
 expect_exit 2 "--spoke-reading" climb --tread 300 --riser 160 --spoke-reading nope

@@ -17,6 +17,17 @@ expect_true "CSV has three arcs" test "$(grep -c '^arc,' "$E2E_TMP/w.csv")" -eq 
 expect_ok export outline --robot swhegpro --rod 115 --format dxf -o "$E2E_TMP/s.dxf" --json
 expect_json 'd["arcs"] == 2 and d["segments"] == 2 and d["robot"] == "swhegpro"'
 
+# --html (issue 23): the stroke as a replay page, alone or beside a CAD file.
+expect_ok export outline --html "$E2E_TMP/stroke.html" --json
+expect_json 'd["file"] is None and d["format"] is None and d["html"]["frames"] == 121 and d["robot"] == "swhegpro3"'
+expect_ok export outline --robot swhegpro --rod 115 --format csv -o "$E2E_TMP/s2.csv" --html "$E2E_TMP/sleg.html" --json
+expect_json 'd["file"].endswith("s2.csv") and d["html"]["frames"] == 121'
+expect_true "the page starts at the rod asked for" grep -q '"start_frame":60' "$E2E_TMP/sleg.html"
+expect_ok export outline --html "$E2E_TMP/stroke2.html"
+expect_true "text names the page" grep -q "over its stroke" "$E2E_TMP/stdout"
+expect_exit 2 "--output" export outline --json
+expect_exit 2 "no-such-dir" export outline --format svg -o "$E2E_TMP/bad.svg" --html "$E2E_TMP/no-such-dir/x.html"
+
 # Bad input: exit 2 naming the flag, stdout empty, no file left.
 expect_exit 2 "--extension" export outline --extension 80 --format svg -o "$E2E_TMP/bad.svg"
 expect_exit 2 "--extension" export outline --extension nan --format svg -o "$E2E_TMP/bad.svg"

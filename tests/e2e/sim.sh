@@ -74,4 +74,11 @@ expect_exit 2 "--robot" simulate --tread 300 --riser 160 --robot swhegpro
 expect_exit 2 "no-such-dir" simulate --tread 300 --riser 160 --steps 1 --duration 1 --log "$E2E_TMP/no-such-dir/x.csv"
 expect_true "no log left by a failed run" test ! -e "$E2E_TMP/bad.csv"
 
+# --html (issue 23): the run replayed in 3-D, every 100 Hz sample a frame.
+expect_ok simulate --tread 300 --riser 160 --steps 1 --duration 3 --log "$E2E_TMP/r.csv" --html "$E2E_TMP/r.html" --json
+expect_json 'd["html"]["frames"] == d["samples"] and d["html"]["frame_stride"] == 1 and d["html"]["bytes"] > 10000'
+expect_true "3-D replay page with its data" grep -q 'data-kind="3d"' "$E2E_TMP/r.html"
+expect_exit 2 "no-such-dir" simulate --tread 300 --riser 160 --steps 1 --duration 1 --log "$E2E_TMP/nolog.csv" --html "$E2E_TMP/no-such-dir/r.html"
+expect_true "no log left when the page cannot be written" test ! -e "$E2E_TMP/nolog.csv"
+
 finish
