@@ -17,6 +17,7 @@
 #include "wheelleg/io/builtin_data.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/json_reader.hpp"
+#include "wheelleg/io/replay_writer.hpp"
 #include "wheelleg/studies/reproduce.hpp"
 #include "wheelleg/studies/study.hpp"
 
@@ -58,6 +59,12 @@ bool same_value(const nlohmann::json& a, const nlohmann::json& b) {
     return true;
   }
   return a == b;
+}
+
+const nlohmann::json& study_of(const nlohmann::json& results, const std::string& study) {
+  for (const auto& s : results.at("studies"))
+    if (s.at("study") == study) return s.at("result");
+  throw std::runtime_error("no study " + study);
 }
 
 std::set<std::string> documented_ids() {
@@ -198,6 +205,16 @@ TEST(Report, CommittedReportMatchesFreshComputation) {
   for (const auto& name : fresh_files)
     EXPECT_EQ(slurp(committed_dir + "figures/" + name), slurp(fresh_dir + "figures/" + name))
         << "figures/" << name << " differs: run `make reproduce` and commit reports/";
+  // The replays' data (issue 23), byte for byte and file for file.
+  std::set<std::string> fresh_replays, committed_replays;
+  for (const auto& e : std::filesystem::directory_iterator(fresh_dir + "replays")) fresh_replays.insert(e.path().filename().string());
+  if (std::filesystem::is_directory(committed_dir + "replays"))
+    for (const auto& e : std::filesystem::directory_iterator(committed_dir + "replays"))
+      committed_replays.insert(e.path().filename().string());
+  EXPECT_EQ(committed_replays, fresh_replays) << "replay set changed: run `make reproduce` and commit reports/";
+  for (const auto& name : fresh_replays)
+    EXPECT_EQ(slurp(committed_dir + "replays/" + name), slurp(fresh_dir + "replays/" + name))
+        << "replays/" << name << " differs: run `make reproduce` and commit reports/";
   if (have_logs) {
     std::set<std::string> committed_files;
     for (const auto& e : std::filesystem::directory_iterator(committed_dir + "figures"))
@@ -232,9 +249,37 @@ TEST(Report, FiguresAreDeterministicAndDrawn) {
   EXPECT_NE(md.find("\n## Consistency checks\n"), std::string::npos);
   EXPECT_NE(md.find("The three most important findings:\n\n1. "), std::string::npos);
   const std::string html = render_report_html(results, a);
-  EXPECT_EQ(html.find("<script"), std::string::npos);
+  // The figures need no script: the only scripts are the replays' data and their player, after
+  // the figures (issue 23), and the page may load nothing.
+  const auto replays_at = html.find("<h2 id=\"replays\">");
+  ASSERT_NE(replays_at, std::string::npos);
+  EXPECT_GT(html.find("<script"), replays_at);
+  EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
   EXPECT_EQ(html.find("http://www.w3.org/1999/xlink\" href"), std::string::npos);
   EXPECT_NE(html.find("<h2>Consistency checks</h2>"), std::string::npos);
+  // Each paper stair of the MuJoCo study: its kinematic climb beside its run; then the strokes.
+  ASSERT_EQ(a.replays.size(), b.replays.size());
+  std::size_t stairs = 0;
+  for (const auto& st : study_of(results, "sim_stairs").at("stairs")) {
+    const std::string id = st.at("id").get<std::string>();
+    ASSERT_LT(stairs, a.replays.size());
+    EXPECT_EQ(a.replays[stairs].id, "replays-" + id);
+    ASSERT_EQ(a.replays[stairs].replays.size(), 2u);
+    EXPECT_TRUE(a.replays[stairs].replays[0].scene2d.has_value()) << id;
+    EXPECT_TRUE(a.replays[stairs].replays[1].scene3d.has_value()) << id;
+    ++stairs;
+  }
+  EXPECT_EQ(stairs, 5u);
+  EXPECT_EQ(a.replays.back().id, "replays-stroke");
+  for (std::size_t i = 0; i < a.replays.size(); ++i)
+    for (std::size_t k = 0; k < a.replays[i].replays.size(); ++k) {
+      const auto& r = a.replays[i].replays[k];
+      EXPECT_EQ(io::replay_element(r), io::replay_element(b.replays[i].replays[k])) << r.id;
+      EXPECT_NE(html.find(io::replay_element(r)), std::string::npos) << r.id;
+      // The CSV beside the report is the replay's own table.
+      EXPECT_EQ(slurp(kFixture + "/replays/" + r.id + ".csv"), io::replay_table_csv(r.table)) << r.id;
+      EXPECT_NE(md.find("(replays/" + r.id + ".csv)"), std::string::npos) << r.id;
+    }
 }
 
 // Every built-in problem round-trips through JSON unchanged and is in the fixture's results

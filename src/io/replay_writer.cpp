@@ -502,7 +502,9 @@ std::string replay_page(const Replay& r, const std::string& heading) {
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" + html_escape(heading + ": " + r.title) +
          "</title>\n</head>\n<body class=\"wl-page\">\n<h1>" + html_escape(heading) + "</h1>\n" + replay_element(r) +
          "<p class=\"wl-help\">Space plays and pauses, the arrow keys step one frame (with Shift ten), Home and End jump "
-         "to the ends; the URL hash <code>#frame=N</code> or <code>#t=VALUE</code> opens the replay at a frame.</p>\n" +
+         "to the ends; once the replay is clicked the mouse wheel zooms the view. The URL hash <code>#frame=N</code> "
+         "or <code>#t=VALUE</code> (in the clock's unit) opens the replay at a frame, <code>&amp;play</code> starts "
+         "it.</p>\n" +
          replay_assets(r.scene2d.has_value(), r.scene3d.has_value()) + "</body>\n</html>\n";
 }
 

@@ -392,8 +392,8 @@ io::Replay sim_replay(const Robot& robot, const sim::SimResult& run, const std::
                fixed(run.time_s, 2) + " s; extension " + fixed(L.extension_mm, 3) + " mm, wheelbase " +
                io::format_number(L.wheelbase_mm) + " mm, wheel speed " + io::format_number(run.speed_rad_s) + " rad/s.";
   r.notes = {"World frame: x forward (the climbing direction), y left, z up, mm. Posed from the simulated state at every "
-             "100 Hz attitude sample. Drag to turn the camera, Shift-drag or right-drag to pan, the wheel zooms, a "
-             "double click resets.",
+             "100 Hz attitude sample. Drag to turn the camera, Shift-drag or right-drag to pan, the mouse wheel "
+             "zooms once the replay is clicked, a double click resets.",
              "Body pitch is nose up positive (the negative of the ZYX pitch `simulate --log` writes); J = sqrt(roll^2 + "
              "pitch^2 + yaw^2) with yaw from its mean heading over the whole run (the smoothness block of `--json` "
              "takes it over the window)."};

@@ -89,6 +89,32 @@ check_json "export outline --json" $W export outline --format csv -o outline.csv
 check_csv "export outline csv" outline.csv
 check_json "simulate --json" $W simulate --tread 300 --riser 160 --steps 1 --duration 10 --log sim.csv --json
 check_csv "simulate --log" sim.csv
+# Replay pages (issue 23): the --json `html` object, the page's data keys and table columns.
+check_replay_page() {
+  local label=$1 page=$2
+  [[ -f $page ]] || { fail "$label: $page not written"; return; }
+  local missing
+  missing=$(python3 - "$page" "$DOC" <<'PY'
+import json, re, sys
+html, doc = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+m = re.search(r'<script type="application/json" class="wl-data">(.*?)</script>', html, re.S)
+d = json.loads(m.group(1))
+names = list(d) + [k for k in ("scene2d", "scene3d") if k in d for k in d[k]]
+for c in d["table"]["columns"]:
+    names.append(re.sub(r"^pose_.+(_x_mm|_y_mm|_z_mm|_qw|_qx|_qy|_qz)$", r"pose_<body>\1", c["name"]))
+print(" ".join(n for n in dict.fromkeys(names) if "`%s`" % n not in doc))
+PY
+)
+  if [[ -z $missing ]]; then pass "$label: data keys and columns documented"; else fail "$label: undocumented:$missing"; fi
+}
+check_json "climb --html --json" $W climb --tread 300 --riser 160 --steps 1 --wheelbase 510 --html climb.html --json
+check_replay_page "climb --html" climb.html
+check_json "simulate --html --json" $W simulate --tread 300 --riser 160 --steps 1 --duration 3 --html sim.html --json
+check_replay_page "simulate --html" sim.html
+check_json "export outline --html --json" $W export outline --html stroke.html --json
+check_replay_page "export outline --html (swhegpro3)" stroke.html
+$W export outline --robot swhegpro --html sleg.html >/dev/null 2>&1
+check_replay_page "export outline --html (swhegpro)" sleg.html
 check_json "problems --json" $W problems --json
 check_json "run --json" $W run stair_taxonomy --json --out run_out
 check_json_file "run DIR/result.json" run_out/result.json

@@ -12,13 +12,26 @@ expect_true "results.json written" test -s "$REP/results.json"
 expect_true "report.md written" test -s "$REP/report.md"
 expect_true "report.html written" test -s "$REP/report.html"
 expect_true "figures written, each SVG with its CSV" bash -c 'ls "$1"/figures/*.svg >/dev/null && for f in "$1"/figures/*.svg; do test -s "${f%.svg}.csv" || exit 1; done' _ "$REP"
-expect_true "no partial file left" test -z "$(ls -A "$REP" | grep -v -E '^(results.json|report.md|report.html|figures)$')"
+expect_true "replays written, each with its CSV" bash -c 'ls "$1"/replays/replay-*-kinematic.csv "$1"/replays/replay-*-mujoco.csv "$1"/replays/replay-*-stroke.csv >/dev/null' _ "$REP"
+expect_true "report.html holds every replay" bash -c 'for f in "$1"/replays/*.csv; do id=$(basename "$f" .csv); grep -q "class=\"wl-replay\" id=\"$id\"" "$1/report.html" || exit 1; done' _ "$REP"
+expect_true "no partial file left" test -z "$(ls -A "$REP" | grep -v -E '^(results.json|report.md|report.html|figures|replays)$')"
 # Progress (issue 12): the fixture ran with stderr on a pseudo-terminal: a bar with a count and
 # an ETA, ending in "done"; stdout (the JSON above) carries none of it.
 expect_true "progress bar drawn on a terminal" grep -aqE 'reproduce \[#*-*\] [0-9]+/[0-9]+  ETA' "$REP.tty.txt"
 expect_true "progress bar completes" grep -aqE 'reproduce \[#{30}\] ([0-9]+)/\1  done in' "$REP.tty.txt"
 expect_true "no progress on stdout" bash -c '! grep -aq "ETA\|done in" "$1"' _ "$REP.stdout.json"
 
+# docs/formats.md names every column of the replays' CSV (the per-body pose columns as pose_<body>_...).
+expect_true "replay CSV columns documented in docs/formats.md" python3 -c '
+import glob, re, sys
+doc = open(sys.argv[2]).read()
+missing = set()
+for f in glob.glob(sys.argv[1] + "/replays/*.csv"):
+    for c in open(f).readline().strip().split(","):
+        c = re.sub(r"^pose_.+(_x_mm|_y_mm|_z_mm|_qw|_qx|_qy|_qz)$", r"pose_<body>\1", c)
+        if "`%s`" % c not in doc:
+            missing.add(c)
+assert not missing, sorted(missing)' "$REP" "$DOC"
 # docs/formats.md names every top-level key of results.json.
 expect_true "results.json keys documented in docs/formats.md" python3 -c '
 import json, sys

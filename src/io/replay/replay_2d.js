@@ -57,7 +57,8 @@
       return { spec: m, codes: codes, xs: xs, ys: ys, trails: trails, ring: ring, dot: dot };
     });
     svg.addEventListener("wheel", function (ev) {
-      if (self.mode !== "follow") return;
+      /* Zoom only once the replay has the focus (a click): otherwise the page scrolls on. */
+      if (self.mode !== "follow" || !rep.root.contains(document.activeElement)) return;
       ev.preventDefault();
       self.zoom = Math.max(0.1, Math.min(20, self.zoom * Math.pow(1.0015, -ev.deltaY)));
       self.show(rep.frame);

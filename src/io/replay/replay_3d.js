@@ -1,7 +1,7 @@
 /* wheelleg replay, 3-D view (issue 23): the simulated solids (boxes, capsules, spheres,
    ellipsoids, cylinders, planes) in plain WebGL 1, posed per frame from the table, with an
-   orbit camera: drag to turn, Shift-drag or right-drag to pan, wheel to zoom, double-click to
-   reset. World: mm, z up. No library: the scene needs flat-lit solids only (notes in README). */
+   orbit camera: drag to turn, Shift-drag or right-drag to pan, wheel to zoom (once the replay
+   has the focus), double-click to reset. World: mm, z up. No library: the scene needs flat-lit solids only (notes in README). */
 (function () {
   "use strict";
   var WL = window.WLReplay;
@@ -162,6 +162,7 @@
     });
     canvas.addEventListener("pointerup", function () { drag = null; });
     canvas.addEventListener("wheel", function (ev) {
+      if (!rep.root.contains(document.activeElement)) return;  /* the page scrolls until the replay is clicked */
       ev.preventDefault();
       self.dist = Math.max(50, Math.min(1e6, self.dist * Math.pow(1.0015, ev.deltaY)));
       self.requestDraw();

@@ -135,7 +135,7 @@
       var b0 = Math.max(x0, spec.band[0]), b1 = Math.min(x1, spec.band[1]);
       if (b1 > b0) {
         WL.sel("rect", { x: X(b0).toFixed(2), y: T, width: (X(b1) - X(b0)).toFixed(2), height: H - T - B, fill: "#e6eef8" }, svg);
-        if (spec.band_label) WL.sel("text", { x: (X(b0) + 4).toFixed(1), y: T + 11, "class": "wl-band" }, svg, spec.band_label);
+        if (spec.band_label) WL.sel("text", { x: (X(b0) + 4).toFixed(1), y: H - B - 4, "class": "wl-band" }, svg, spec.band_label);
       }
     }
     var yt = niceTicks(y0, y1, 4), xt = niceTicks(x0, x1, 6), t;
@@ -159,7 +159,7 @@
     var stride = Math.max(1, Math.ceil(n / 1500)), lx = W - R, idx = [], k;
     for (i = 0; i < n; i += stride) idx.push(i);
     if (idx[idx.length - 1] !== n - 1) idx.push(n - 1);
-    for (s = spec.series.length - 1; s >= 0; s--) {
+    for (s = 0; s < spec.series.length; s++) {
       var d = "", pen = false, vs = cols[s];
       for (k = 0; k < idx.length; k++) {
         i = idx[k];
@@ -172,10 +172,12 @@
         }
       }
       var line = WL.sel("path", { d: d || "M0 0", fill: "none", stroke: spec.series[s].colour, "stroke-width": 1.6, "class": "wl-series" }, svg);
-      if (s > 0) line.setAttribute("stroke-dasharray", "7 4");  /* later series dashed: they may coincide */
+      if (s > 0) line.setAttribute("stroke-dasharray", "7 4");  /* later series dashed, on top: they may coincide */
+    }
+    for (s = spec.series.length - 1; s >= 0; s--) {
       WL.sel("text", { x: lx, y: 14, "text-anchor": "end", fill: spec.series[s].colour, "class": "wl-legend-text" }, svg,
-        spec.series[s].label);
-      lx -= 9 + 6.5 * spec.series[s].label.length;
+        spec.series[s].label + (s > 0 ? " (dashed)" : ""));
+      lx -= 9 + 6.5 * (spec.series[s].label.length + (s > 0 ? 9 : 0));
     }
     this.cursor = WL.sel("line", { x1: L, x2: L, y1: T, y2: H - B, "class": "wl-cursor" }, svg);
     var seek = function (ev) {
