@@ -10,5 +10,6 @@ add_executable(wheelleg_bench
   bench_rim.cpp
   bench_sim.cpp
   bench_design.cpp
+  bench_replay.cpp
 )
 target_link_libraries(wheelleg_bench PRIVATE wheelleg::wheelleg benchmark::benchmark wheelleg_warnings)

@@ -302,13 +302,7 @@ io::ReplayScene3D sim_scene(const sim::SimRecording& rec, io::ReplayTable& table
   io::ReplayScene3D s;
   s.skipped_geoms = rec.skipped_geoms;
   for (const auto& g : rec.geoms) {
-    io::ReplayGeom3D o;
-    o.type = g.type;
-    o.size_mm = g.size_mm;
-    o.pos_mm = g.pos_mm;
-    o.quat = g.quat;
-    o.body = g.body;
-    o.rgba = g.rgba;
+    io::ReplayGeom3D o{g.type, g.size_mm, g.pos_mm, g.quat, g.rgba, g.body};
     if (default_rgba(g.rgba)) {
       if (g.body < 0) o.rgba = g.type == "plane" ? kGroundRgba : kStairRgba;
       else o.rgba = rec.body_parent[static_cast<std::size_t>(g.body)] < 0 ? kRootRgba : kChildRgba;

@@ -41,8 +41,9 @@ struct FigureSet {
 /// Every figure and replay, from a results document of reproduce_results() (the same run) and
 /// the built-in robots. The replays re-run the sim_stairs study's MuJoCo runs of the paper
 /// stairs with recording on (std::runtime_error when a run's status or time differs from the
-/// study's: the simulation is deterministic) and their kinematic climbs, decimated to 1 deg of
-/// wheel angle and 25 Hz. `swheg_logs_dir`: the SWheg IMU logs folder; its J(t) figures are left
+/// study's: the simulation is deterministic) and the kinematic climbs of the same flights,
+/// decimated to one frame per degree of wheel angle and 25 frames per simulated second, numbers
+/// to 0.001. `swheg_logs_dir`: the SWheg IMU logs folder; its J(t) figures are left
 /// out with a note when the folder is absent. Throws std::runtime_error when gnuplot fails.
 FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_logs_dir);
 
