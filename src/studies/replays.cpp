@@ -151,7 +151,7 @@ io::Replay climb_replay(const ClimbResult& c, const ClimbReplayOptions& o) {
   r.plots.push_back(p);
 
   r.title = (o.robot.empty() ? std::string("SWhegPro3") : o.robot) + " wheel climbing " + io::format_number(c.stair.tread_mm) +
-            " x " + io::format_number(c.stair.riser_mm) + " mm (kinematic, " + std::to_string(c.steps_simulated) + " steps)";
+            " x " + io::format_number(c.stair.riser_mm) + " mm (kinematic, " + std::to_string(std::min(c.steps_simulated, c.stair.steps)) + " steps)";
   r.subtitle = climb_subtitle(c, o);
   r.notes = {"Stair frame: x forward, y up, mm, the origin at the foot of the first riser; the wheel angle turns clockwise "
              "when driving forward; body pitch is nose up positive. The readout shows the columns of `climb --csv`.",
