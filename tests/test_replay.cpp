@@ -107,6 +107,31 @@ planar::Vec2 posed(planar::Vec2 local, double x, double y, double deg) {
   return planar::Vec2{x, y} + planar::rotate(local, deg_to_rad(deg));
 }
 
+/// How far the model's world wheel is from the shape posed at (x, y, deg): for every arc of
+/// the model the nearest posed arc (centre, radius, both ends), for every link its nearest
+/// posed segment (both ends). The outline may hold more parts than these; each of these must
+/// be drawn.
+double mismatch(const io::ReplayShape2D& shape, const WorldWheel& w, double x, double y, double deg) {
+  double worst = 0;
+  for (const auto& a : w.arcs) {
+    double best = INFINITY;
+    for (const auto& b : shape.arcs) {
+      const planar::Vec2 c = posed(b.centre, x, y, deg);
+      const planar::Vec2 p = posed(b.start_point(), x, y, deg), q = posed(b.end_point(), x, y, deg);
+      best = std::min(best, std::max({planar::norm(c - a.centre), std::fabs(b.radius_mm - a.radius_mm),
+                                      planar::norm(p - a.start_point()), planar::norm(q - a.end_point())}));
+    }
+    worst = std::max(worst, best);
+  }
+  for (const auto& l : w.links) {
+    double best = INFINITY;
+    for (const auto& g : shape.segments)
+      best = std::min(best, std::max(planar::norm(posed(g.a, x, y, deg) - l.a), planar::norm(posed(g.b, x, y, deg) - l.b)));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
 }  // namespace
 
 // The climb page's data, decoded independently, gives back `climb --csv` byte for byte: every
@@ -158,19 +183,11 @@ TEST(Replay, PosedOutlineIsTheModelWheelAtEverySample) {
     auto cell = [&](const std::string& name) { return std::stod(io::fixed(*r.table.column(name).numbers[i], 6)); };
     const double deg = front->angle_offset_deg + front->angle_sign * cell(front->angle_column);
     const WorldWheel w = wheel_in_world(c.wheel, s.hub, s.theta_rad);
-    ASSERT_EQ(w.arcs.size(), front->shapes[0].arcs.size());
-    for (std::size_t k = 0; k < w.arcs.size(); ++k) {
-      const planar::Arc& a = front->shapes[0].arcs[k];
-      worst = std::max(worst, planar::norm(posed(a.centre, cell("hub_x_mm"), cell("hub_y_mm"), deg) - w.arcs[k].centre));
-      worst = std::max(worst, planar::norm(posed(a.start_point(), cell("hub_x_mm"), cell("hub_y_mm"), deg) - w.arcs[k].start_point()));
-      worst = std::max(worst, planar::norm(posed(front->shapes[0].segments[k].b, cell("hub_x_mm"), cell("hub_y_mm"), deg) - w.links[k].b));
-    }
+    worst = std::max(worst, mismatch(front->shapes[0], w, cell("hub_x_mm"), cell("hub_y_mm"), deg));
     if (two[i]) {
       const double rdeg = rear->angle_offset_deg + rear->angle_sign * cell(rear->angle_column);
       const WorldWheel rw = wheel_in_world(c.wheel, two[i]->rear_hub, c.theta_at(two[i]->rear_phi_rad));
-      for (std::size_t k = 0; k < rw.arcs.size(); ++k)
-        worst = std::max(worst, planar::norm(posed(rear->shapes[0].arcs[k].centre, cell("rear_hub_x_mm"), cell("rear_hub_y_mm"), rdeg) -
-                                             rw.arcs[k].centre));
+      worst = std::max(worst, mismatch(rear->shapes[0], rw, cell("rear_hub_x_mm"), cell("rear_hub_y_mm"), rdeg));
       ++rear_checked;
     } else {
       EXPECT_FALSE(r.table.column("rear_hub_x_mm").numbers[i].has_value());

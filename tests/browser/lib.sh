@@ -4,14 +4,15 @@
 command -v chromium >/dev/null || { echo "FAIL: chromium not found; scripts/install-deps.sh installs it"; exit 1; }
 
 # browse PROFILE_NAME ARGS...: one headless run with a fresh profile. WebGL runs on SwiftShader
-# (software), opted into explicitly so that Chromium does not log its deprecation notice.
+# (software), opted into explicitly so that Chromium does not log its deprecation notice; every
+# compositor stage runs before a screenshot is taken (no tile left unpainted under load).
 browse() {
   local profile="$tmp/profile-$1"; shift
   rm -rf "$profile"
   mkdir -p "$profile"
   timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
     --disable-background-networking --disable-component-update --disable-sync --enable-unsafe-swiftshader \
-    --hide-scrollbars --user-data-dir="$profile" --enable-logging=stderr --v=0 "$@"
+    --hide-scrollbars --run-all-compositor-stages-before-draw --user-data-dir="$profile" --enable-logging=stderr --v=0 "$@"
 }
 
 # console_errors LOG: every console message of the page. Chromium logs all levels as INFO, so

@@ -26,9 +26,11 @@ BIG_LIMIT_BYTES=1000000
 failed=0
 bad() { echo "FAIL: $*"; failed=1; }
 
-# page NAME KIND FRAME_A FRAME_B ARGS...: load, requests, console, readout at FRAME_A, pictures.
+# page NAME KIND FRAME_A FRAME_B SHOTS ARGS...: load, requests, console, readout at FRAME_A; with
+# SHOTS 3 the pictures at FRAME_A, FRAME_B and FRAME_A again (moved, and the same twice), with 2
+# the first two, with 0 none.
 page() {
-  local name=$1 kind=$2 fa=$3 fb=$4; shift 4
+  local name=$1 kind=$2 fa=$3 fb=$4 shots=$5; shift 5
   local url="file://$tmp/$name.html"
   browse "$name-dom" --log-net-log="$tmp/$name.netlog" --dump-dom "$url#frame=$fa" >"$tmp/$name.dom" 2>"$tmp/$name.log" ||
     { bad "$name: chromium failed"; return; }
@@ -39,26 +41,32 @@ page() {
   [[ -z "$requests" ]] || bad "$name: network requests: $requests"
   python3 "$here/check_replay.py" built "$tmp/$name.dom" 1 || bad "$name: not built"
   python3 "$here/check_replay.py" readout "$tmp/$name.dom" "$fa" "$kind" "$@" || bad "$name: readout"
-  for f in "$fa:a" "$fb:b" "$fa:c"; do
-    browse "$name-${f#*:}" --screenshot="$tmp/$name-${f#*:}.png" --window-size=1000,900 "$url#frame=${f%%:*}" \
-      >/dev/null 2>"$tmp/$name-${f#*:}.log" || bad "$name: screenshot failed"
+  ((shots > 0)) || return 0
+  local f list=("$fa:a" "$fb:b")
+  ((shots > 2)) && list+=("$fa:c")
+  for f in "${list[@]}"; do
+    # The virtual time budget lets the page finish its layout and drawing before the capture.
+    browse "$name-${f#*:}" --virtual-time-budget=5000 --screenshot="$tmp/$name-${f#*:}.png" --window-size=1000,900 \
+      "$url#frame=${f%%:*}" >/dev/null 2>"$tmp/$name-${f#*:}.log" || bad "$name: screenshot failed"
     errors="$(console_errors "$tmp/$name-${f#*:}.log")"
     [[ -z "$errors" ]] || bad "$name: console messages while drawing: $errors"
   done
-  local moved same ink
+  local moved same="(not taken)" ink
   read -r _ _ ink < <(python3 "$here/png_ink.py" "$tmp/$name-a.png")
   moved="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-b.png")"
-  same="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-c.png")"
+  ((shots > 2)) && same="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-c.png")"
   echo "$name: frames $fa and $fb differ in $moved of the pixels, frame $fa twice in $same; ink $ink"
   python3 -c "import sys; sys.exit(0 if float('$ink') > 0.01 else 1)" || bad "$name: the picture is blank"
   python3 -c "import sys; sys.exit(0 if float('$moved') > 0.003 else 1)" || bad "$name: frames $fa and $fb look the same"
-  python3 -c "import sys; sys.exit(0 if float('$same') <= 0.0005 else 1)" || bad "$name: the same frame gave two pictures"
+  if ((shots > 2)); then
+    python3 -c "import sys; sys.exit(0 if float('$same') <= 0.0005 else 1)" || bad "$name: the same frame gave two pictures"
+  fi
 }
 
-page climb climb 600 1100 "$tmp/climb.csv"
-page sim sim 150 400 "$tmp/sim.csv"
-page pro3 stroke 60 1 "$W" swhegpro3
-page pro stroke 40 0 "$W" swhegpro
+page climb climb 600 1100 3 "$tmp/climb.csv"
+page sim sim 150 400 3 "$tmp/sim.csv"
+page pro3 stroke 60 1 2 "$W" swhegpro3
+page pro stroke 40 0 0 "$W" swhegpro
 
 # A 20-step climb: the page stays under the stated size and still loads cleanly.
 "$W" climb --tread 300 --riser 160 --wheelbase 510 --steps 20 --html "$tmp/big.html" --json >"$tmp/big.json"

@@ -64,6 +64,8 @@
       self.show(rep.frame);
     }, { passive: false });
     this.lastCentre = null;
+    /* The follow view's height comes from the view's size: frame it again when that settles. */
+    if (window.ResizeObserver) new window.ResizeObserver(function () { if (rep.frame >= 0) self.camera(rep.frame); }).observe(box);
   }
 
   View2D.prototype.setMode = function (m) { this.mode = m; };

@@ -168,6 +168,9 @@
       self.requestDraw();
     }, { passive: false });
     canvas.addEventListener("dblclick", function () { self.reset(); self.requestDraw(); });
+    /* The page's layout settles after the script ran (fonts, the readout): draw again at the
+       view's final size, so the picture never is a stretched earlier one. */
+    if (window.ResizeObserver) new window.ResizeObserver(function () { self.draw(); }).observe(box3);
   }
 
   View3D.prototype.setMode = function (m) {
