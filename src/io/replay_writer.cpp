@@ -312,8 +312,8 @@ Replay every_nth_frame(const Replay& r, std::size_t stride) {
   std::size_t start = 0;
   while (start + 1 < keep.size() && keep[start + 1] <= r.start_frame) ++start;
   out.start_frame = start;
-  out.notes.push_back("Decimated for size: every " + std::to_string(stride) + "th frame of the " + std::to_string(n) +
-                      " computed (" + std::to_string(keep.size()) + " frames), and the last.");
+  out.notes.push_back("Decimated for size: one frame in " + std::to_string(stride) + " of the " + std::to_string(n) +
+                      " computed, and the last (" + std::to_string(keep.size()) + " frames).");
   return out;
 }
 
