@@ -85,10 +85,10 @@ void setup_climb(CLI::App& app) {
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
-  sub->add_option("--csv", opt->csv, "Also write the trajectory CSV to this file (atomically)");
-  sub->add_option("--html", opt->html,
-                  "Also write a self-contained page replaying the climb (2-D: stair, exact wheel outline at every output "
-                  "step, hubs, body with --wheelbase, contacts by phase; no network), atomically");
+  add_output_file_option(*sub, "--csv", opt->csv, "Also write the trajectory CSV to this file");
+  add_output_file_option(*sub, "--html", opt->html,
+                         "Also write a self-contained page replaying the climb (2-D: stair, exact wheel outline at every "
+                         "output step, hubs, body with --wheelbase, contacts by phase; no network)");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_climb(*opt); });
 }

@@ -65,10 +65,10 @@ void setup_export_outline(CLI::App& export_app) {
   sub->add_option("--rod", opt->rod_mm, "SWhegPro push-rod length of both half-rims, mm (default: closed)")
       ->check(kLengthMm);
   sub->add_option("--format", opt->format, "svg, dxf or csv (with -o)")->check(one_of({"svg", "dxf", "csv"}));
-  sub->add_option("-o,--output", opt->output, "File to write (atomically); -o or --html is required");
-  sub->add_option("--html", opt->html,
-                  "Also (or only) write a self-contained page of the wheel opening and closing over its stroke "
-                  "(SWhegPro3) or the S-leg opening (SWhegPro), with a slider on the push-rod length; atomically");
+  add_output_file_option(*sub, "-o,--output", opt->output, "File to write; -o or --html is required");
+  add_output_file_option(*sub, "--html", opt->html,
+                         "Also (or only) write a self-contained page of the wheel opening and closing over its stroke "
+                         "(SWhegPro3) or the S-leg opening (SWhegPro), with a slider on the push-rod length");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_outline(*opt); });
 }
