@@ -5,14 +5,35 @@ command -v chromium >/dev/null || { echo "FAIL: chromium not found; scripts/inst
 
 # browse PROFILE_NAME ARGS...: one headless run with a fresh profile. WebGL runs on SwiftShader
 # (software), opted into explicitly so that Chromium does not log its deprecation notice; every
-# compositor stage runs before a screenshot is taken (no tile left unpainted under load).
+# compositor stage runs before a screenshot is taken (no tile left unpainted under load). A run
+# that fails or hangs (killed after 60 s: a headless capture now and then never finishes on a
+# loaded machine) is tried once more with a fresh profile; its stderr stays in the log, so a
+# console message of either run still counts. Each run is listed in $tmp/browse-runs.txt.
 browse() {
-  local profile="$tmp/profile-$1"; shift
+  local name=$1; shift
+  local profile="$tmp/profile-$name" out="$tmp/browse-$name.out" try rc t0
+  for try in 1 2; do
+    rm -rf "$profile" "$out"
+    mkdir -p "$profile"
+    t0=$SECONDS
+    rc=0
+    timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+      --disable-background-networking --disable-component-update --disable-sync --enable-unsafe-swiftshader \
+      --hide-scrollbars --run-all-compositor-stages-before-draw --user-data-dir="$profile" --enable-logging=stderr --v=0 \
+      "$@" >"$out" || rc=$?
+    echo "$name $try $rc $((SECONDS - t0))" >>"$tmp/browse-runs.txt"
+    ((rc == 0)) && break
+  done
+  cat "$out"
   rm -rf "$profile"
-  mkdir -p "$profile"
-  timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-    --disable-background-networking --disable-component-update --disable-sync --enable-unsafe-swiftshader \
-    --hide-scrollbars --run-all-compositor-stages-before-draw --user-data-dir="$profile" --enable-logging=stderr --v=0 "$@"
+  return "$rc"
+}
+
+# browse_summary: how many Chromium runs, their total seconds, and every retried one.
+browse_summary() {
+  [[ -f "$tmp/browse-runs.txt" ]] || return 0
+  awk '{n++; s+=$4; if ($3 != 0) r = r sprintf(" %s (try %s exit %s after %s s)", $1, $2, $3, $4)}
+       END {printf "chromium: %d runs, %d s in all; retried:%s\n", n, s, (r == "" ? " none" : r)}' "$tmp/browse-runs.txt"
 }
 
 # console_errors LOG: every console message of the page. Chromium logs all levels as INFO, so

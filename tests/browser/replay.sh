@@ -79,5 +79,6 @@ errors="$(console_errors "$tmp/big.log")"
 [[ -z "$errors" ]] || bad "big: console messages: $errors"
 python3 "$here/check_replay.py" built "$tmp/big.dom" 1 || bad "big: not built"
 
+browse_summary
 ((failed == 0)) && echo "replay browser test passed"
 exit "$failed"

@@ -33,5 +33,6 @@ python3 -c "import sys; sys.exit(0 if float('$ink') > 0.01 else 1)" || { echo "F
 errors="$(console_errors "$tmp/shot.log")"
 [[ -z "$errors" ]] || { echo "FAIL: console errors while rendering:"; echo "$errors"; failed=1; }
 
+browse_summary
 ((failed == 0)) && echo "browser test passed"
 exit "$failed"

@@ -35,7 +35,7 @@ expect_ok climb --tread 300 --riser 120 --steps 1 --html "$E2E_TMP/r2.html"
 expect_true "text names the replay" grep -q "frames written to" "$E2E_TMP/stdout"
 expect_exit 2 "no-such-dir" climb --tread 300 --riser 120 --csv "$E2E_TMP/nocsv.csv" --html "$E2E_TMP/no-such-dir/r.html"
 expect_true "no CSV written when the page cannot be" test ! -e "$E2E_TMP/nocsv.csv"
-expect_exit 2 "not a regular file" climb --tread 300 --riser 120 --html "$E2E_TMP"
+expect_exit 2 "--html: .*is a folder" climb --tread 300 --riser 120 --html "$E2E_TMP"
 expect_exit 2 "--contact" climb --tread 300 --riser 160 --contact soft
 expect_exit 2 "--friction" climb --tread 300 --riser 160 --friction -1
 expect_exit 2 "--spoke-reading" climb --tread 300 --riser 160 --spoke-reading nope

@@ -26,6 +26,8 @@ expect_true "the page starts at the rod asked for" grep -q '"start_frame":60' "$
 expect_ok export outline --html "$E2E_TMP/stroke2.html"
 expect_true "text names the page" grep -q "over its stroke" "$E2E_TMP/stdout"
 expect_exit 2 "--output" export outline --json
+expect_ok export outline --html /dev/null --json
+expect_json 'd["html"]["file"] == "/dev/null" and d["html"]["frames"] == 121'
 expect_exit 2 "no-such-dir" export outline --format svg -o "$E2E_TMP/bad.svg" --html "$E2E_TMP/no-such-dir/x.html"
 
 # Bad input: exit 2 naming the flag, stdout empty, no file left.
