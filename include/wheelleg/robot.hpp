@@ -53,10 +53,55 @@ struct MassDistribution {
   double cog_height_above_hub_line_mm = 0;  ///< body centre of mass above the line through the hubs
 };
 
+/// Leg clock of one SWhegPro legged mode (robot file dynamics/rim_modules/leg_clock/<mode>):
+/// the shape of the paper's clock-driven trajectory (models/leg_clock.hpp); its period
+/// follows from the commanded speed (sim/swhegpro_simulate.hpp). Assumptions: the paper
+/// gives no values.
+struct LegClockShape {
+  double duty_factor = 0;          ///< t_s / T_c, in (0, 1)
+  double theta_s_rad = 0;          ///< touchdown angle (0 = leg straight down)
+  double theta_f_rad = 0;          ///< lift-off angle
+};
+
+/// SWhegPro module values of the MuJoCo model (robot file dynamics/rim_modules).
+struct RimModuleDynamics {
+  double rim_capsule_radius_mm = 0;          ///< half the rim's contact-edge thickness
+  double position_gain_nm_per_rad = 0;       ///< legged modes: PD servo stiffness at the wheel
+  double position_damping_nm_s_per_rad = 0;  ///< legged modes: PD servo damping at the wheel
+  double default_speed_m_s = 0;              ///< forward speed when none is given
+  double settle_time_s = 0;                  ///< smoothness window starts after this
+  double payload_density_kg_m3 = 0;          ///< --load-kg: a box of the body's footprint, this dense
+  LegClockShape rhex_clock;                  ///< RHex mode (one half-rim opened, 2 pi per period)
+  LegClockShape swheg_clock;                 ///< SWheg mode (both opened, pi per period)
+};
+
+/// A seeded field of boxes (uneven ground, pebbles): square cells of side cell_mm whose top
+/// faces lie uniformly in [0, height_max_mm] above the ground plane.
+struct RoughField {
+  double cell_mm = 0;
+  double height_max_mm = 0;
+  double length_mm = 0;            ///< along the direction of travel, from its start
+  double width_mm = 0;             ///< across, centred on the path
+  double friction_coefficient = 0; ///< Coulomb mu of the field's top and side faces
+};
+
+/// Ground other than the robot file's contact surface (robot file dynamics/terrains).
+/// Assumptions: the paper names its terrains (flat ground, grass, pebbles, uneven ground) but
+/// gives no property of them.
+struct TerrainParams {
+  RoughField uneven;
+  RoughField pebbles;
+  double grass_friction_coefficient = 0;
+  double grass_rolling_resistance_mm = 0;    ///< MuJoCo rolling friction: torque = this x normal force
+  double grass_contact_time_constant_s = 0;  ///< softer than the default contact
+};
+
 /// Dynamic-model values the paper does not give (robot-file section "dynamics", every value a
 /// labelled assumption). Used only by the MuJoCo export and simulation (sim/). Units in the
 /// names; the parser checks ranges and that contact_time_constant_s >= 2 timestep_s (MuJoCo's
-/// stability condition for soft contacts).
+/// stability condition for soft contacts). spoke_capsule_radius_mm and
+/// default_wheel_speed_rad_s are required with a "wheel_linkage" (SWhegPro3), rim_modules and
+/// terrains with a "rim_transform" (SWhegPro).
 struct DynamicsParams {
   double wheel_module_axial_inertia_kg_m2 = 0;      ///< module inertia about its axle
   double wheel_module_transverse_inertia_kg_m2 = 0; ///< about a wheel diameter
@@ -79,6 +124,8 @@ struct DynamicsParams {
   double default_wheel_speed_rad_s = 0;             ///< commanded wheel speed when none is given
   double approach_gap_mm = 0;                       ///< scene: flat gap before the first riser
   double landing_length_mm = 0;                     ///< scene: top landing length
+  std::optional<RimModuleDynamics> rim_modules;     ///< SWhegPro modules
+  std::optional<TerrainParams> terrains;            ///< uneven ground, grass, pebbles
 };
 
 /// SWhegPro3 wheel-module linkage constants (paper, "Wheel Module Control").

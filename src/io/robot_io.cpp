@@ -108,6 +108,67 @@ MassDistribution parse_mass(const JsonNode& n) {
   return m;
 }
 
+LegClockShape parse_leg_clock(const JsonNode& n, double turn_rad) {
+  n.only_keys({"duty_factor", "theta_s_deg", "theta_f_deg"});
+  LegClockShape c;
+  c.duty_factor = n.at("duty_factor").number_in(0.05, 0.95);
+  c.theta_s_rad = deg_to_rad(n.at("theta_s_deg").number_in(-180.0, 180.0));
+  c.theta_f_rad = deg_to_rad(n.at("theta_f_deg").number_in(-180.0, 180.0));
+  const double sweep = c.theta_f_rad - c.theta_s_rad;
+  if (!(sweep > 0 && sweep < turn_rad))
+    n.at("theta_f_deg").fail_expected("a lift-off angle above theta_s_deg by less than the turn per period (" +
+                                      std::to_string(static_cast<int>(std::lround(rad_to_deg(turn_rad)))) + " deg)");
+  return c;
+}
+
+RimModuleDynamics parse_rim_modules(const JsonNode& n) {
+  n.only_keys({"description", "rim_capsule_radius_mm", "position_gain_nm_per_rad", "position_damping_nm_s_per_rad",
+               "default_speed_m_s", "settle_time_s", "payload_density_kg_m3", "leg_clock"});
+  if (n.has("description")) n.at("description").string();
+  RimModuleDynamics r;
+  r.rim_capsule_radius_mm = n.at("rim_capsule_radius_mm").number_in(0.1, 100.0);
+  r.position_gain_nm_per_rad = n.at("position_gain_nm_per_rad").number_in(1e-3, 1e5);
+  r.position_damping_nm_s_per_rad = n.at("position_damping_nm_s_per_rad").number_in(0.0, 1e4);
+  r.default_speed_m_s = n.at("default_speed_m_s").number_in(1e-3, 10.0);
+  r.settle_time_s = n.at("settle_time_s").number_in(0.0, 60.0);
+  r.payload_density_kg_m3 = n.at("payload_density_kg_m3").number_in(1.0, 1e5);
+  const JsonNode clocks = n.at("leg_clock");
+  clocks.only_keys({"rhex", "swheg"});
+  r.rhex_clock = parse_leg_clock(clocks.at("rhex"), 2 * kPi);
+  r.swheg_clock = parse_leg_clock(clocks.at("swheg"), kPi);
+  return r;
+}
+
+RoughField parse_rough_field(const JsonNode& n) {
+  n.only_keys({"cell_mm", "height_max_mm", "length_mm", "width_mm", "friction_coefficient"});
+  RoughField f;
+  f.cell_mm = n.at("cell_mm").number_in(5.0, 1000.0);
+  f.height_max_mm = n.at("height_max_mm").number_in(0.0, 500.0);
+  f.length_mm = n.at("length_mm").number_in(f.cell_mm, 20000.0);
+  f.width_mm = n.at("width_mm").number_in(f.cell_mm, 5000.0);
+  // Each cell is a box in the scene: bound the count before anything is built.
+  if (std::ceil(f.length_mm / f.cell_mm) * std::ceil(f.width_mm / f.cell_mm) > 20000)
+    n.at("cell_mm").fail_expected("a cell size leaving at most 20000 cells in length_mm x width_mm");
+  f.friction_coefficient = n.at("friction_coefficient").number_in(0.01, 10.0);
+  return f;
+}
+
+TerrainParams parse_terrains(const JsonNode& n, double timestep_s) {
+  n.only_keys({"description", "uneven", "pebbles", "grass"});
+  if (n.has("description")) n.at("description").string();
+  TerrainParams t;
+  t.uneven = parse_rough_field(n.at("uneven"));
+  t.pebbles = parse_rough_field(n.at("pebbles"));
+  const JsonNode g = n.at("grass");
+  g.only_keys({"friction_coefficient", "rolling_resistance_mm", "contact_time_constant_s"});
+  t.grass_friction_coefficient = g.at("friction_coefficient").number_in(0.01, 10.0);
+  t.grass_rolling_resistance_mm = g.at("rolling_resistance_mm").number_in(0.0, 100.0);
+  t.grass_contact_time_constant_s = g.at("contact_time_constant_s").number_in(1e-5, 1.0);
+  if (t.grass_contact_time_constant_s < 2 * timestep_s)
+    g.at("contact_time_constant_s").fail_expected("a value >= 2 timestep_s (MuJoCo's soft-contact stability limit)");
+  return t;
+}
+
 DynamicsParams parse_dynamics(const JsonNode& n) {
   n.only_keys({"description", "wheel_module_axial_inertia_kg_m2", "wheel_module_transverse_inertia_kg_m2",
                "wheel_reflected_rotor_inertia_kg_m2", "motor_max_speed_rad_s", "velocity_gain_nm_s_per_rad",
@@ -116,7 +177,7 @@ DynamicsParams parse_dynamics(const JsonNode& n) {
                "contact_impedance_max", "contact_impedance_width_mm", "timestep_s",
                "tip_over_pitch_limit_deg", "tip_over_roll_limit_deg", "stall_window_s",
                "stall_min_progress_mm", "default_wheel_speed_rad_s", "approach_gap_mm",
-               "landing_length_mm"});
+               "landing_length_mm", "rim_modules", "terrains"});
   if (n.has("description")) n.at("description").string();
   DynamicsParams d;
   d.wheel_module_axial_inertia_kg_m2 = n.at("wheel_module_axial_inertia_kg_m2").number_in(1e-6, 100.0);
@@ -124,7 +185,7 @@ DynamicsParams parse_dynamics(const JsonNode& n) {
   d.wheel_reflected_rotor_inertia_kg_m2 = n.at("wheel_reflected_rotor_inertia_kg_m2").number_in(0.0, 100.0);
   d.motor_max_speed_rad_s = n.at("motor_max_speed_rad_s").number_in(1e-3, 1e5);
   d.velocity_gain_nm_s_per_rad = n.at("velocity_gain_nm_s_per_rad").number_in(1e-3, 1e5);
-  d.spoke_capsule_radius_mm = n.at("spoke_capsule_radius_mm").number_in(0.1, 100.0);
+  if (n.has("spoke_capsule_radius_mm")) d.spoke_capsule_radius_mm = n.at("spoke_capsule_radius_mm").number_in(0.1, 100.0);
   d.outline_max_chord_deviation_mm = n.at("outline_max_chord_deviation_mm").number_in(0.01, 50.0);
   d.wheel_width_mm = n.at("wheel_width_mm").number_in(1.0, 1000.0);
   d.timestep_s = n.at("timestep_s").number_in(1e-5, 0.01);
@@ -141,10 +202,19 @@ DynamicsParams parse_dynamics(const JsonNode& n) {
   d.tip_over_roll_limit_deg = n.at("tip_over_roll_limit_deg").number_in(1.0, 89.0);
   d.stall_window_s = n.at("stall_window_s").number_in(0.1, 100.0);
   d.stall_min_progress_mm = n.at("stall_min_progress_mm").number_in(0.0, 1e4);
-  d.default_wheel_speed_rad_s = n.at("default_wheel_speed_rad_s").number_in(1e-3, 1e3);
+  if (n.has("default_wheel_speed_rad_s")) d.default_wheel_speed_rad_s = n.at("default_wheel_speed_rad_s").number_in(1e-3, 1e3);
   d.approach_gap_mm = n.at("approach_gap_mm").number_in(0.0, 1e4);
   d.landing_length_mm = n.at("landing_length_mm").number_in(1.0, 1e5);
+  if (n.has("rim_modules")) d.rim_modules = parse_rim_modules(n.at("rim_modules"));
+  if (n.has("terrains")) d.terrains = parse_terrains(n.at("terrains"), d.timestep_s);
   return d;
+}
+
+// Which "dynamics" keys a robot needs depends on its mechanism: the SWhegPro3 wheel's spokes
+// and speed, or the SWhegPro modules and terrains.
+void require_dynamics_for_mechanism(const JsonNode& dyn, bool pro3, bool pro) {
+  if (pro3) dyn.require_keys({"spoke_capsule_radius_mm", "default_wheel_speed_rad_s"});
+  if (pro) dyn.require_keys({"rim_modules", "terrains"});
 }
 
 Pro3Linkage parse_pro3(const JsonNode& n) {
@@ -245,6 +315,7 @@ Robot parse_robot(const nlohmann::json& doc, const std::string& file) {
   if (root.has("dynamics")) r.dynamics = parse_dynamics(root.at("dynamics"));
   if (root.has("wheel_linkage")) r.pro3 = parse_pro3(root.at("wheel_linkage"));
   if (root.has("rim_transform")) r.pro = parse_pro(root.at("rim_transform"));
+  if (root.has("dynamics")) require_dynamics_for_mechanism(root.at("dynamics"), r.pro3.has_value(), r.pro.has_value());
   return r;
 }
 
@@ -313,7 +384,6 @@ nlohmann::json robot_to_json(const Robot& r) {
                      {"wheel_reflected_rotor_inertia_kg_m2", d.wheel_reflected_rotor_inertia_kg_m2},
                      {"motor_max_speed_rad_s", d.motor_max_speed_rad_s},
                      {"velocity_gain_nm_s_per_rad", d.velocity_gain_nm_s_per_rad},
-                     {"spoke_capsule_radius_mm", d.spoke_capsule_radius_mm},
                      {"outline_max_chord_deviation_mm", d.outline_max_chord_deviation_mm},
                      {"wheel_width_mm", d.wheel_width_mm},
                      {"contact_time_constant_s", d.contact_time_constant_s},
@@ -326,9 +396,38 @@ nlohmann::json robot_to_json(const Robot& r) {
                      {"tip_over_roll_limit_deg", d.tip_over_roll_limit_deg},
                      {"stall_window_s", d.stall_window_s},
                      {"stall_min_progress_mm", d.stall_min_progress_mm},
-                     {"default_wheel_speed_rad_s", d.default_wheel_speed_rad_s},
                      {"approach_gap_mm", d.approach_gap_mm},
                      {"landing_length_mm", d.landing_length_mm}};
+    if (r.pro3 || d.spoke_capsule_radius_mm > 0) {
+      j["dynamics"]["spoke_capsule_radius_mm"] = d.spoke_capsule_radius_mm;
+      j["dynamics"]["default_wheel_speed_rad_s"] = d.default_wheel_speed_rad_s;
+    }
+    if (d.rim_modules) {
+      const RimModuleDynamics& m = *d.rim_modules;
+      auto clock = [](const LegClockShape& c) {
+        return nlohmann::json{{"duty_factor", c.duty_factor}, {"theta_s_deg", rad_to_deg(c.theta_s_rad)},
+                              {"theta_f_deg", rad_to_deg(c.theta_f_rad)}};
+      };
+      j["dynamics"]["rim_modules"] = {{"rim_capsule_radius_mm", m.rim_capsule_radius_mm},
+                                      {"position_gain_nm_per_rad", m.position_gain_nm_per_rad},
+                                      {"position_damping_nm_s_per_rad", m.position_damping_nm_s_per_rad},
+                                      {"default_speed_m_s", m.default_speed_m_s},
+                                      {"settle_time_s", m.settle_time_s},
+                                      {"payload_density_kg_m3", m.payload_density_kg_m3},
+                                      {"leg_clock", {{"rhex", clock(m.rhex_clock)}, {"swheg", clock(m.swheg_clock)}}}};
+    }
+    if (d.terrains) {
+      const TerrainParams& t = *d.terrains;
+      auto field = [](const RoughField& f) {
+        return nlohmann::json{{"cell_mm", f.cell_mm}, {"height_max_mm", f.height_max_mm}, {"length_mm", f.length_mm},
+                              {"width_mm", f.width_mm}, {"friction_coefficient", f.friction_coefficient}};
+      };
+      j["dynamics"]["terrains"] = {{"uneven", field(t.uneven)},
+                                   {"pebbles", field(t.pebbles)},
+                                   {"grass", {{"friction_coefficient", t.grass_friction_coefficient},
+                                              {"rolling_resistance_mm", t.grass_rolling_resistance_mm},
+                                              {"contact_time_constant_s", t.grass_contact_time_constant_s}}}};
+    }
   }
   if (r.pro3) {
     const auto& k = *r.pro3;
