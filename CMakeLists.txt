@@ -147,7 +147,13 @@ add_library(wheelleg
   src/solvers/rod_table.cpp
   src/studies/rod_length_study.cpp
   src/studies/climb_verdict_study.cpp
+  src/sim/mjcf_common.cpp
+  src/sim/mujoco_load.cpp
+  src/sim/sim_run.cpp
   src/sim/mjcf_export.cpp
+  src/sim/terrain.cpp
+  src/sim/swhegpro_mjcf.cpp
+  src/sim/swhegpro_simulate.cpp
   src/sim/simulate.cpp
   src/sim/hub_path.cpp
   src/studies/sim_studies.cpp

@@ -1,5 +1,5 @@
-// wheelleg gait --gait tripod|ripple --mode rhex|swheg --period-s T --stance-s T
-//               --theta-s-deg A --theta-f-deg B [--rate-hz HZ] [--format F] [-o FILE] [--json]
+// wheelleg gait --gait tripod|ripple|symmetric --mode rhex|swheg [--modules 4|6] --period-s T
+//               --stance-s T --theta-s-deg A --theta-f-deg B [--rate-hz HZ] [--format F] [-o FILE] [--json]
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -23,6 +23,7 @@ struct GaitOptions {
   std::string robot;
   std::string gait = "tripod";
   std::string mode = "swheg";
+  int modules = 6;
   double period_s = 0, stance_s = 0, theta_s_deg = 0, theta_f_deg = 0;
   double rate_hz = 100;
   std::string format = "csv";
@@ -30,11 +31,11 @@ struct GaitOptions {
   bool json = false;
 };
 
-void write_table(const GaitOptions& o, const LegClock& clock, const std::array<double, 6>& offsets_s,
-                 std::size_t samples, const Robot& robot) {
+void write_table(const GaitOptions& o, const GaitSchedule& g, std::size_t samples, const Robot& robot) {
   io::TableMeta meta;
-  meta.name = "wheelleg_gait_" + o.gait + "_" + o.mode;
-  meta.title = "SWhegPro " + o.gait + " gait, " + o.mode + " mode: leg angles over one period";
+  meta.name = "wheelleg_gait_" + o.gait + "_" + o.mode + (o.modules == 6 ? "" : "_" + std::to_string(o.modules));
+  meta.title = "SWhegPro " + o.gait + " gait, " + o.mode + " mode" + (o.modules == 6 ? "" : ", " + std::to_string(o.modules) + " modules") +
+               ": leg angles over one period";
   meta.tool_version = kVersion;
   meta.robot_name = robot.name;
   meta.robot_sha256 = robot.sha256;
@@ -47,18 +48,18 @@ void write_table(const GaitOptions& o, const LegClock& clock, const std::array<d
                "Angles are wrapped to [0, 360) deg, 0 = leg pointing straight down; interpolate\n"
                "linearly in time, unwrapping across 360 deg.";
   std::vector<io::TableColumn> cols = {{"t_s", io::TableColumn::Type::Real, 4, {}}};
-  for (const char* leg : kLegNames) cols.push_back({std::string(leg) + "_deg", io::TableColumn::Type::Real, 4, {}});
-  for (const char* leg : kLegNames)
-    cols.push_back({std::string(leg) + "_contact", io::TableColumn::Type::Label, 0, {"flight", "stance"}});
+  const std::size_t n = g.legs.size();
+  for (const auto& leg : g.legs) cols.push_back({leg + "_deg", io::TableColumn::Type::Real, 4, {}});
+  for (const auto& leg : g.legs) cols.push_back({leg + "_contact", io::TableColumn::Type::Label, 0, {"flight", "stance"}});
   auto rows = [&](io::TableWriter& w) {
     std::vector<io::TableCell> row(cols.size());
     for (std::size_t i = 0; i < samples; ++i) {
       const double t = static_cast<double>(i) / o.rate_hz;
       row[0].number = t;
-      for (std::size_t k = 0; k < 6; ++k) {
-        double a = std::fmod(rad_to_deg(leg_clock_angle_rad(clock, t, offsets_s[k])), 360.0);
+      for (std::size_t k = 0; k < n; ++k) {
+        double a = std::fmod(rad_to_deg(g.angle_rad(k, t)), 360.0);
         row[1 + k].number = a < 0 ? a + 360.0 : a;
-        row[7 + k].label = leg_in_stance(clock, t, offsets_s[k]) ? 1 : 0;
+        row[1 + n + k].label = g.in_stance(k, t) ? 1 : 0;
       }
       w.row(row);
     }
@@ -69,16 +70,13 @@ void write_table(const GaitOptions& o, const LegClock& clock, const std::array<d
 
 void run_gait(const GaitOptions& o) {
   const Robot robot = load_robot_option(o.robot);
-  auto wave = named_wave_gait(o.gait);
   LegClock clock{o.mode == "rhex" ? LegMode::RHex : LegMode::SWheg, o.period_s, o.stance_s,
                  deg_to_rad(o.theta_s_deg), deg_to_rad(o.theta_f_deg)};
   if (const char* why = leg_clock_problem(clock)) {
     std::string flag = std::string(why).find("stance time") == 0 ? "--stance-s" : "--theta-f-deg";
     throw InputError(flag + ": " + why);
   }
-  const auto phases = wave_gait_phases(*wave);
-  std::array<double, 6> offsets_s{};
-  for (std::size_t k = 0; k < 6; ++k) offsets_s[k] = phases[k] * o.period_s;
+  const GaitSchedule g = make_gait_schedule(o.gait, clock, o.modules);
   const double n = std::round(o.period_s * o.rate_hz);
   if (n < 2 || n > static_cast<double>(kMaxGaitSamples))
     throw InputError("--rate-hz: one period must hold between 2 and " + std::to_string(kMaxGaitSamples) +
@@ -86,15 +84,14 @@ void run_gait(const GaitOptions& o) {
   const auto samples = static_cast<std::size_t>(n);
 
   if (o.json) {
-    std::size_t min_stance = 6, max_stance = 0;
+    std::size_t min_stance = g.legs.size(), max_stance = 0;
     for (std::size_t i = 0; i < samples; ++i) {
-      std::size_t down = 0;
-      for (std::size_t k = 0; k < 6; ++k) down += leg_in_stance(clock, static_cast<double>(i) / o.rate_hz, offsets_s[k]) ? 1 : 0;
+      const std::size_t down = g.legs_in_stance(static_cast<double>(i) / o.rate_hz);
       min_stance = std::min(min_stance, down), max_stance = std::max(max_stance, down);
     }
     nlohmann::json ph = nlohmann::json::object();
-    for (std::size_t k = 0; k < 6; ++k) ph[kLegNames[k]] = phases[k];
-    print_json({{"gait", o.gait}, {"mode", o.mode}, {"period_s", o.period_s}, {"stance_s", o.stance_s},
+    for (std::size_t k = 0; k < g.legs.size(); ++k) ph[g.legs[k]] = g.phase_cycles[k];
+    print_json({{"gait", o.gait}, {"mode", o.mode}, {"modules", o.modules}, {"period_s", o.period_s}, {"stance_s", o.stance_s},
                 {"duty_factor", o.stance_s / o.period_s},
                 {"stance_speed_deg_s", rad_to_deg(leg_clock_rate_rad_s(clock, 0.0))},
                 {"flight_speed_deg_s", rad_to_deg(leg_clock_rate_rad_s(clock, o.stance_s))},
@@ -102,7 +99,7 @@ void run_gait(const GaitOptions& o) {
                 {"legs_in_stance", {{"min", min_stance}, {"max", max_stance}, {"sampled_at_hz", o.rate_hz}}}});
     return;
   }
-  write_table(o, clock, offsets_s, samples, robot);
+  write_table(o, g, samples, robot);
 }
 }  // namespace
 
@@ -110,9 +107,12 @@ void setup_gait(CLI::App& app) {
   auto opt = std::make_shared<GaitOptions>();
   auto* sub = app.add_subcommand("gait", "Clock-driven leg trajectories of a legged gait (table for firmware)");
   add_robot_option(*sub, opt->robot, "swhegpro");
-  sub->add_option("--gait", opt->gait, "Gait")->check(one_of({"tripod", "ripple"}))->capture_default_str();
+  sub->add_option("--gait", opt->gait, "Gait: the paper's tripod or ripple, or symmetric (left and right in phase; the stair gait)")
+      ->check(one_of(wave_gait_names()))->capture_default_str();
   sub->add_option("--mode", opt->mode, "Leg mode: rhex (one leg per turn) or swheg (two S-leg halves)")
       ->check(one_of({"rhex", "swheg"}))->capture_default_str();
+  sub->add_option("--modules", opt->modules, "Modules: 6 (the robot) or 4 (a front and a rear pair)")
+      ->check(one_of({"4", "6"}))->capture_default_str();
   sub->add_option("--period-s", opt->period_s, "Gait period T_c, s")->required()->check(number_in("a period", 0, 3600, "s"));
   sub->add_option("--stance-s", opt->stance_s, "Stance time t_s, s (0 < t_s < T_c)")->required()->check(number_in("a stance time", 0, 3600, "s"));
   sub->add_option("--theta-s-deg", opt->theta_s_deg, "Touchdown angle theta_s, deg (0 = straight down)")->required()->check(number_in("an angle", -360, 360, "deg", true));

@@ -16,60 +16,10 @@
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/io/smoothness_report.hpp"
 #include "wheelleg/sim/mujoco_load.hpp"
+#include "wheelleg/sim/sim_run.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg::sim {
-
-// ------------------------------------------------------------------ loading
-
-void MjModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
-void MjDataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
-
-namespace {
-// Warnings are counted in mjData; never printed (stdout carries the JSON) nor logged to a file.
-void quiet_warning(const char*) {}
-[[noreturn]] void fatal_error(const char* msg) {
-  std::fprintf(stderr, "wheelleg: internal error: MuJoCo: %s\n", msg);
-  std::fflush(stderr);
-  std::_Exit(kExitInternal);
-}
-void install_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_warning = quiet_warning;
-    mju_user_error = fatal_error;
-  });
-}
-}  // namespace
-
-MjModelPtr load_mjcf_string(const std::string& xml) {
-  install_handlers();
-  // mjVFS holds 2000 file names of 1000 bytes: heap, not stack.
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "wheelleg_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
-  const int idx = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
-  char err[1000] = "";
-  // The XML parser keeps a global "last model"; studies simulate on two threads.
-  static std::mutex parser;
-  mjModel* m = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(parser);
-    m = mj_loadXML(name, vfs.get(), err, sizeof err);
-  }
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo rejected the generated model: ") + err);
-  return MjModelPtr(m);
-}
-
-MjDataPtr make_data(const mjModel_* m) {
-  mjData* d = mj_makeData(m);
-  if (!d) throw std::runtime_error("MuJoCo: cannot allocate mjData");
-  return MjDataPtr(d);
-}
 
 std::string mujoco_version_string() { return mj_versionString(); }
 int mujoco_version_number() { return mj_version(); }
@@ -80,22 +30,6 @@ namespace {
 
 constexpr double kMToMm = 1e3;
 
-/// ZYX Euler angles of a unit quaternion (w, x, y, z).
-AttitudeSample attitude_of(const mjtNum* q) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  AttitudeSample s;
-  s.roll_rad = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  s.pitch_rad = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  s.yaw_rad = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  return s;
-}
-
-int id_or_throw(const mjModel* m, int type, const std::string& name) {
-  const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw std::runtime_error("MuJoCo model lacks \"" + name + "\"");
-  return id;
-}
-
 void validate(const Robot& robot, const SimRequest& req, double speed, double duration) {
   check_stair(req.stair, "--tread", "--riser", "--steps");
   const double max_speed = robot.dynamics->motor_max_speed_rad_s / (robot.drive.reduction_ratio * robot.drive.belt_ratio);
@@ -104,10 +38,7 @@ void validate(const Robot& robot, const SimRequest& req, double speed, double du
                      io::format_number(max_speed) + " rad/s at the wheel (motor_max_speed_rad_s / reduction / belt)");
   if (!std::isfinite(duration) || duration <= 0 || duration > kMaxDuration_s)
     throw InputError("--duration: expected (0, " + io::format_number(kMaxDuration_s) + "] s, got " + io::format_number(duration));
-  const double stride = 1.0 / (kAttitudeRate_hz * robot.dynamics->timestep_s);
-  if (std::fabs(stride - std::round(stride)) > 1e-9 || std::round(stride) < 1)
-    throw InputError("--robot: dynamics/timestep_s must divide the " + io::format_number(1.0 / kAttitudeRate_hz) +
-                     " s attitude period");
+  (void)attitude_stride(robot.dynamics->timestep_s);
 }
 
 }  // namespace
@@ -124,6 +55,7 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   MjcfRequest mreq;
   mreq.extension_mm = req.extension_mm;
   mreq.wheelbase_mm = req.wheelbase_mm;
+  mreq.modules = req.modules;
   mreq.stair = req.stair;
   const MjcfModel model = export_mjcf(robot, mreq);
   r.layout = model.layout;
@@ -135,15 +67,15 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   MjDataPtr dp = make_data(m);
   mjData* d = dp.get();
 
-  const int body = id_or_throw(m, mjOBJ_BODY, "body");
-  const int qadr_body = m->jnt_qposadr[id_or_throw(m, mjOBJ_JOINT, "root")];
+  const int body = named_id(m, mjOBJ_BODY, "body");
+  const int qadr_body = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "root")];
   const std::size_t nw = L.wheel_names.size();
   std::vector<int> wheel_body(nw), wheel_qadr(nw), actuator(nw);
   for (std::size_t i = 0; i < nw; ++i) {
     const std::string suffix = L.wheel_names[i].substr(6);
-    wheel_body[i] = id_or_throw(m, mjOBJ_BODY, L.wheel_names[i]);
-    wheel_qadr[i] = m->jnt_qposadr[id_or_throw(m, mjOBJ_JOINT, "hinge_" + suffix)];
-    actuator[i] = id_or_throw(m, mjOBJ_ACTUATOR, "drive_" + suffix);
+    wheel_body[i] = named_id(m, mjOBJ_BODY, L.wheel_names[i]);
+    wheel_qadr[i] = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "hinge_" + suffix)];
+    actuator[i] = named_id(m, mjOBJ_ACTUATOR, "drive_" + suffix);
   }
   std::vector<int> geom_wheel(static_cast<std::size_t>(m->ngeom), -1);
   for (int g = 0; g < m->ngeom; ++g)
@@ -156,17 +88,16 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   r.hub_path_mm.resize(nw);
 
   const double dt = m->opt.timestep;
-  const long stride = std::lround(1.0 / (kAttitudeRate_hz * dt));
+  const long stride = attitude_stride(dt);
   const long total_steps = std::lround(std::ceil(r.duration_s / dt - 1e-9));
   const int steps = req.stair.steps;
   const double back_limit_mm = steps > 0 ? req.stair.tread_mm : L.chain.max_radius_mm;
-  const std::size_t stall_samples = static_cast<std::size_t>(std::lround(dyn.stall_window_s * kAttitudeRate_hz));
   const double torque_limit = L.wheel_torque_limit_nm;
   std::vector<double> jacp(3 * static_cast<std::size_t>(m->nv));
   std::vector<double> slip_sum(nw), torque_sum(nw);
   std::vector<int> slip_count(nw);
   std::vector<long> saturated(nw);
-  double body_x_max = -INFINITY;
+  StatusRules rules(dyn, back_limit_mm);
   long done_steps = 0;
   const std::size_t samples_total = static_cast<std::size_t>(total_steps / stride);
 
@@ -174,14 +105,13 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   for (long step = 0; step <= total_steps; ++step) {
     mj_step1(m, d);  // positions, velocities, contacts of this instant
     if (step % stride == 0) {
-      const AttitudeSample a = attitude_of(d->qpos + qadr_body + 3);
+      const AttitudeSample a = attitude_of_quaternion(d->qpos + qadr_body + 3);
       const double bx = d->xpos[3 * body] * kMToMm, bz = d->xpos[3 * body + 2] * kMToMm;
       r.attitude.push_back(a);
       r.body_x_mm.push_back(bx);
       r.body_z_mm.push_back(bz);
       r.front_wheel_angle_rad.push_back(d->qpos[wheel_qadr[0]]);
       r.time_s = static_cast<double>(step) * dt;
-      body_x_max = std::max(body_x_max, bx);
       double rear_x = INFINITY, rear_z = INFINITY;
       for (std::size_t i = 0; i < nw; ++i) {
         rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
@@ -194,23 +124,11 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
       const std::size_t n = r.attitude.size();
       if (req.progress)
         req.progress(n - 1, samples_total, std::to_string(r.steps_climbed) + " of " + std::to_string(steps) + " steps climbed");
-      if (std::fabs(a.pitch_rad) > deg_to_rad(dyn.tip_over_pitch_limit_deg) ||
-          std::fabs(a.roll_rad) > deg_to_rad(dyn.tip_over_roll_limit_deg)) {
-        r.status = "tipped_over";
-        r.reason = "body pitch " + io::format_number(rad_to_deg(a.pitch_rad), 4) + " deg, roll " +
-                   io::format_number(rad_to_deg(a.roll_rad), 4) + " deg beyond the limits (" +
-                   io::format_number(dyn.tip_over_pitch_limit_deg) + ", " + io::format_number(dyn.tip_over_roll_limit_deg) + " deg)";
-      } else if (body_x_max - bx > back_limit_mm) {
-        r.status = "fell_back";
-        r.reason = "the body moved " + io::format_number(body_x_max - bx, 4) + " mm back from the farthest it reached";
-      } else if (steps > 0 && climbed == steps && rear_x > L.riser_x_mm.back() + L.chain.max_radius_mm) {
-        r.status = "climbed";
-        r.reason = "every hub is on the top landing";
-        r.climb_time_s = r.time_s;
-      } else if (n > stall_samples && bx - r.body_x_mm[n - 1 - stall_samples] < dyn.stall_min_progress_mm) {
-        r.status = "stalled";
-        r.reason = "the body advanced " + io::format_number(bx - r.body_x_mm[n - 1 - stall_samples], 4) + " mm in the last " +
-                   io::format_number(dyn.stall_window_s) + " s";
+      const bool goal = steps > 0 && climbed == steps && rear_x > L.riser_x_mm.back() + L.chain.max_radius_mm;
+      if (rules.check(a, r.body_x_mm, goal, "every hub is on the top landing")) {
+        r.status = rules.status();
+        r.reason = rules.reason();
+        if (goal && r.status == "climbed") r.climb_time_s = r.time_s;
       }
       if (!r.status.empty() || step == total_steps) break;
     }
@@ -249,8 +167,9 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   }
   report_progress(req.progress, samples_total, samples_total);
   if (r.status.empty()) {
-    r.status = "duration_reached";
-    r.reason = "the duration ran out before the climb ended";
+    rules.finish("the duration ran out before the climb ended");
+    r.status = rules.status();
+    r.reason = rules.reason();
   }
   for (std::size_t i = 0; i < nw; ++i) {
     r.wheels[i].mean_abs_torque_nm = done_steps ? torque_sum[i] / static_cast<double>(done_steps) : 0;
@@ -325,6 +244,7 @@ nlohmann::json simulation_summary_json(const Robot& robot, const SimResult& r) {
       {"slope_deg", rad_to_deg(r.slope_rad)},
       {"extension_mm", L.extension_mm},
       {"wheelbase_mm", L.wheelbase_mm},
+      {"modules", L.modules},
       {"track_mm", L.track_mm},
       {"speed_rad_s", r.speed_rad_s},
       {"duration_s", r.duration_s},

@@ -27,37 +27,23 @@
 
 #include "wheelleg/models/planar.hpp"
 #include "wheelleg/robot.hpp"
+#include "wheelleg/sim/mjcf_common.hpp"
 
 namespace wheelleg::sim {
 
-/// Bounds every scene count up front.
-inline constexpr int kMaxStairSteps = 20;
-
-/// A straight flight: `steps` risers of `riser_mm`, treads of `tread_mm` between them, then a
-/// landing. steps = 0 is flat ground only.
-struct StairScene {
-  double tread_mm = 300;
-  double riser_mm = 160;
-  int steps = 6;
-};
-
 struct MjcfRequest {
   std::optional<double> extension_mm;  ///< push-rod extension; default fully opened (stroke_max_mm)
-  std::optional<double> wheelbase_mm;  ///< front-rear hub distance; default specs.hip_to_hip_mm
+  std::optional<double> wheelbase_mm;  ///< front-rear hub distance; default (axles - 1) specs.hip_to_hip_mm
+  /// Wheel modules, in left/right pairs; default specs.drive_motor_count. Another count keeps
+  /// the body's mass and the hip-to-hip spacing between neighbouring axles, and lengthens the
+  /// body box by the added wheelbase (the paper's six-wheeled SWhegPro3, "Wheels Number Selection").
+  std::optional<int> modules;
   std::optional<StairScene> stair;     ///< staircase scene; none: flat ground only
   bool ground = true;                  ///< false: no ground and no stair (free-fall checks)
 };
 
 /// One wheel's capsule chain, wheel frame, mm (planar x forward, y up = MJCF x, z).
-struct SpokeChain {
-  std::vector<planar::Segment> pieces;  ///< capsule centrelines, all spokes
-  int arc_chords = 0;                   ///< chords per arc
-  double capsule_radius_mm = 0;
-  double max_deviation_mm = 0;          ///< largest centreline-outline distance, both ways
-  double hull_perimeter_mm = 0;         ///< perimeter of the convex hull of the capsules
-  double max_radius_mm = 0;             ///< farthest capsule surface point from the hub
-  double lowest_point_mm = 0;           ///< lowest capsule surface point below the hub at angle 0
-};
+using SpokeChain = CapsuleChain;
 
 /// Where things are in the exported model, SI-free (mm), for callers and tests.
 struct MjcfLayout {
@@ -80,12 +66,6 @@ struct MjcfModel {
 
 /// The robot's "dynamics" section; InputError naming --robot when it has none.
 const DynamicsParams& require_dynamics(const Robot& robot);
-
-/// Checks a stair scene: tread in (0, 10000] mm, riser in (0, 1000] mm, steps in
-/// [0, kMaxStairSteps]. InputError naming the flag given for each (the CLI spells them
-/// differently in `export mjcf --stair` and `simulate --tread/--riser/--steps`).
-void check_stair(const StairScene& s, const std::string& tread_flag, const std::string& riser_flag,
-                 const std::string& steps_flag);
 
 /// Builds the capsule chain of the SWhegPro3 wheel at `extension_mm` (throws InputError
 /// naming `--extension` outside the stroke or where the chain is not assembled).

@@ -5,8 +5,8 @@
 /// physics is MuJoCo's: this code only commands constant wheel speeds, steps the model and
 /// records what happens.
 ///
-/// Status rules (checked at every attitude sample, 100 Hz; thresholds from the robot file's
-/// "dynamics" section):
+/// Status rules (sim/sim_run.hpp; checked at every attitude sample, 100 Hz; thresholds from
+/// the robot file's "dynamics" section):
 ///   - "tipped_over": |pitch| > tip_over_pitch_limit_deg or |roll| > tip_over_roll_limit_deg;
 ///   - "fell_back": the body is more than one tread (flat ground: one maximum wheel radius)
 ///     behind the farthest it has reached;
@@ -30,6 +30,7 @@
 #include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/sim/mjcf_export.hpp"
+#include "wheelleg/sim/sim_run.hpp"
 
 namespace wheelleg::sim {
 
@@ -37,13 +38,12 @@ namespace wheelleg::sim {
 inline constexpr double kMaxDuration_s = 120.0;
 /// Duration when none is given, s. Runs normally end earlier, at their status.
 inline constexpr double kDefaultDuration_s = 60.0;
-/// Attitude sample rate, Hz (the SWheg logs' rate).
-inline constexpr double kAttitudeRate_hz = 100.0;
 
 struct SimRequest {
   StairScene stair;                       ///< steps = 0: flat ground (library only)
   std::optional<double> extension_mm;     ///< default fully opened
-  std::optional<double> wheelbase_mm;     ///< default specs.hip_to_hip_mm
+  std::optional<double> wheelbase_mm;     ///< default (axles - 1) specs.hip_to_hip_mm
+  std::optional<int> modules;             ///< wheel modules; default specs.drive_motor_count (MjcfRequest::modules)
   std::optional<double> speed_rad_s;      ///< commanded wheel speed; default dynamics.default_wheel_speed_rad_s
   std::optional<double> duration_s;       ///< default kDefaultDuration_s, at most kMaxDuration_s
   ProgressFn progress;                    ///< simulated time in 100 Hz samples of the duration; never changes the result

@@ -1,0 +1,228 @@
+#include "wheelleg/sim/terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
+
+namespace wheelleg::sim {
+
+namespace {
+
+/// Field boxes reach this far below the ground plane (a box needs a positive height).
+constexpr double kFieldBase_mm = 10.0;
+/// Cells per static body along each axis (broadphase granularity; no physical meaning).
+constexpr std::size_t kFieldBlockCells = 1;
+
+std::vector<std::string> split_colons(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t p = text.find(':', start);
+    parts.push_back(text.substr(start, p == std::string::npos ? std::string::npos : p - start));
+    if (p == std::string::npos) return parts;
+    start = p + 1;
+  }
+}
+
+/// A plain decimal number filling the whole field ("300", "17.5"; no spaces, no inf/nan).
+bool parse_plain_number(const std::string& t, double& out) {
+  if (t.empty() || t.find_first_not_of("0123456789.+-eE") != std::string::npos) return false;
+  try {
+    std::size_t used = 0;
+    out = std::stod(t, &used);
+    return used == t.size() && std::isfinite(out);
+  } catch (const std::logic_error&) {
+    return false;
+  }
+}
+
+std::string terrain_usage() {
+  return "expected flat, grass, pebbles[:SEED], uneven[:SEED], stair:TREAD:RISER:STEPS (mm, mm, 1-" +
+         std::to_string(kMaxStairSteps) + ") or step:HEIGHT (mm)";
+}
+
+std::string geom_contact(const char* condim, double friction, double torsion, double roll_mm, const std::string& solref) {
+  return " priority=\"1\" condim=\"" + std::string(condim) + "\" friction=\"" + mjcf_num(friction) + ' ' + mjcf_num(torsion) +
+         ' ' + mjcf_m(roll_mm) + "\"" + (solref.empty() ? "" : " solref=\"" + solref + "\"");
+}
+
+/// A seeded box field (notes section 18) from x0 to x0 + length, centred on y = 0; with
+/// `lanes_only`, only the cells that overlap a strip about a module plane.
+std::string field_xml(const RoughField& f, std::uint64_t seed, double x0, const SceneFrame& frame, bool lanes_only,
+                      const std::string& contact, int conaffinity, TerrainLayout& out) {
+  const std::size_t nx = static_cast<std::size_t>(std::ceil(f.length_mm / f.cell_mm - 1e-9));
+  const std::size_t ny = static_cast<std::size_t>(std::ceil(f.width_mm / f.cell_mm - 1e-9));
+  const std::vector<double> h = field_heights_mm(seed, nx * ny, f.height_max_mm);
+  const double y0 = -0.5 * static_cast<double>(ny) * f.cell_mm;
+  out.field_x0_mm = x0;
+  out.field_x1_mm = x0 + static_cast<double>(nx) * f.cell_mm;
+  out.cell_mm = f.cell_mm;
+  out.height_max_mm = f.height_max_mm;
+  std::map<std::pair<std::size_t, std::size_t>, std::string> blocks;
+  double sum = 0, sum2 = 0;
+  const double reach_y = 0.5 * frame.track_mm + frame.lane_half_mm;
+  for (std::size_t i = 0; i < nx; ++i) {
+    const double cx = x0 + (static_cast<double>(i) + 0.5) * f.cell_mm;
+    if (cx - 0.5 * f.cell_mm > frame.reach_x_mm) break;  // beyond anything the run can reach
+    for (std::size_t j = 0; j < ny; ++j) {
+      const std::size_t k = i * ny + j;
+      const double cy = y0 + (static_cast<double>(j) + 0.5) * f.cell_mm;
+      // Cells the robot cannot touch are left out (their heights keep their numbers):
+      // pebbles outside the strips about the module planes, blocks beyond the outer strips.
+      const double lane = frame.lane_half_mm + 0.5 * f.cell_mm;
+      if (lanes_only ? (std::fabs(cy - 0.5 * frame.track_mm) >= lane && std::fabs(cy + 0.5 * frame.track_mm) >= lane)
+                     : std::fabs(cy) - 0.5 * f.cell_mm >= reach_y)
+        continue;
+      const double top = h[k];
+      std::string& g = blocks[{i / kFieldBlockCells, j / kFieldBlockCells}];
+      if (lanes_only)  // a pebble: a sphere of the cell's diameter whose top is the cell's height
+        g += "      <geom name=\"field_" + std::to_string(k) + "\" type=\"sphere\" contype=\"0\" conaffinity=\"" +
+             std::to_string(conaffinity) + "\" pos=\"" + mjcf_m(cx) + ' ' + mjcf_m(cy) + ' ' + mjcf_m(top - 0.5 * f.cell_mm) +
+             "\" size=\"" + mjcf_m(0.5 * f.cell_mm) + "\"" + contact + "/>\n";
+      else  // a block from below the ground plane up to the cell's height
+        g += "      <geom name=\"field_" + std::to_string(k) + "\" type=\"box\" contype=\"0\" conaffinity=\"" +
+             std::to_string(conaffinity) + "\" pos=\"" + mjcf_m(cx) + ' ' + mjcf_m(cy) + ' ' + mjcf_m(0.5 * (top - kFieldBase_mm)) +
+             "\" size=\"" + mjcf_m(0.5 * f.cell_mm) + ' ' + mjcf_m(0.5 * f.cell_mm) + ' ' + mjcf_m(0.5 * (top + kFieldBase_mm)) +
+             "\"" + contact + "/>\n";
+      out.heights_mm.push_back(top);
+      sum += top;
+      sum2 += top * top;
+      out.highest_mm = std::max(out.highest_mm, top);
+    }
+  }
+  // Cells in static bodies of kFieldBlockCells x kFieldBlockCells: MuJoCo's body-level
+  // broadphase (cost growing with the body count) then hands only the blocks under a rim to
+  // the geom tests.
+  std::ostringstream x;
+  for (const auto& [key, geoms] : blocks)
+    x << "    <body name=\"field_block_" << key.first << '_' << key.second << "\">\n" << geoms << "    </body>\n";
+  out.cells = out.heights_mm.size();
+  if (out.cells > 0) {
+    const double n = static_cast<double>(out.cells);
+    out.height_mean_mm = sum / n;
+    out.height_rms_mm = std::sqrt(std::max(0.0, sum2 / n - out.height_mean_mm * out.height_mean_mm));
+  }
+  return x.str();
+}
+
+const TerrainParams& require_terrains(const DynamicsParams& dyn) {
+  if (!dyn.terrains) throw InputError("--robot: the robot file has no dynamics/terrains section, which this --terrain needs");
+  return *dyn.terrains;
+}
+
+}  // namespace
+
+std::string terrain_kind_name(TerrainKind k) {
+  switch (k) {
+    case TerrainKind::Flat: return "flat";
+    case TerrainKind::Grass: return "grass";
+    case TerrainKind::Pebbles: return "pebbles";
+    case TerrainKind::Uneven: return "uneven";
+    case TerrainKind::Stair: return "stair";
+    case TerrainKind::Step: return "step";
+  }
+  return "flat";
+}
+
+std::string terrain_text(const TerrainSpec& t) {
+  switch (t.kind) {
+    case TerrainKind::Pebbles:
+    case TerrainKind::Uneven: return terrain_kind_name(t.kind) + ":" + std::to_string(t.seed);
+    case TerrainKind::Stair:
+      return "stair:" + io::format_number(t.stair.tread_mm) + ":" + io::format_number(t.stair.riser_mm) + ":" +
+             std::to_string(t.stair.steps);
+    case TerrainKind::Step: return "step:" + io::format_number(t.stair.riser_mm);
+    default: return terrain_kind_name(t.kind);
+  }
+}
+
+TerrainSpec parse_terrain(const std::string& text, const std::string& flag) {
+  const std::vector<std::string> f = split_colons(text);
+  auto fail = [&]() -> TerrainSpec { throw InputError(flag + ": " + terrain_usage() + ", got \"" + text + "\""); };
+  TerrainSpec t;
+  const std::string& kind = f[0];
+  if ((kind == "flat" || kind == "grass") && f.size() == 1) {
+    t.kind = kind == "flat" ? TerrainKind::Flat : TerrainKind::Grass;
+    return t;
+  }
+  if (kind == "pebbles" || kind == "uneven") {
+    t.kind = kind == "pebbles" ? TerrainKind::Pebbles : TerrainKind::Uneven;
+    if (f.size() == 1) return t;
+    if (f.size() != 2 || f[1].empty() || f[1].size() > 10 || f[1].find_first_not_of("0123456789") != std::string::npos) return fail();
+    const unsigned long long seed = std::stoull(f[1]);
+    if (seed > 0xffffffffULL) throw InputError(flag + ": a seed in [0, 4294967295], got " + f[1]);
+    t.seed = seed;
+    return t;
+  }
+  if (kind == "stair" && f.size() == 4) {
+    t.kind = TerrainKind::Stair;
+    double steps = 0;
+    if (!parse_plain_number(f[1], t.stair.tread_mm) || !parse_plain_number(f[2], t.stair.riser_mm) ||
+        !parse_plain_number(f[3], steps) || steps != std::floor(steps) || steps < 1 || steps > kMaxStairSteps)
+      return fail();
+    t.stair.steps = static_cast<int>(steps);
+    check_stair(t.stair, flag, flag, flag);
+    return t;
+  }
+  if (kind == "step" && f.size() == 2) {
+    t.kind = TerrainKind::Step;
+    t.stair.steps = 1;
+    if (!parse_plain_number(f[1], t.stair.riser_mm)) return fail();
+    check_stair(t.stair, flag, flag, flag);
+    return t;
+  }
+  return fail();
+}
+
+std::vector<double> field_heights_mm(std::uint64_t seed, std::size_t count, double height_max_mm) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> h(count);
+  for (auto& v : h) v = static_cast<double>(rng() >> 11) * 0x1.0p-53 * height_max_mm;
+  return h;
+}
+
+// Paper, "Work Scenario Definition" and "Motion Smoothness on Ground": flat ground, pebbles,
+// grass and solid uneven ground, and the stair test; properties assumed (notes section 18).
+std::string terrain_xml(const TerrainSpec& spec, const DynamicsParams& dyn, double flat_friction, const SceneFrame& frame,
+                        TerrainLayout& out) {
+  out = TerrainLayout{};
+  out.spec = spec;
+  out.friction_coefficient = flat_friction;
+  out.contact_time_constant_s = dyn.contact_time_constant_s;
+  std::string contact = geom_contact("3", flat_friction, 0, 0, "");
+  std::ostringstream x;
+  if (spec.kind == TerrainKind::Grass) {
+    const TerrainParams& t = require_terrains(dyn);
+    out.friction_coefficient = t.grass_friction_coefficient;
+    out.rolling_resistance_mm = t.grass_rolling_resistance_mm;
+    out.contact_time_constant_s = t.grass_contact_time_constant_s;
+    contact = geom_contact("6", t.grass_friction_coefficient, 0, t.grass_rolling_resistance_mm,
+                           mjcf_num(t.grass_contact_time_constant_s) + ' ' + mjcf_num(dyn.contact_damping_ratio));
+  }
+  // The plane meets the robot's edges (1) and its body (2).
+  x << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"3\"" << contact << "/>\n";
+  if (spec.kind == TerrainKind::Pebbles || spec.kind == TerrainKind::Uneven) {
+    const TerrainParams& t = require_terrains(dyn);
+    const bool pebbles = spec.kind == TerrainKind::Pebbles;
+    const RoughField& f = pebbles ? t.pebbles : t.uneven;
+    out.friction_coefficient = f.friction_coefficient;
+    const std::string c = geom_contact("3", f.friction_coefficient, 0, 0, "");
+    // Pebbles lie in the module strips only (the body stays far above them); uneven blocks
+    // under the whole robot, its body included.
+    x << field_xml(f, spec.seed, frame.rear_x_mm - dyn.approach_gap_mm, frame, pebbles, c, pebbles ? 1 : 3, out);
+  }
+  if (has_risers(spec)) {
+    const StairScene& s = spec.stair;
+    out.slope_rad = spec.kind == TerrainKind::Stair ? std::atan2(s.riser_mm, s.tread_mm) : 0.0;
+    x << stair_strips_xml(s, frame.front_x_mm + dyn.approach_gap_mm, dyn.landing_length_mm, frame.track_mm, frame.lane_half_mm,
+                          contact, out.riser_x_mm);
+  }
+  return x.str();
+}
+
+}  // namespace wheelleg::sim
