@@ -80,6 +80,7 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_rod_length.json
   problems/swhegpro3_climb.json
   problems/swhegpro_rim_mapping.json
+  problems/swhegpro_sim.json
   problems/swhegpro_rim.json
   problems/swhegpro3_sim.json
   data/stairs/paper_stairs.json
