@@ -158,6 +158,8 @@ add_library(wheelleg
   src/sim/simulate.cpp
   src/sim/hub_path.cpp
   src/studies/sim_studies.cpp
+  src/studies/swhegpro_sim_studies.cpp
+  src/studies/swhegpro_figures.cpp
   src/io/smoothness_report.cpp
   src/models/outline.cpp
   src/io/outline_writer.cpp

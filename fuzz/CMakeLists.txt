@@ -1,7 +1,7 @@
 # libFuzzer targets (make fuzz). Built only with WHEELLEG_BUILD_FUZZ, in the clang sanitizer
 # build: the library carries -fsanitize=fuzzer-no-link, each target links libFuzzer's main.
 # Seed corpora: fuzz/corpus/<target>/ (built-in files; crash regressions are added there).
-set(WHEELLEG_FUZZ_TARGETS robot problem rim_design grid_range attitude_log format_fixed)
+set(WHEELLEG_FUZZ_TARGETS robot problem rim_design grid_range attitude_log format_fixed terrain)
 # The bodies are in harness.hpp (shared with the corpus replay test). The range parser lives
 # in the CLI layer: src/cli/common.cpp is compiled in unchanged.
 add_library(wheelleg_fuzz_cli OBJECT ${PROJECT_SOURCE_DIR}/src/cli/common.cpp ${PROJECT_SOURCE_DIR}/src/cli/messages.cpp)

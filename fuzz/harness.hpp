@@ -20,6 +20,7 @@
 #include "wheelleg/io/json_reader.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/io/table_writer.hpp"
+#include "wheelleg/sim/terrain.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
 #include "wheelleg/studies/study.hpp"
 
@@ -132,6 +133,32 @@ inline int format_fixed(const std::uint8_t* data, std::size_t size) {
   std::string want(ref, res.ptr);
   if (want[0] == '-' && want.find_first_not_of("-0.") == std::string::npos) want.erase(0, 1);
   if (got != want) std::abort();
+  return 0;
+}
+
+/// Fuzz target: the `--terrain` parser of `simulate` and `export mjcf` (sim/terrain.hpp). A
+/// spec it accepts is in range and spells back to text that parses to the same spec; a
+/// rejection is an InputError naming the flag.
+inline int terrain(const std::uint8_t* data, std::size_t size) {
+  std::string text(reinterpret_cast<const char*>(data), size);
+  wheelleg::sim::TerrainSpec t;
+  try {
+    t = wheelleg::sim::parse_terrain(text, "--terrain");
+  } catch (const wheelleg::InputError& e) {
+    if (std::string_view(e.what()).rfind("--terrain: ", 0) != 0) std::abort();
+    return 0;
+  }
+  const auto& s = t.stair;
+  if (wheelleg::sim::has_risers(t) &&
+      !(s.riser_mm > 0 && s.riser_mm <= 1000 && s.tread_mm > 0 && s.tread_mm <= 1e4 && s.steps >= 1 &&
+        s.steps <= wheelleg::sim::kMaxStairSteps))
+    std::abort();
+  if (t.seed > 0xffffffffULL) std::abort();
+  // Its canonical spelling reads back to the same spec (an InputError here is a finding too).
+  const auto back = wheelleg::sim::parse_terrain(wheelleg::sim::terrain_text(t), "--terrain");
+  if (back.kind != t.kind || back.seed != t.seed || back.stair.steps != s.steps || back.stair.riser_mm != s.riser_mm ||
+      (t.kind == wheelleg::sim::TerrainKind::Stair && back.stair.tread_mm != s.tread_mm))
+    std::abort();
   return 0;
 }
 

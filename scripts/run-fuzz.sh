@@ -9,7 +9,7 @@
 set -euo pipefail
 build=$1 seconds=$2 runs=${3:-} jobs=${4:-$(nproc 2>/dev/null || echo 2)}
 src=$(cd "$(dirname "$0")/.." && pwd)
-targets=(robot problem rim_design grid_range attitude_log format_fixed)
+targets=(robot problem rim_design grid_range attitude_log format_fixed terrain)
 mkdir -p "$build/fuzz-artifacts"
 limit=(-max_total_time="$seconds")
 [[ -n $runs ]] && limit=(-runs="$runs")

@@ -22,6 +22,7 @@ add_executable(wheelleg_tests
   test_pro_rim.cpp
   test_rim_optimize.cpp
   test_sim.cpp
+  test_swhegpro_sim.cpp
   test_outline.cpp
   test_design.cpp
   test_robot_schema.cpp
@@ -66,6 +67,7 @@ set(WHEELLEG_E2E_SCRIPTS
   rim
   climb
   sim
+  swhegpro_sim
   outline
   design
   formats

@@ -269,7 +269,8 @@ TEST(FuzzCorpus, EveryCommittedInputIsHandled) {
   const std::pair<const char*, int (*)(const std::uint8_t*, std::size_t)> targets[] = {
       {"robot", &fuzz::robot},         {"problem", &fuzz::problem},
       {"rim_design", &fuzz::rim_design}, {"grid_range", &fuzz::grid_range},
-      {"attitude_log", &fuzz::attitude_log}, {"format_fixed", &fuzz::format_fixed}};
+      {"attitude_log", &fuzz::attitude_log}, {"format_fixed", &fuzz::format_fixed},
+      {"terrain", &fuzz::terrain}};
   for (const auto& [name, run] : targets) {
     const fs::path dir = fs::path(WHEELLEG_FUZZ_CORPUS_DIR) / name;
     ASSERT_TRUE(fs::is_directory(dir)) << dir;

@@ -1,3 +1,5 @@
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include "wheelleg/errors.hpp"
@@ -92,19 +94,60 @@ TEST(RobotIo, ValidationNamesPaths) {
 }
 
 TEST(RobotIo, DynamicsSectionIsOptionalAndTyped) {
-  EXPECT_FALSE(io::load_robot("swhegpro").dynamics.has_value());
+  auto p3doc = nlohmann::json::parse(*builtin_file("data/robots/swhegpro3.json"));
+  p3doc.erase("dynamics");
+  EXPECT_FALSE(io::parse_robot(p3doc, "r.json").dynamics.has_value());
   const Robot p3 = io::load_robot("swhegpro3");
   ASSERT_TRUE(p3.dynamics.has_value());
   EXPECT_DOUBLE_EQ(p3.dynamics->timestep_s, 0.001);
   EXPECT_DOUBLE_EQ(p3.dynamics->velocity_gain_nm_s_per_rad, 20.0);
   EXPECT_DOUBLE_EQ(p3.dynamics->tip_over_pitch_limit_deg, 60.0);
-  // Every value of the section is a labelled assumption with its reason.
-  const auto doc = nlohmann::json::parse(*builtin_file("data/robots/swhegpro3.json"));
-  for (const auto& [key, v] : doc["dynamics"].items()) {
-    if (key == "description") continue;
-    ASSERT_TRUE(v.is_object()) << key;
-    EXPECT_TRUE(v.contains("assumption") && v["assumption"].is_string() && !v["assumption"].get<std::string>().empty()) << key;
-  }
+  EXPECT_FALSE(p3.dynamics->rim_modules.has_value());
+  // SWhegPro (issue 20): the module and terrain values of its MuJoCo model.
+  const Robot pro = io::load_robot("swhegpro");
+  ASSERT_TRUE(pro.dynamics && pro.dynamics->rim_modules && pro.dynamics->terrains);
+  EXPECT_DOUBLE_EQ(pro.dynamics->rim_modules->rim_capsule_radius_mm, 5.0);
+  EXPECT_NEAR(pro.dynamics->rim_modules->swheg_clock.theta_f_rad, deg_to_rad(30.0), 1e-15);
+  EXPECT_DOUBLE_EQ(pro.dynamics->terrains->uneven.height_max_mm, 40.0);
+  // Every value of either section, at any depth, is a labelled assumption with its reason.
+  std::function<void(const nlohmann::json&, const std::string&)> labelled = [&](const nlohmann::json& v, const std::string& at) {
+    if (v.contains("value")) {
+      EXPECT_TRUE(v.contains("assumption") && v["assumption"].is_string() && !v["assumption"].get<std::string>().empty()) << at;
+      return;
+    }
+    for (const auto& [key, c] : v.items()) {
+      if (key == "description") continue;
+      ASSERT_TRUE(c.is_object()) << at << "/" << key;
+      labelled(c, at + "/" + key);
+    }
+  };
+  for (const char* name : {"swhegpro3", "swhegpro"})
+    labelled(nlohmann::json::parse(*builtin_file(std::string("data/robots/") + name + ".json"))["dynamics"], name);
+  // Which keys the section needs depends on the mechanism.
+  auto expect_error = [](nlohmann::json doc, const std::string& fragment) {
+    try {
+      io::parse_robot(doc, "r.json");
+      ADD_FAILURE() << "no error for " << fragment;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  auto prodoc = nlohmann::json::parse(*builtin_file("data/robots/swhegpro.json"));
+  auto d = prodoc;
+  d["dynamics"].erase("rim_modules");
+  expect_error(d, "/dynamics: missing required key \"rim_modules\"");
+  d = prodoc;
+  d["dynamics"]["terrains"]["grass"]["contact_time_constant_s"] = 0.001;
+  expect_error(d, "/dynamics/terrains/grass/contact_time_constant_s: expected a value >= 2 timestep_s");
+  d = prodoc;
+  d["dynamics"]["rim_modules"]["leg_clock"]["swheg"]["theta_f_deg"] = 200;
+  expect_error(d, "/dynamics/rim_modules/leg_clock/swheg/theta_f_deg: expected");
+  d = prodoc;
+  d["dynamics"]["terrains"]["pebbles"]["cell_mm"] = 5;
+  expect_error(d, "/dynamics/terrains/pebbles/cell_mm: expected a cell size leaving at most 20000 cells");
+  auto p3full = nlohmann::json::parse(*builtin_file("data/robots/swhegpro3.json"));
+  p3full["dynamics"].erase("spoke_capsule_radius_mm");
+  expect_error(p3full, "/dynamics: missing required key \"spoke_capsule_radius_mm\"");
 }
 
 TEST(Sha256, KnownVectors) {

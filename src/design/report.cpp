@@ -15,10 +15,7 @@
 namespace wheelleg::design {
 
 namespace {
-std::string gp_header(int w, int h) {
-  return io::gnuplot_svg_terminal(w, h) +
-         "set encoding utf8\nset datafile separator ','\nset grid lc rgb '#dddddd'\nset key box opaque\n";
-}
+std::string gp_header(int w, int h) { return io::gnuplot_figure_head(w, h); }
 std::string label_of(const std::string& metric) {
   std::string s = metric;
   std::replace(s.begin(), s.end(), '_', ' ');

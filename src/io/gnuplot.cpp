@@ -21,6 +21,11 @@ std::string gnuplot_svg_terminal(int width, int height) {
          " fixed enhanced font 'sans,12' background rgb 'white'\nset output '" + kGnuplotOutput + "'\n";
 }
 
+std::string gnuplot_figure_head(int width, int height) {
+  return gnuplot_svg_terminal(width, height) +
+         "set encoding utf8\nset datafile separator ','\nset grid lc rgb '#dddddd'\nset key box opaque\n";
+}
+
 namespace {
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -141,7 +141,8 @@ SwhegproModel export_swhegpro_mjcf(const Robot& robot, const SwhegproMjcfRequest
   const double half_span = 0.5 * L.module_pitch_mm * static_cast<double>(n / 2 - 1);
   L.front_x_mm = std::max(half_span + L.chain.max_radius_mm, 0.5 * sp.body_length_mm);
   L.rear_x_mm = -L.front_x_mm;
-  SceneFrame frame{L.rear_x_mm, L.front_x_mm, L.track_mm, 0.5 * dyn.wheel_width_mm + kProLaneMargin_mm, L.front_x_mm + req.travel_mm};
+  SceneFrame frame{L.rear_x_mm, L.front_x_mm, L.track_mm, 0.5 * dyn.wheel_width_mm + kProLaneMargin_mm,
+                   L.chain.capsule_radius_mm + kProFieldDriftMargin_mm, L.front_x_mm + req.travel_mm};
   const std::string scene = terrain_xml(req.terrain, dyn, robot.contact.friction_coefficient, frame, L.terrain);
   double low = 0;
   for (std::size_t i = 0; i < n; ++i) low = std::min(low, chain_lowest_z_mm(L.chain, L.initial_angle_rad[i]));

@@ -202,6 +202,7 @@ bool ProRun::sample(long step, std::size_t samples_total) {
   r_.attitude.push_back(a);
   r_.body_x_mm.push_back(d_->xpos[3 * body_] * kProMToMm);
   r_.body_z_mm.push_back(d_->xpos[3 * body_ + 2] * kProMToMm);
+  r_.max_lateral_drift_mm = std::max(r_.max_lateral_drift_mm, std::fabs(d_->xpos[3 * body_ + 1] * kProMToMm));
   r_.time_s = static_cast<double>(step) * dt_;
   bool goal = false;
   if (has_risers(T.spec)) {
@@ -282,6 +283,7 @@ void ProRun::finish() {
     r_.reason = rules_->reason();
   }
   for (int w = 0; w < mjNWARNING; ++w) r_.mujoco_warnings += d_->warning[w].number;
+  r_.left_field = r_.layout.terrain.cells > 0 && r_.max_lateral_drift_mm > kProFieldDriftMargin_mm;
   const double steps = static_cast<double>(std::max(1L, window_steps_));
   for (std::size_t i = 0; i < act_.size(); ++i) {
     MotorStats& ms = r_.motors[i];
@@ -406,6 +408,8 @@ nlohmann::json swhegpro_summary_json(const Robot& robot, const SwhegproSimResult
           {"steps_climbed", r.steps_climbed},
           {"climb_time_s", r.climb_time_s ? nlohmann::json(*r.climb_time_s) : nlohmann::json(nullptr)},
           {"travelled_mm", travelled},
+          {"max_lateral_drift_mm", r.max_lateral_drift_mm},
+          {"left_field", r.left_field},
           {"samples", r.attitude.size()},
           {"smoothness", smooth},
           {"speed", {{"commanded_m_s", r.speed_cmd_m_s}, {"mean_m_s", r.mean_speed_m_s}}},

@@ -1,6 +1,7 @@
 #include "wheelleg/sim/terrain.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <random>
@@ -41,6 +42,13 @@ bool parse_plain_number(const std::string& t, double& out) {
   }
 }
 
+/// The shortest text that reads back to exactly `v` ("300", "17.5").
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 std::string terrain_usage() {
   return "expected flat, grass, pebbles[:SEED], uneven[:SEED], stair:TREAD:RISER:STEPS (mm, mm, 1-" +
          std::to_string(kMaxStairSteps) + ") or step:HEIGHT (mm)";
@@ -65,16 +73,17 @@ std::string field_xml(const RoughField& f, std::uint64_t seed, double x0, const 
   out.height_max_mm = f.height_max_mm;
   std::map<std::pair<std::size_t, std::size_t>, std::string> blocks;
   double sum = 0, sum2 = 0;
-  const double reach_y = 0.5 * frame.track_mm + frame.lane_half_mm;
+  const double reach_y = 0.5 * frame.track_mm + frame.field_lane_half_mm;
   for (std::size_t i = 0; i < nx; ++i) {
     const double cx = x0 + (static_cast<double>(i) + 0.5) * f.cell_mm;
     if (cx - 0.5 * f.cell_mm > frame.reach_x_mm) break;  // beyond anything the run can reach
     for (std::size_t j = 0; j < ny; ++j) {
       const std::size_t k = i * ny + j;
       const double cy = y0 + (static_cast<double>(j) + 0.5) * f.cell_mm;
-      // Cells the robot cannot touch are left out (their heights keep their numbers):
-      // pebbles outside the strips about the module planes, blocks beyond the outer strips.
-      const double lane = frame.lane_half_mm + 0.5 * f.cell_mm;
+      // Cells the robot cannot touch are left out (their heights keep their numbers): pebbles
+      // farther than field_lane_half_mm from a module plane, blocks beyond the outer ones. Every
+      // static body costs MuJoCo time at every step, in every stage of its pipeline.
+      const double lane = frame.field_lane_half_mm + 0.5 * f.cell_mm;
       if (lanes_only ? (std::fabs(cy - 0.5 * frame.track_mm) >= lane && std::fabs(cy + 0.5 * frame.track_mm) >= lane)
                      : std::fabs(cy) - 0.5 * f.cell_mm >= reach_y)
         continue;
@@ -134,9 +143,8 @@ std::string terrain_text(const TerrainSpec& t) {
     case TerrainKind::Pebbles:
     case TerrainKind::Uneven: return terrain_kind_name(t.kind) + ":" + std::to_string(t.seed);
     case TerrainKind::Stair:
-      return "stair:" + io::format_number(t.stair.tread_mm) + ":" + io::format_number(t.stair.riser_mm) + ":" +
-             std::to_string(t.stair.steps);
-    case TerrainKind::Step: return "step:" + io::format_number(t.stair.riser_mm);
+      return "stair:" + shortest(t.stair.tread_mm) + ":" + shortest(t.stair.riser_mm) + ":" + std::to_string(t.stair.steps);
+    case TerrainKind::Step: return "step:" + shortest(t.stair.riser_mm);
     default: return terrain_kind_name(t.kind);
   }
 }

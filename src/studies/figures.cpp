@@ -22,6 +22,7 @@
 #include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/studies/outlines.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
+#include "wheelleg/studies/swhegpro_sim_studies.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -281,9 +282,7 @@ Figure fig_climb(const Robot& robot, const nlohmann::json& rod) {
 }
 
 // ------------------------------------------------------------------ gnuplot figures
-std::string gp_header(int w, int h) {
-  return io::gnuplot_svg_terminal(w, h) + "set encoding utf8\nset datafile separator ','\nset grid lc rgb '#dddddd'\nset key box opaque\n";
-}
+std::string gp_header(int w, int h) { return io::gnuplot_figure_head(w, h); }
 
 // Axis labels; with a right-hand axis label the left ticks stop mirroring onto it.
 std::string gp_axes(const std::string& x, const std::string& y, const std::string& y2 = "") {
@@ -503,6 +502,7 @@ FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_l
   set.figures.push_back(fig_rod_theta(pro, study_result(results, "rim_mapping")));
   set.figures.push_back(fig_sleg(pro));
   set.figures.push_back(fig_tradeoff(study_result(results, "rim_compliance")));
+  for (auto& f : swhegpro_sim_figures(study_result(results, "swhegpro_sim"))) set.figures.push_back(std::move(f));
   for (auto& f : design::design_figures(results)) set.figures.push_back(std::move(f));
   std::error_code ec;
   if (!swheg_logs_dir.empty() && std::filesystem::is_directory(swheg_logs_dir, ec)) {

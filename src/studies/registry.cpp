@@ -11,6 +11,7 @@
 #include "wheelleg/studies/rod_length_study.hpp"
 #include "wheelleg/studies/pro_rim_studies.hpp"
 #include "wheelleg/studies/sim_studies.hpp"
+#include "wheelleg/studies/swhegpro_sim_studies.hpp"
 #include "wheelleg/studies/study.hpp"
 
 namespace wheelleg {
@@ -29,6 +30,7 @@ const std::vector<StudyInfo>& study_registry() {
       {"rim_mapping", "SWhegPro push-rod -> rim-angle mapping, linear fit, S-leg radii", &run_rim_mapping_study},
       {"rim_compliance", "SWhegPro rim-compliance maximisation (NLopt, multistart)", &run_rim_compliance_study},
       {"sim_stairs", "SWhegPro3 MuJoCo stair climbs: wheelbase, A1/A2 D_bar and DeltaJ_bar, B1", &run_sim_stairs_study},
+      {"swhegpro_sim", "SWhegPro MuJoCo runs: four or six modules, modes on flat and uneven ground, stairs, step height, loads, SR", &run_swhegpro_sim_study},
       {"design", "design optimisation over a stair population (NLopt global + local, Pareto front)", &design::run_design_study},
   };
   return studies;

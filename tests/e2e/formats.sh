@@ -89,6 +89,11 @@ check_json "export outline --json" $W export outline --format csv -o outline.csv
 check_csv "export outline csv" outline.csv
 check_json "simulate --json" $W simulate --tread 300 --riser 160 --steps 1 --duration 10 --log sim.csv --json
 check_csv "simulate --log" sim.csv
+check_json "export mjcf --robot swhegpro --json" $W export mjcf --robot swhegpro --terrain uneven -o pro.xml --json
+check_json "simulate --robot swhegpro --json" $W simulate --robot swhegpro --duration 1.5 --log pro_sim.csv --json
+check_csv "simulate --robot swhegpro --log" pro_sim.csv
+$W gait --gait symmetric --modules 4 --mode rhex --period-s 1 --stance-s 0.6 --theta-s-deg -30 --theta-f-deg 30 -o gait4.csv >/dev/null 2>&1
+check_csv "gait --modules 4 csv" gait4.csv
 check_json "problems --json" $W problems --json
 check_json "run --json" $W run stair_taxonomy --json --out run_out
 check_json_file "run DIR/result.json" run_out/result.json

@@ -22,7 +22,10 @@ expect_exit 2 "--extension" export mjcf --extension 80 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--stair" export mjcf --stair 300:160 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--stair" export mjcf --stair 300:160:x -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--stair" export mjcf --stair 300:160:21 -o "$E2E_TMP/bad.xml"
-expect_exit 2 "--robot" export mjcf --robot swhegpro -o "$E2E_TMP/bad.xml"
+# A robot file without the "dynamics" section the MuJoCo model needs.
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); del d["dynamics"]; json.dump(d, open(sys.argv[2], "w"))' \
+  "$(dirname "$0")/../../data/robots/swhegpro3.json" "$E2E_TMP/nodyn.json"
+expect_exit 2 "--robot" export mjcf --robot "$E2E_TMP/nodyn.json" -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--output" export mjcf
 expect_true "no file left by a failed export" test ! -e "$E2E_TMP/bad.xml"
 
@@ -70,7 +73,8 @@ expect_exit 2 "--wheelbase" simulate --tread 300 --riser 160 --wheelbase inf
 expect_exit 2 "--duration" simulate --tread 300 --riser 160 --duration inf
 expect_exit 2 "--riser" simulate --tread 300 --riser -inf
 expect_exit 2 "--extension" simulate --tread 300 --riser 160 --extension nan
-expect_exit 2 "--robot" simulate --tread 300 --riser 160 --robot swhegpro
+expect_exit 2 "--robot" simulate --tread 300 --riser 160 --robot "$E2E_TMP/nodyn.json"
+expect_exit 2 "--tread" simulate --tread 300 --riser 160 --robot swhegpro
 expect_exit 2 "no-such-dir" simulate --tread 300 --riser 160 --steps 1 --duration 1 --log "$E2E_TMP/no-such-dir/x.csv"
 expect_true "no log left by a failed run" test ! -e "$E2E_TMP/bad.csv"
 

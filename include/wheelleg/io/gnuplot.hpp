@@ -15,6 +15,10 @@ inline constexpr const char* kGnuplotOutput = "figure.svg";
 /// white background, no mouse script (so the SVG needs no JavaScript).
 std::string gnuplot_svg_terminal(int width, int height);
 
+/// The head of every report figure's script: the terminal, UTF-8, comma-separated data, a
+/// light grid and a boxed key.
+std::string gnuplot_figure_head(int width, int height);
+
 /// Runs `gnuplot plot.gp` with `files` (name -> content) beside the script. Throws
 /// std::runtime_error with gnuplot's stderr when gnuplot is missing or fails, or writes no SVG.
 std::string run_gnuplot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& files);

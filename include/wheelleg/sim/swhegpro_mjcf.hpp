@@ -52,6 +52,10 @@ std::string pro_mode_name(ProMode m);
 /// InputError naming `flag` for another name.
 ProMode parse_pro_mode(const std::string& name, const std::string& flag);
 
+/// Sideways drift a rough field allows beyond a rim's edge, mm: its cells farther out are
+/// left out of the scene (nothing of a robot running straight reaches them).
+inline constexpr double kProFieldDriftMargin_mm = 25.0;
+
 /// Largest payload a request may add, kg.
 inline constexpr double kMaxLoad_kg = 100.0;
 

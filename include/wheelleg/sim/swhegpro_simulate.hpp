@@ -99,6 +99,10 @@ struct SwhegproSimResult {
   double mean_speed_m_s = 0;              ///< body's mean forward speed over the window
   double mean_power_w = 0;                ///< sum of the motors' mean positive power over the window
   std::optional<double> specific_resistance;  ///< nullopt when the body did not advance over the window
+  double max_lateral_drift_mm = 0;        ///< largest |y| of the body centre over the run (straight ahead is y = 0)
+  /// A rough field's cells reach only kProFieldDriftMargin_mm beyond the rims (sim/swhegpro_mjcf.cpp):
+  /// true when the body drifted farther sideways, so that the rims may have left the field.
+  bool left_field = false;
   int steps_climbed = 0;                  ///< risers every hub is past and above
   std::optional<double> climb_time_s;
   int mujoco_warnings = 0;

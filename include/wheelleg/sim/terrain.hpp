@@ -8,10 +8,11 @@
 ///   flat                      the robot file's contact/friction_coefficient, no rolling resistance
 ///   grass                     flat, with dynamics/terrains/grass: friction, rolling friction
 ///                             (condim 6) and a softer contact
-///   pebbles[:SEED]            a seeded field of small boxes (dynamics/terrains/pebbles) in a strip
-///                             under each module plane (the body never reaches them)
+///   pebbles[:SEED]            a seeded field of stones (spheres; dynamics/terrains/pebbles) in a
+///                             strip under each module plane (the body never reaches them)
 ///   uneven[:SEED]             a seeded field of blocks (dynamics/terrains/uneven) under the whole
-///                             robot (cells beyond the outer strips, which nothing touches, left out)
+///                             robot (cells beyond the outer module planes, which nothing touches,
+///                             left out)
 ///   stair:TREAD:RISER:STEPS   a straight flight (1 to kMaxStairSteps risers) and a landing
 ///   step:HEIGHT               one riser of HEIGHT mm and a landing
 /// SEED is a whole number in [0, 2^32); without one, 1. Rough fields start behind the robot
@@ -57,7 +58,10 @@ struct SceneFrame {
   double rear_x_mm = 0;        ///< rearmost point of the robot (module reach or body)
   double front_x_mm = 0;       ///< foremost point
   double track_mm = 0;         ///< module planes at y = +-track/2
-  double lane_half_mm = 0;     ///< half width of the strip about each module plane (stairs, pebbles)
+  double lane_half_mm = 0;     ///< half width of the stair strip under each module plane
+  /// Rough fields: cells farther than this from a module plane (pebbles), or beyond the outer
+  /// planes by more (uneven blocks), are left out: nothing of the robot reaches them.
+  double field_lane_half_mm = 0;
   /// Farthest x any part of the robot can reach in the run; rough-field cells beyond it are
   /// left out (the others keep their heights). Infinite: the whole field.
   double reach_x_mm = 1e300;
