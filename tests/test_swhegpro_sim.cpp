@@ -206,14 +206,33 @@ TEST(Terrain, ScenesHoldWhatTheSpecAsks) {
   req.terrain = sim::parse_terrain("uneven:3", "--terrain");
   const sim::SwhegproModel u = sim::export_swhegpro_mjcf(pro(), req);
   const RoughField& f = pro().dynamics->terrains->uneven;
-  EXPECT_GT(u.layout.terrain.cells, 0u);
-  EXPECT_LE(u.layout.terrain.highest_mm, f.height_max_mm);
-  EXPECT_NEAR(u.layout.terrain.field_x1_mm - u.layout.terrain.field_x0_mm, f.length_mm, f.cell_mm);
-  EXPECT_NEAR(u.layout.initial_body_z_mm, u.layout.terrain.highest_mm + 1.0 + u.layout.chain.lowest_point_mm, 1e-6);
-  sim::MjModelPtr m = sim::load_mjcf_string(u.xml);
-  int boxes = 0;
-  for (int g = 0; g < m->ngeom; ++g) boxes += m->geom_type[g] == mjGEOM_BOX && m->geom_priority[g] == 1 ? 1 : 0;
-  EXPECT_EQ(static_cast<std::size_t>(boxes), u.layout.terrain.cells);
+  const sim::TerrainLayout& T = u.layout.terrain;
+  const std::size_t nx = static_cast<std::size_t>(std::ceil(f.length_mm / f.cell_mm)) + 1, ny = static_cast<std::size_t>(std::ceil(f.width_mm / f.cell_mm)) + 1;
+  EXPECT_EQ(T.cells, nx * ny);
+  EXPECT_LE(T.highest_mm, f.height_max_mm);
+  EXPECT_NEAR(T.field_x1_mm - T.field_x0_mm, f.length_mm, 1e-9);
+  EXPECT_NEAR(u.layout.initial_body_z_mm, T.highest_mm + 1.0 + u.layout.chain.lowest_point_mm, 1e-6);
+  ASSERT_EQ(u.files.size(), 1u);
+  sim::MjModelPtr m = sim::load_mjcf_string(u.xml, u.files);
+  ASSERT_EQ(m->nhfield, 1);
+  EXPECT_EQ(static_cast<std::size_t>(m->hfield_nrow[0]), ny);
+  EXPECT_EQ(static_cast<std::size_t>(m->hfield_ncol[0]), nx);
+  // The surface MuJoCo builds passes through every grid point at the generated height: probe
+  // a few by rays from above (point k = i ny + j, i along x, j across).
+  const std::vector<double> h = sim::field_heights_mm(3, nx * ny, f.height_max_mm);
+  sim::MjDataPtr d = sim::make_data(m.get());
+  mj_forward(m.get(), d.get());
+  const int field = mj_name2id(m.get(), mjOBJ_GEOM, "field");
+  const mjtByte groups[6] = {1, 1, 1, 1, 1, 1};
+  for (std::size_t i : {std::size_t{3}, std::size_t{10}, nx - 4})
+    for (std::size_t j : {std::size_t{1}, ny / 2, ny - 2}) {
+      const double px = T.field_x0_mm + static_cast<double>(i) * f.cell_mm, py = -0.5 * f.width_mm + static_cast<double>(j) * f.cell_mm;
+      const mjtNum from[3] = {px * 1e-3, py * 1e-3, 1.0}, dir[3] = {0, 0, -1};
+      int hit = -1;
+      const mjtNum dist = mj_ray(m.get(), d.get(), from, dir, groups, 1, mj_name2id(m.get(), mjOBJ_BODY, "body"), &hit);
+      if (hit != field) continue;  // a module above this point
+      EXPECT_NEAR((1.0 - dist) * 1e3, h[i * ny + j], 1e-3) << i << "," << j;  // float elevations: micrometres
+    }
   req.terrain = sim::parse_terrain("stair:300:120:3", "--terrain");
   const sim::SwhegproModel s = sim::export_swhegpro_mjcf(pro(), req);
   ASSERT_EQ(s.layout.terrain.riser_x_mm.size(), 3u);

@@ -69,6 +69,7 @@ struct RimModuleDynamics {
   double position_gain_nm_per_rad = 0;       ///< legged modes: PD servo stiffness at the wheel
   double position_damping_nm_s_per_rad = 0;  ///< legged modes: PD servo damping at the wheel
   double default_speed_m_s = 0;              ///< forward speed when none is given
+  double heading_gain_per_s = 0;             ///< the operator's heading hold: omega = -k yaw
   double settle_time_s = 0;                  ///< smoothness window starts after this
   double payload_density_kg_m3 = 0;          ///< --load-kg: a box of the body's footprint, this dense
   LegClockShape rhex_clock;                  ///< RHex mode (one half-rim opened, 2 pi per period)

@@ -2,6 +2,7 @@
 //                      [--stair TREAD:RISER:STEPS] -o FILE.xml [--json]
 // wheelleg export mjcf --robot swhegpro [--mode wheel|rhex|swheg] [--modules 4|6] [--rod MM]
 //                      [--terrain T] [--load-kg KG] -o FILE.xml [--json]
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -58,10 +59,20 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
   req.rod_mm = o.rod_mm;
   if (!o.terrain.empty()) req.terrain = sim::parse_terrain(o.terrain, "--terrain");
   req.load_kg = o.load_kg.value_or(0.0);
+  // A rough field's elevations go beside the MJCF, which names them relative to itself.
+  const std::filesystem::path out(o.output);
+  req.field_file = out.stem().string() + ".field.bin";
   const sim::SwhegproModel model = sim::export_swhegpro_mjcf(robot, req);
+  nlohmann::json written = nlohmann::json::array();
+  for (const auto& [name, bytes] : model.files) {
+    const std::string path = (out.parent_path() / name).string();
+    io::write_file_atomic(path, bytes);
+    written.push_back(path);
+  }
   io::write_file_atomic(o.output, model.xml);
   nlohmann::json j = sim::swhegpro_mjcf_summary_json(robot, model.layout);
   j["file"] = o.output;
+  j["files"] = written;
   if (o.json) {
     print_json(j);
     return;
@@ -69,7 +80,9 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
   std::cout << "wrote " << o.output << ": " << robot.name << ", " << sim::pro_mode_name(model.layout.mode) << " mode, "
             << model.layout.modules << " modules, push rods " << text_mm(model.layout.rod_mm[0]) << " / "
             << text_mm(model.layout.rod_mm[1]) << " mm, terrain " << sim::terrain_text(req.terrain) << ", rim outline within "
-            << text_mm(model.layout.chain.max_deviation_mm) << " mm\n";
+            << text_mm(model.layout.chain.max_deviation_mm) << " mm";
+  for (const auto& f : written) std::cout << "; wrote " << f.get<std::string>() << " (the field's elevations)";
+  std::cout << "\n";
 }
 
 void run_export_mjcf(const ExportMjcfOptions& o) {

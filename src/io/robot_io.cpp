@@ -123,13 +123,14 @@ LegClockShape parse_leg_clock(const JsonNode& n, double turn_rad) {
 
 RimModuleDynamics parse_rim_modules(const JsonNode& n) {
   n.only_keys({"description", "rim_capsule_radius_mm", "position_gain_nm_per_rad", "position_damping_nm_s_per_rad",
-               "default_speed_m_s", "settle_time_s", "payload_density_kg_m3", "leg_clock"});
+               "default_speed_m_s", "heading_gain_per_s", "settle_time_s", "payload_density_kg_m3", "leg_clock"});
   if (n.has("description")) n.at("description").string();
   RimModuleDynamics r;
   r.rim_capsule_radius_mm = n.at("rim_capsule_radius_mm").number_in(0.1, 100.0);
   r.position_gain_nm_per_rad = n.at("position_gain_nm_per_rad").number_in(1e-3, 1e5);
   r.position_damping_nm_s_per_rad = n.at("position_damping_nm_s_per_rad").number_in(0.0, 1e4);
   r.default_speed_m_s = n.at("default_speed_m_s").number_in(1e-3, 10.0);
+  r.heading_gain_per_s = n.at("heading_gain_per_s").number_in(0.0, 100.0);
   r.settle_time_s = n.at("settle_time_s").number_in(0.0, 60.0);
   r.payload_density_kg_m3 = n.at("payload_density_kg_m3").number_in(1.0, 1e5);
   const JsonNode clocks = n.at("leg_clock");
@@ -412,6 +413,7 @@ nlohmann::json robot_to_json(const Robot& r) {
                                       {"position_gain_nm_per_rad", m.position_gain_nm_per_rad},
                                       {"position_damping_nm_s_per_rad", m.position_damping_nm_s_per_rad},
                                       {"default_speed_m_s", m.default_speed_m_s},
+                                      {"heading_gain_per_s", m.heading_gain_per_s},
                                       {"settle_time_s", m.settle_time_s},
                                       {"payload_density_kg_m3", m.payload_density_kg_m3},
                                       {"leg_clock", {{"rhex", clock(m.rhex_clock)}, {"swheg", clock(m.swheg_clock)}}}};

@@ -32,16 +32,25 @@ void install_handlers() {
 }
 }  // namespace
 
-MjModelPtr load_mjcf_string(const std::string& xml) {
+MjModelPtr load_mjcf_string(const std::string& xml) { return load_mjcf_string(xml, {}); }
+
+MjModelPtr load_mjcf_string(const std::string& xml, const std::vector<std::pair<std::string, std::string>>& files) {
   install_handlers();
   // mjVFS holds 2000 file names of 1000 bytes: heap, not stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
+  struct Cleanup {
+    mjVFS* v;
+    ~Cleanup() { mj_deleteVFS(v); }
+  } cleanup{vfs.get()};
+  auto add = [&](const std::string& name, const std::string& bytes) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(bytes.size())) != 0)
+      throw std::runtime_error("MuJoCo: cannot create the in-memory file " + name);
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], bytes.data(), bytes.size());
+  };
   const char* name = "wheelleg_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
-  const int idx = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  add(name, xml);
+  for (const auto& [file, bytes] : files) add(file, bytes);
   char err[1000] = "";
   // The XML parser keeps a global "last model"; studies simulate on two threads.
   static std::mutex parser;
@@ -50,7 +59,6 @@ MjModelPtr load_mjcf_string(const std::string& xml) {
     std::lock_guard<std::mutex> lock(parser);
     m = mj_loadXML(name, vfs.get(), err, sizeof err);
   }
-  mj_deleteVFS(vfs.get());
   if (!m) throw std::runtime_error(std::string("MuJoCo rejected the generated model: ") + err);
   return MjModelPtr(m);
 }

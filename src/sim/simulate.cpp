@@ -47,6 +47,7 @@ void validate(const Robot& robot, const SimRequest& req, double speed, double du
 // Climbing Experiments") redone in MuJoCo; model and rules in docs/paper-notes.md section 14.
 SimResult simulate(const Robot& robot, const SimRequest& req) {
   const DynamicsParams& dyn = require_dynamics(robot);
+  if (!robot.pro3) throw InputError("--robot: robot \"" + robot.name + "\" has no SWhegPro3 wheel (wheel_linkage) to climb with");
   SimResult r;
   r.speed_rad_s = req.speed_rad_s.value_or(dyn.default_wheel_speed_rad_s);
   r.duration_s = req.duration_s.value_or(kDefaultDuration_s);

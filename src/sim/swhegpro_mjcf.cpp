@@ -141,8 +141,7 @@ SwhegproModel export_swhegpro_mjcf(const Robot& robot, const SwhegproMjcfRequest
   const double half_span = 0.5 * L.module_pitch_mm * static_cast<double>(n / 2 - 1);
   L.front_x_mm = std::max(half_span + L.chain.max_radius_mm, 0.5 * sp.body_length_mm);
   L.rear_x_mm = -L.front_x_mm;
-  SceneFrame frame{L.rear_x_mm, L.front_x_mm, L.track_mm, 0.5 * dyn.wheel_width_mm + kProLaneMargin_mm,
-                   L.chain.capsule_radius_mm + kProFieldDriftMargin_mm, L.front_x_mm + req.travel_mm};
+  SceneFrame frame{L.rear_x_mm, L.front_x_mm, L.track_mm, 0.5 * dyn.wheel_width_mm + kProLaneMargin_mm, req.field_file};
   const std::string scene = terrain_xml(req.terrain, dyn, robot.contact.friction_coefficient, frame, L.terrain);
   double low = 0;
   for (std::size_t i = 0; i < n; ++i) low = std::min(low, chain_lowest_z_mm(L.chain, L.initial_angle_rad[i]));
@@ -163,6 +162,7 @@ SwhegproModel export_swhegpro_mjcf(const Robot& robot, const SwhegproMjcfRequest
     << ").\n"
     << "       Values the paper does not give come from the robot file's \"dynamics\" section (labelled assumptions). -->\n";
   x << mjcf_head(dyn, robot.contact.friction_coefficient);
+  if (!L.terrain.asset_xml.empty()) x << "  <asset>\n" << L.terrain.asset_xml << "  </asset>\n";
   x << "  <worldbody>\n" << scene;
   const double cog = robot.mass.cog_height_above_hub_line_mm;
   x << "    <body name=\"body\" pos=\"0 0 " << mjcf_m(L.initial_body_z_mm) << "\">\n";
@@ -208,6 +208,8 @@ SwhegproModel export_swhegpro_mjcf(const Robot& robot, const SwhegproMjcfRequest
   }
   x << "  </actuator>\n</mujoco>\n";
   out.xml = x.str();
+  out.files = L.terrain.files;
+  L.terrain.files.clear();  // the bytes travel once, in out.files
   return out;
 }
 
@@ -219,8 +221,9 @@ nlohmann::json terrain_summary_json(const TerrainLayout& t) {
                       {"contact_time_constant_s", t.contact_time_constant_s}};
   if (t.cells > 0)
     j["field"] = {{"seed", t.spec.seed},        {"cell_mm", t.cell_mm},           {"height_max_mm", t.height_max_mm},
-                  {"cells", t.cells},           {"x0_mm", t.field_x0_mm},         {"x1_mm", t.field_x1_mm},
-                  {"height_mean_mm", t.height_mean_mm}, {"height_rms_mm", t.height_rms_mm}, {"highest_mm", t.highest_mm}};
+                  {"points", t.cells},          {"x0_mm", t.field_x0_mm},         {"x1_mm", t.field_x1_mm},
+                  {"half_width_mm", t.field_half_width_mm}, {"height_mean_mm", t.height_mean_mm},
+                  {"height_rms_mm", t.height_rms_mm}, {"highest_mm", t.highest_mm}, {"lowest_mm", t.lowest_mm}};
   else
     j["field"] = nullptr;
   if (has_risers(t.spec))

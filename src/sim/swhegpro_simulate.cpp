@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <mujoco/mujoco.h>
@@ -23,6 +24,16 @@ namespace {
 constexpr double kProMToMm = 1e3;
 /// A rough field must hold this much more than the nominal travel (legged speeds vary).
 constexpr double kFieldTravelMargin = 1.25;
+/// The heading hold's yaw-rate command is capped so that each side runs at 1 -+ this share of
+/// the speed: |omega d / 2| <= kSteerShare v.
+constexpr double kSteerShare = 0.5;
+
+/// The same clock with half-rim stance sweep `sweep_rad` (theta_f = theta_s + sweep): the
+/// heading hold's per-side modulation of the gait table (theta_s, t_s and T_c unchanged).
+LegClock with_sweep(LegClock c, double sweep_rad) {
+  c.theta_f_rad = c.theta_s_rad + sweep_rad;
+  return c;
+}
 
 double max_module_speed_rad_s(const Robot& robot) {
   return robot.dynamics->motor_max_speed_rad_s / (robot.drive.reduction_ratio * robot.drive.belt_ratio);
@@ -70,15 +81,20 @@ ProSetup validate_pro(const Robot& robot, const SwhegproSimRequest& req) {
     const DriveCommand c = differential_drive(s.speed, 0.0, robot.specs.leg_to_leg_mm * 1e-3, leg * 1e-3,
                                               robot.drive.reduction_ratio, robot.drive.belt_ratio);
     s.wheel_speed = c.left_wheel_rad_s;
-    if (s.wheel_speed > vmax)
-      throw InputError("--speed: " + io::format_number(s.speed) + " m/s needs " + io::format_number(s.wheel_speed) +
+    if ((1 + kSteerShare) * s.wheel_speed > vmax)
+      throw InputError("--speed: " + io::format_number(s.speed) + " m/s needs up to " + io::format_number((1 + kSteerShare) * s.wheel_speed) +
                        " rad/s at the modules; the motors reach at most " + io::format_number(vmax) + " rad/s");
   } else {
     const LegClock c = pro_clock(rm, req.mode, leg, s.speed);
     if (!named_wave_gait(req.gait)) throw InputError("--gait: expected tripod, ripple or symmetric, got \"" + req.gait + "\"");
     s.schedule = make_gait_schedule(req.gait, c, req.modules);
-    const double flight = leg_clock_rate_rad_s(c, c.stance_s);
-    if (std::max(flight, leg_clock_rate_rad_s(c, 0.0)) > vmax)
+    // The fastest phase the heading hold can ask for: a side at 1 - kSteerShare of the speed
+    // sweeps the least in stance and turns the rest in flight; at 1 + kSteerShare the stance is fastest.
+    const double sweep = c.theta_f_rad - c.theta_s_rad;
+    const LegClock slow = with_sweep(c, (1 - kSteerShare) * sweep), fast = with_sweep(c, (1 + kSteerShare) * sweep);
+    if (const char* why = leg_clock_problem(fast)) throw InputError(std::string("--robot: dynamics/rim_modules/leg_clock: ") + why);
+    const double flight = leg_clock_rate_rad_s(slow, slow.stance_s);
+    if (std::max(flight, leg_clock_rate_rad_s(fast, 0.0)) > vmax)
       throw InputError("--speed: " + io::format_number(s.speed) + " m/s needs the clock's flight phase at " + io::format_number(flight) +
                        " rad/s (period " + io::format_number(c.period_s, 4) + " s); the motors reach at most " +
                        io::format_number(vmax) + " rad/s");
@@ -121,6 +137,11 @@ class ProRun {
   long window_steps_ = 0;
   double dt_ = 0;
   std::optional<StatusRules> rules_;
+  // The heading hold (the operator's role): yaw-rate command and each leg's latched clock.
+  double omega_cmd_ = 0, abs_omega_sum_ = 0;
+  long omega_steps_ = 0;
+  std::vector<long> cycle_;
+  std::vector<LegClock> leg_clock_;
 };
 
 void ProRun::build() {
@@ -131,17 +152,17 @@ void ProRun::build() {
   mreq.rod_mm = req_.rod_mm;
   mreq.terrain = req_.terrain;
   mreq.load_kg = req_.load_kg;
-  mreq.travel_mm = kFieldTravelMargin * s_.speed * kProMToMm * s_.duration;
   for (std::size_t i = 0; i < n; ++i)
     mreq.initial_angle_rad.push_back(s_.schedule ? s_.schedule->angle_rad(i, 0.0) + s_.modules.leg_down_angle_rad : 0.0);
   const SwhegproModel model = export_swhegpro_mjcf(robot_, mreq);
   r_.layout = model.layout;
   const SwhegproLayout& L = r_.layout;
-  if (L.terrain.cells > 0 && L.front_x_mm + mreq.travel_mm > L.terrain.field_x1_mm)
+  const double travel_mm = kFieldTravelMargin * s_.speed * kProMToMm * s_.duration;
+  if (L.terrain.cells > 0 && L.front_x_mm + travel_mm > L.terrain.field_x1_mm)
     throw InputError("--duration: " + io::format_number(s_.duration) + " s at " + io::format_number(s_.speed) + " m/s would run off the " +
                      io::format_number(L.terrain.field_x1_mm - L.terrain.field_x0_mm) + " mm field (dynamics/terrains; at most " +
                      io::format_number((L.terrain.field_x1_mm - L.front_x_mm) / (kFieldTravelMargin * s_.speed * kProMToMm), 4) + " s)");
-  mp_ = load_mjcf_string(model.xml);
+  mp_ = load_mjcf_string(model.xml, model.files);
   m_ = mp_.get();
   dp_ = make_data(m_);
   d_ = dp_.get();
@@ -167,6 +188,8 @@ void ProRun::build() {
   pos_power_.assign(n, 0), net_power_.assign(n, 0), abs_torque_.assign(n, 0), err2_.assign(n, 0);
   saturated_.assign(n, 0);
   qvel_before_.assign(n, 0), ref_err_.assign(n, 0);
+  cycle_.assign(n, std::numeric_limits<long>::min());
+  leg_clock_.assign(n, s_.schedule ? s_.schedule->clock : LegClock{});
   start_angle_ = L.initial_angle_rad;
 }
 
@@ -180,16 +203,35 @@ bool ProRun::in_window(double t, double body_x) const {
 // tracked by PD servos (force = ctrl - kp q - kv qdot).
 void ProRun::command(double t) {
   const SwhegproLayout& L = r_.layout;
+  // Heading hold: omega = -k psi, capped (paper, "Control": the operator's (v, omega) command).
+  const double yaw = attitude_of_quaternion(d_->qpos + qadr_body_ + 3).yaw_rad;
+  const double cap = kSteerShare * s_.speed / (0.5 * L.track_mm * 1e-3);
+  omega_cmd_ = std::clamp(-dyn_.rim_modules->heading_gain_per_s * yaw, -cap, cap);
+  abs_omega_sum_ += std::fabs(omega_cmd_), ++omega_steps_;
+  r_.max_abs_yaw_rad = std::max(r_.max_abs_yaw_rad, std::fabs(yaw));
+  // Each side's share of the speed, as the differential drive's omega_Right / omega_Left.
+  const double right = 1 + omega_cmd_ * 0.5 * L.track_mm * 1e-3 / s_.speed, left = 2 - right;
   for (std::size_t i = 0; i < act_.size(); ++i) {
     const double q = d_->qpos[qadr_[i]], w = d_->qvel[dadr_[i]];
+    const double share = L.module_names[i][0] == 'R' ? right : left;
     if (s_.schedule) {
-      const double q_ref = s_.schedule->angle_rad(i, t) + L.leg_down_angle_rad;
-      const double w_ref = s_.schedule->rate_rad_s(i, t);
+      // A leg's stance sweep is latched at its touchdown (the start of its clock cycle), so
+      // that its trajectory stays continuous; without a turn command it is the gait table's.
+      const GaitSchedule& g = *s_.schedule;
+      const double offset = g.offset_s[i];
+      const long n = static_cast<long>(std::floor((t - offset) / g.clock.period_s));
+      if (n != cycle_[i]) {
+        cycle_[i] = n;
+        leg_clock_[i] = with_sweep(g.clock, share * (g.clock.theta_f_rad - g.clock.theta_s_rad));
+      }
+      const double q_ref = leg_clock_angle_rad(leg_clock_[i], t, offset) + L.leg_down_angle_rad;
+      const double w_ref = leg_clock_rate_rad_s(leg_clock_[i], t, offset);
       d_->ctrl[act_[i]] = L.kp_nm_per_rad * q_ref + L.kv_nm_s_per_rad * w_ref;
       ref_err_[i] = q - q_ref;
     } else {
-      d_->ctrl[act_[i]] = L.kv_nm_s_per_rad * s_.wheel_speed;
-      ref_err_[i] = w - s_.wheel_speed;
+      const double w_ref = share * s_.wheel_speed;
+      d_->ctrl[act_[i]] = L.kv_nm_s_per_rad * w_ref;
+      ref_err_[i] = w - w_ref;
     }
     qvel_before_[i] = w;
   }
@@ -283,7 +325,10 @@ void ProRun::finish() {
     r_.reason = rules_->reason();
   }
   for (int w = 0; w < mjNWARNING; ++w) r_.mujoco_warnings += d_->warning[w].number;
-  r_.left_field = r_.layout.terrain.cells > 0 && r_.max_lateral_drift_mm > kProFieldDriftMargin_mm;
+  const SwhegproLayout& L = r_.layout;
+  r_.left_field = L.terrain.cells > 0 &&
+                  r_.max_lateral_drift_mm + 0.5 * L.track_mm + L.chain.capsule_radius_mm > L.terrain.field_half_width_mm;
+  r_.mean_abs_yaw_rate_cmd_rad_s = omega_steps_ ? abs_omega_sum_ / static_cast<double>(omega_steps_) : 0;
   const double steps = static_cast<double>(std::max(1L, window_steps_));
   for (std::size_t i = 0; i < act_.size(); ++i) {
     MotorStats& ms = r_.motors[i];
@@ -408,8 +453,11 @@ nlohmann::json swhegpro_summary_json(const Robot& robot, const SwhegproSimResult
           {"steps_climbed", r.steps_climbed},
           {"climb_time_s", r.climb_time_s ? nlohmann::json(*r.climb_time_s) : nlohmann::json(nullptr)},
           {"travelled_mm", travelled},
-          {"max_lateral_drift_mm", r.max_lateral_drift_mm},
-          {"left_field", r.left_field},
+          {"heading", {{"gain_per_s", robot.dynamics->rim_modules->heading_gain_per_s},
+                       {"max_abs_yaw_deg", rad_to_deg(r.max_abs_yaw_rad)},
+                       {"mean_abs_yaw_rate_command_rad_s", r.mean_abs_yaw_rate_cmd_rad_s},
+                       {"max_lateral_drift_mm", r.max_lateral_drift_mm},
+                       {"left_field", r.left_field}}},
           {"samples", r.attitude.size()},
           {"smoothness", smooth},
           {"speed", {{"commanded_m_s", r.speed_cmd_m_s}, {"mean_m_s", r.mean_speed_m_s}}},

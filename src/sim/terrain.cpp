@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <map>
+#include <cstring>
 #include <random>
 #include <sstream>
 
@@ -14,10 +14,8 @@ namespace wheelleg::sim {
 
 namespace {
 
-/// Field boxes reach this far below the ground plane (a box needs a positive height).
+/// A heightfield's base reaches this far below its lowest point (MuJoCo's prisms need one).
 constexpr double kFieldBase_mm = 10.0;
-/// Cells per static body along each axis (broadphase granularity; no physical meaning).
-constexpr std::size_t kFieldBlockCells = 1;
 
 std::vector<std::string> split_colons(const std::string& text) {
   std::vector<std::string> parts;
@@ -59,64 +57,47 @@ std::string geom_contact(const char* condim, double friction, double torsion, do
          ' ' + mjcf_m(roll_mm) + "\"" + (solref.empty() ? "" : " solref=\"" + solref + "\"");
 }
 
-/// A seeded box field (notes section 18) from x0 to x0 + length, centred on y = 0; with
-/// `lanes_only`, only the cells that overlap a strip about a module plane.
-std::string field_xml(const RoughField& f, std::uint64_t seed, double x0, const SceneFrame& frame, bool lanes_only,
-                      const std::string& contact, int conaffinity, TerrainLayout& out) {
-  const std::size_t nx = static_cast<std::size_t>(std::ceil(f.length_mm / f.cell_mm - 1e-9));
-  const std::size_t ny = static_cast<std::size_t>(std::ceil(f.width_mm / f.cell_mm - 1e-9));
+/// A seeded heightfield (notes section 18) from x0 to x0 + length, centred on y = 0: grid
+/// points every cell_mm, heights from field_heights_mm (point k = i ny + j, i along x, j
+/// across), triangulated between points by MuJoCo. The elevations go to a binary file in
+/// MuJoCo's custom hfield format (int32 nrow, int32 ncol, float32 data[nrow ncol], row r along
+/// +y, column c along +x) that the MJCF names; MuJoCo rescales them to [0, 1] and maps that
+/// onto [0, size z], so the geom sits at the lowest height and spans the highest minus it.
+std::string field_xml(const RoughField& f, std::uint64_t seed, double x0, const std::string& contact, int conaffinity,
+                      const std::string& file, TerrainLayout& out) {
+  const std::size_t nx = static_cast<std::size_t>(std::ceil(f.length_mm / f.cell_mm - 1e-9)) + 1;
+  const std::size_t ny = static_cast<std::size_t>(std::ceil(f.width_mm / f.cell_mm - 1e-9)) + 1;
   const std::vector<double> h = field_heights_mm(seed, nx * ny, f.height_max_mm);
-  const double y0 = -0.5 * static_cast<double>(ny) * f.cell_mm;
+  const double length = static_cast<double>(nx - 1) * f.cell_mm, width = static_cast<double>(ny - 1) * f.cell_mm;
   out.field_x0_mm = x0;
-  out.field_x1_mm = x0 + static_cast<double>(nx) * f.cell_mm;
+  out.field_x1_mm = x0 + length;
+  out.field_half_width_mm = 0.5 * width;
   out.cell_mm = f.cell_mm;
   out.height_max_mm = f.height_max_mm;
-  std::map<std::pair<std::size_t, std::size_t>, std::string> blocks;
-  double sum = 0, sum2 = 0;
-  const double reach_y = 0.5 * frame.track_mm + frame.field_lane_half_mm;
-  for (std::size_t i = 0; i < nx; ++i) {
-    const double cx = x0 + (static_cast<double>(i) + 0.5) * f.cell_mm;
-    if (cx - 0.5 * f.cell_mm > frame.reach_x_mm) break;  // beyond anything the run can reach
-    for (std::size_t j = 0; j < ny; ++j) {
-      const std::size_t k = i * ny + j;
-      const double cy = y0 + (static_cast<double>(j) + 0.5) * f.cell_mm;
-      // Cells the robot cannot touch are left out (their heights keep their numbers): pebbles
-      // farther than field_lane_half_mm from a module plane, blocks beyond the outer ones. Every
-      // static body costs MuJoCo time at every step, in every stage of its pipeline.
-      const double lane = frame.field_lane_half_mm + 0.5 * f.cell_mm;
-      if (lanes_only ? (std::fabs(cy - 0.5 * frame.track_mm) >= lane && std::fabs(cy + 0.5 * frame.track_mm) >= lane)
-                     : std::fabs(cy) - 0.5 * f.cell_mm >= reach_y)
-        continue;
-      const double top = h[k];
-      std::string& g = blocks[{i / kFieldBlockCells, j / kFieldBlockCells}];
-      if (lanes_only)  // a pebble: a sphere of the cell's diameter whose top is the cell's height
-        g += "      <geom name=\"field_" + std::to_string(k) + "\" type=\"sphere\" contype=\"0\" conaffinity=\"" +
-             std::to_string(conaffinity) + "\" pos=\"" + mjcf_m(cx) + ' ' + mjcf_m(cy) + ' ' + mjcf_m(top - 0.5 * f.cell_mm) +
-             "\" size=\"" + mjcf_m(0.5 * f.cell_mm) + "\"" + contact + "/>\n";
-      else  // a block from below the ground plane up to the cell's height
-        g += "      <geom name=\"field_" + std::to_string(k) + "\" type=\"box\" contype=\"0\" conaffinity=\"" +
-             std::to_string(conaffinity) + "\" pos=\"" + mjcf_m(cx) + ' ' + mjcf_m(cy) + ' ' + mjcf_m(0.5 * (top - kFieldBase_mm)) +
-             "\" size=\"" + mjcf_m(0.5 * f.cell_mm) + ' ' + mjcf_m(0.5 * f.cell_mm) + ' ' + mjcf_m(0.5 * (top + kFieldBase_mm)) +
-             "\"" + contact + "/>\n";
-      out.heights_mm.push_back(top);
-      sum += top;
-      sum2 += top * top;
-      out.highest_mm = std::max(out.highest_mm, top);
+  out.cells = nx * ny;
+  double sum = 0, sum2 = 0, lo = h.front(), hi = h.front();
+  for (double v : h) sum += v, sum2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
+  const double n = static_cast<double>(h.size());
+  out.height_mean_mm = sum / n;
+  out.height_rms_mm = std::sqrt(std::max(0.0, sum2 / n - out.height_mean_mm * out.height_mean_mm));
+  out.highest_mm = hi;
+  out.lowest_mm = lo;
+  // MuJoCo's custom hfield file; rows along y.
+  const std::int32_t nrow = static_cast<std::int32_t>(ny), ncol = static_cast<std::int32_t>(nx);
+  std::string bytes(8 + 4 * nx * ny, '\0');
+  std::memcpy(&bytes[0], &nrow, 4);
+  std::memcpy(&bytes[4], &ncol, 4);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const float v = static_cast<float>(h[i * ny + j]);
+      std::memcpy(&bytes[8 + 4 * (j * nx + i)], &v, 4);
     }
-  }
-  // Cells in static bodies of kFieldBlockCells x kFieldBlockCells: MuJoCo's body-level
-  // broadphase (cost growing with the body count) then hands only the blocks under a rim to
-  // the geom tests.
-  std::ostringstream x;
-  for (const auto& [key, geoms] : blocks)
-    x << "    <body name=\"field_block_" << key.first << '_' << key.second << "\">\n" << geoms << "    </body>\n";
-  out.cells = out.heights_mm.size();
-  if (out.cells > 0) {
-    const double n = static_cast<double>(out.cells);
-    out.height_mean_mm = sum / n;
-    out.height_rms_mm = std::sqrt(std::max(0.0, sum2 / n - out.height_mean_mm * out.height_mean_mm));
-  }
-  return x.str();
+  out.files.emplace_back(file, std::move(bytes));
+  const double span = std::max(hi - lo, 1e-3);  // MuJoCo needs a positive size
+  out.asset_xml = "    <hfield name=\"field\" file=\"" + file + "\" size=\"" + mjcf_m(0.5 * length) + ' ' + mjcf_m(0.5 * width) + ' ' +
+                  mjcf_m(span) + ' ' + mjcf_m(kFieldBase_mm) + "\"/>\n";
+  return "    <geom name=\"field\" type=\"hfield\" hfield=\"field\" contype=\"0\" conaffinity=\"" + std::to_string(conaffinity) +
+         "\" pos=\"" + mjcf_m(x0 + 0.5 * length) + " 0 " + mjcf_m(lo) + "\"" + contact + "/>\n";
 }
 
 const TerrainParams& require_terrains(const DynamicsParams& dyn) {
@@ -220,9 +201,8 @@ std::string terrain_xml(const TerrainSpec& spec, const DynamicsParams& dyn, doub
     const RoughField& f = pebbles ? t.pebbles : t.uneven;
     out.friction_coefficient = f.friction_coefficient;
     const std::string c = geom_contact("3", f.friction_coefficient, 0, 0, "");
-    // Pebbles lie in the module strips only (the body stays far above them); uneven blocks
-    // under the whole robot, its body included.
-    x << field_xml(f, spec.seed, frame.rear_x_mm - dyn.approach_gap_mm, frame, pebbles, c, pebbles ? 1 : 3, out);
+    // Under the whole robot, its body included (the plane beside and beyond it).
+    x << field_xml(f, spec.seed, frame.rear_x_mm - dyn.approach_gap_mm, c, 3, frame.field_file, out);
   }
   if (has_risers(spec)) {
     const StairScene& s = spec.stair;

@@ -14,8 +14,11 @@ expect_json_keys file mode modules hubs rod_mm mass_kg rims servo terrain wheel_
 expect_json 'd["modules"] == 6 and abs(d["mass_kg"]["total"] - 10.08) < 1e-12 and d["module_pitch_mm"] == 210 and d["track_mm"] == 330'
 expect_json '[h["name"] for h in d["hubs"]] == ["RF", "RM", "RR", "LF", "LM", "LR"]'
 expect_json '0 < d["rims"]["max_outline_deviation_mm"] <= 0.5 and abs(d["rims"]["outline_max_radius_mm"] - 130) < 1e-6'
-expect_json 'd["terrain"]["kind"] == "uneven" and d["terrain"]["field"]["seed"] == 3 and d["terrain"]["field"]["cells"] > 0'
+expect_json 'd["terrain"]["kind"] == "uneven" and d["terrain"]["field"]["seed"] == 3 and d["terrain"]["field"]["points"] > 0'
+expect_json 'd["files"] == [d["file"][:-4] + ".field.bin"]'
 expect_true "MJCF written" grep -q '<mujoco model="swhegpro">' "$E2E_TMP/pro.xml"
+expect_true "the field's elevations beside it, named by it" grep -q 'file="pro.field.bin"' "$E2E_TMP/pro.xml"
+expect_true "elevation file written" test -s "$E2E_TMP/pro.field.bin"
 expect_true "MJCF states the rim deviation" grep -q "Largest deviation of the capsule centrelines" "$E2E_TMP/pro.xml"
 expect_ok export mjcf --robot swhegpro --mode wheel --modules 4 --terrain stair:300:120:3 --load-kg 12 -o "$E2E_TMP/pro4.xml" --json
 expect_json 'd["modules"] == 4 and d["rod_mm"] == [100.0, 100.0] and abs(d["mass_kg"]["payload"] - 12) < 1e-12 and d["servo"]["kind"] == "velocity"'
@@ -38,7 +41,8 @@ expect_exit 2 "--mode" export mjcf --robot swhegpro --mode walk -o "$E2E_TMP/bad
 expect_exit 2 "--extension" export mjcf --robot swhegpro --extension 30 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--terrain" export mjcf --robot swhegpro3 --terrain flat -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--wheelbase" export mjcf --robot swhegpro3 --modules 6 --wheelbase 600 -o "$E2E_TMP/bad.xml"
-expect_true "no file left by a failed export" test ! -e "$E2E_TMP/bad.xml"
+expect_exit 2 "--terrain" export mjcf --robot swhegpro --terrain uneven:x -o "$E2E_TMP/bad.xml"
+expect_true "no file left by a failed export" test ! -e "$E2E_TMP/bad.xml" -a ! -e "$E2E_TMP/bad.field.bin"
 
 # Progress (issue 12): silent in a pipe, a bar on a terminal, the same stdout.
 expect_progress simulate simulate --robot swhegpro --mode swheg --duration 1 --json

@@ -5,6 +5,8 @@
 /// are only forward-declared here; include <mujoco/mujoco.h> to use them.
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 struct mjModel_;
 struct mjData_;
@@ -26,6 +28,9 @@ using MjDataPtr = std::unique_ptr<mjData_, MjDataDeleter>;
 /// Thread-safe: parsing is serialised (MuJoCo's XML parser keeps a global last model);
 /// models and data of different runs are independent.
 MjModelPtr load_mjcf_string(const std::string& xml);
+/// The same with further in-memory files the document names (name, bytes), e.g. a
+/// heightfield's elevations.
+MjModelPtr load_mjcf_string(const std::string& xml, const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Fresh simulation data for `m` (MuJoCo's defaults: qpos0, zero velocities).
 MjDataPtr make_data(const mjModel_* m);

@@ -52,10 +52,6 @@ std::string pro_mode_name(ProMode m);
 /// InputError naming `flag` for another name.
 ProMode parse_pro_mode(const std::string& name, const std::string& flag);
 
-/// Sideways drift a rough field allows beyond a rim's edge, mm: its cells farther out are
-/// left out of the scene (nothing of a robot running straight reaches them).
-inline constexpr double kProFieldDriftMargin_mm = 25.0;
-
 /// Largest payload a request may add, kg.
 inline constexpr double kMaxLoad_kg = 100.0;
 
@@ -66,9 +62,9 @@ struct SwhegproMjcfRequest {
   TerrainSpec terrain;
   double load_kg = 0;                    ///< payload on the body, [0, kMaxLoad_kg]
   std::vector<double> initial_angle_rad; ///< hinge angle of each module at the start; empty: all 0
-  /// Farthest the run can carry the robot forward, mm: rough-field cells beyond its reach are
-  /// left out of the scene (sim/terrain.hpp SceneFrame::reach_x_mm). Infinite: the whole field.
-  double travel_mm = 1e300;
+  /// Name of a rough field's elevation file, which the MJCF names (export writes it beside
+  /// the MJCF as <stem>.field.bin; simulate keeps it in memory).
+  std::string field_file = "wheelleg.field.bin";
 };
 
 struct SwhegproLayout {
@@ -95,7 +91,8 @@ struct SwhegproLayout {
 };
 
 struct SwhegproModel {
-  std::string xml;       ///< the whole self-contained MJCF document
+  std::string xml;       ///< the MJCF document; self-contained except a rough field's elevation file
+  std::vector<std::pair<std::string, std::string>> files;  ///< files the MJCF names (name, bytes)
   SwhegproLayout layout;
 };
 

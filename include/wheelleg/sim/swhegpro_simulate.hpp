@@ -16,6 +16,13 @@
 ///     its period follows from the speed: the stance legs sweep their arc at the body's speed,
 ///     t_s = R (theta_f - theta_s) / v and T_c = t_s / duty factor, R the rolling radius (some
 ///     leg group is always in stance, so the body moves at the stance legs' speed).
+/// Heading hold (the paper's robots are steered by an operator): the yaw-rate command
+/// omega = -k psi (k = dynamics/rim_modules/heading_gain_per_s, psi the body's yaw from the
+/// start heading), capped at |omega d / 2| <= v / 2 (d = leg_to_leg_mm), turns each side's
+/// speed to v -+ omega d / 2 as the paper's differential drive does: in wheel mode its wheel
+/// speeds; in the legged modes each leg's stance sweep theta_f - theta_s scaled by its side's
+/// share of v, latched at the leg's touchdown (theta_s, t_s, T_c and the phases unchanged, so
+/// without a turn command the trajectory is the gait table's).
 /// Start: released with its lowest point 1 mm above the ground (or a rough field's highest
 /// box) at the clock's t = 0 pose.
 ///
@@ -100,8 +107,9 @@ struct SwhegproSimResult {
   double mean_power_w = 0;                ///< sum of the motors' mean positive power over the window
   std::optional<double> specific_resistance;  ///< nullopt when the body did not advance over the window
   double max_lateral_drift_mm = 0;        ///< largest |y| of the body centre over the run (straight ahead is y = 0)
-  /// A rough field's cells reach only kProFieldDriftMargin_mm beyond the rims (sim/swhegpro_mjcf.cpp):
-  /// true when the body drifted farther sideways, so that the rims may have left the field.
+  double max_abs_yaw_rad = 0;             ///< largest heading error the heading hold saw
+  double mean_abs_yaw_rate_cmd_rad_s = 0; ///< mean |omega| it commanded
+  /// True when the body drifted so far sideways that an outer rim left a rough field's width.
   bool left_field = false;
   int steps_climbed = 0;                  ///< risers every hub is past and above
   std::optional<double> climb_time_s;

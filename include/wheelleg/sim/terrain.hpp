@@ -8,24 +8,23 @@
 ///   flat                      the robot file's contact/friction_coefficient, no rolling resistance
 ///   grass                     flat, with dynamics/terrains/grass: friction, rolling friction
 ///                             (condim 6) and a softer contact
-///   pebbles[:SEED]            a seeded field of stones (spheres; dynamics/terrains/pebbles) in a
-///                             strip under each module plane (the body never reaches them)
-///   uneven[:SEED]             a seeded field of blocks (dynamics/terrains/uneven) under the whole
-///                             robot (cells beyond the outer module planes, which nothing touches,
-///                             left out)
+///   pebbles[:SEED]            a seeded heightfield of fine bumps (dynamics/terrains/pebbles)
+///   uneven[:SEED]             a seeded heightfield of coarse bumps (dynamics/terrains/uneven)
 ///   stair:TREAD:RISER:STEPS   a straight flight (1 to kMaxStairSteps risers) and a landing
 ///   step:HEIGHT               one riser of HEIGHT mm and a landing
 /// SEED is a whole number in [0, 2^32); without one, 1. Rough fields start behind the robot
 /// (it is released on them); the first riser of a stair or step lies approach_gap_mm beyond
 /// the front modules' reach.
 ///
-/// Heights: the cells of a field are numbered along x, then across; cell k's top lies
+/// Heights: a rough field is a MuJoCo heightfield over length_mm x width_mm whose grid points,
+/// cell_mm apart, are numbered along y, then along x (k = i ny + j); point k lies
 /// u_k height_max_mm above the ground plane, with u_k the k-th draw of std::mt19937_64(SEED)
 /// mapped to [0, 1) by its top 53 bits (the standard fixes the engine's sequence, so the field
-/// is the same on every platform). Terrain geoms have priority 1: a contact takes the
-/// terrain's friction, condim and softness.
+/// is the same on every platform); MuJoCo triangulates between the points. Terrain geoms have
+/// priority 1: a contact takes the terrain's friction, condim and softness.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wheelleg/robot.hpp"
@@ -59,12 +58,7 @@ struct SceneFrame {
   double front_x_mm = 0;       ///< foremost point
   double track_mm = 0;         ///< module planes at y = +-track/2
   double lane_half_mm = 0;     ///< half width of the stair strip under each module plane
-  /// Rough fields: cells farther than this from a module plane (pebbles), or beyond the outer
-  /// planes by more (uneven blocks), are left out: nothing of the robot reaches them.
-  double field_lane_half_mm = 0;
-  /// Farthest x any part of the robot can reach in the run; rough-field cells beyond it are
-  /// left out (the others keep their heights). Infinite: the whole field.
-  double reach_x_mm = 1e300;
+  std::string field_file = "wheelleg.field.bin";  ///< name of a rough field's elevation file
 };
 
 /// What the scene holds, for the caller, the JSON summary and tests (mm).
@@ -75,20 +69,24 @@ struct TerrainLayout {
   double contact_time_constant_s = 0;
   std::vector<double> riser_x_mm;    ///< stair and step: x of riser k
   double slope_rad = 0;              ///< stair: atan(H / L); otherwise 0
-  // Rough fields (pebbles, uneven); zero otherwise.
-  double field_x0_mm = 0, field_x1_mm = 0;
+  // Rough fields (pebbles, uneven): a heightfield; zero otherwise.
+  double field_x0_mm = 0, field_x1_mm = 0, field_half_width_mm = 0;
   double cell_mm = 0, height_max_mm = 0;
-  std::size_t cells = 0;             ///< boxes in the scene
-  double height_mean_mm = 0;         ///< over the boxes in the scene
+  std::size_t cells = 0;             ///< grid points of the heightfield
+  double height_mean_mm = 0;         ///< over the grid points
   double height_rms_mm = 0;          ///< about that mean
-  double highest_mm = 0;             ///< highest box top
-  std::vector<double> heights_mm;    ///< every box top, in generation order
+  double highest_mm = 0, lowest_mm = 0;
+  /// The MJCF `<asset>` lines the scene needs ("" for none) and the files they name (name,
+  /// bytes): a rough field's elevations.
+  std::string asset_xml;
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 /// The heights of a field's cells (the file comment's rule), `count` draws for `seed`.
 std::vector<double> field_heights_mm(std::uint64_t seed, std::size_t count, double height_max_mm);
 
-/// The world geoms of the terrain (ground plane included) for a robot standing at `frame`.
+/// The world geoms of the terrain (ground plane included) for a robot standing at `frame`;
+/// `out.asset_xml` and `out.files` hold what a rough field adds outside the worldbody.
 /// Requires dyn.terrains for grass, pebbles and uneven (InputError naming --robot otherwise).
 /// `flat_friction` is the robot file's contact/friction_coefficient (flat ground and stairs).
 std::string terrain_xml(const TerrainSpec& spec, const DynamicsParams& dyn, double flat_friction, const SceneFrame& frame,
