@@ -57,16 +57,20 @@ TEST(RobotIo, UnknownNameNamesTheFlag) {
   }
 }
 
+namespace {
+/// parse_robot rejects `doc` with an InputError whose message holds `fragment`.
+void expect_error(const nlohmann::json& doc, const std::string& fragment) {
+  try {
+    io::parse_robot(doc, "r.json");
+    ADD_FAILURE() << "no error for " << fragment;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
 TEST(RobotIo, ValidationNamesPaths) {
   auto base = io::robot_to_json(io::load_robot("swhegpro3"));
-  auto expect_error = [](nlohmann::json doc, const std::string& fragment) {
-    try {
-      io::parse_robot(doc, "r.json");
-      ADD_FAILURE() << "no error for " << fragment;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
-  };
   auto d = base; d["wheel_linkage"]["r2_mm"] = -1;
   expect_error(d, "r.json: /wheel_linkage/r2_mm: expected a positive number, got -1");
   d = base; d["wheel_linkage"]["stroke_max_mm"] = -5;
@@ -124,14 +128,6 @@ TEST(RobotIo, DynamicsSectionIsOptionalAndTyped) {
   for (const char* name : {"swhegpro3", "swhegpro"})
     labelled(nlohmann::json::parse(*builtin_file(std::string("data/robots/") + name + ".json"))["dynamics"], name);
   // Which keys the section needs depends on the mechanism.
-  auto expect_error = [](nlohmann::json doc, const std::string& fragment) {
-    try {
-      io::parse_robot(doc, "r.json");
-      ADD_FAILURE() << "no error for " << fragment;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
-  };
   auto prodoc = nlohmann::json::parse(*builtin_file("data/robots/swhegpro.json"));
   auto d = prodoc;
   d["dynamics"].erase("rim_modules");

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "test_expect.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -27,14 +28,7 @@ const Robot& pro3() {
   return r;
 }
 
-void expect_input_error(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << fragment;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using wheelleg::test_support::expect_input_error;
 
 std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("wheelleg_test_sim_" + name);

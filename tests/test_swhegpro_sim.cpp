@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "test_expect.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -34,14 +35,7 @@ const Robot& pro() {
   return r;
 }
 
-void expect_input_error(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << fragment;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using wheelleg::test_support::expect_input_error;
 
 double total_body_mass(const mjModel* m) {
   double mass = 0;
