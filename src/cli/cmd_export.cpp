@@ -59,9 +59,15 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
   req.rod_mm = o.rod_mm;
   if (!o.terrain.empty()) req.terrain = sim::parse_terrain(o.terrain, "--terrain");
   req.load_kg = o.load_kg.value_or(0.0);
-  // A rough field's elevations go beside the MJCF, which names them relative to itself.
+  // A rough field's elevations go beside the MJCF, which names them relative to itself: the
+  // MJCF must then be a regular file, and the elevations' file a writable one (before work).
   const std::filesystem::path out(o.output);
   req.field_file = out.stem().string() + ".field.bin";
+  if (sim::is_rough(req.terrain)) {
+    if (io::check_output_file(o.output).kind != io::OutputKind::Replace)
+      throw InputError("-o: " + o.output + ": a rough field's MJCF names its elevations' file beside it; give a regular file");
+    (void)io::check_output_file((out.parent_path() / req.field_file).string());
+  }
   const sim::SwhegproModel model = sim::export_swhegpro_mjcf(robot, req);
   nlohmann::json written = nlohmann::json::array();
   for (const auto& [name, bytes] : model.files) {
@@ -125,7 +131,8 @@ void setup_export(CLI::App& app) {
   sub->add_option("--wheelbase", opt->wheelbase_mm, "SWhegPro3: front-rear hub distance, mm (default: the robot's hip_to_hip_mm "
                                                      "between neighbouring axles)")
       ->check(kWheelbaseMm);
-  sub->add_option("--stair", opt->stair, "SWhegPro3: staircase TREAD:RISER:STEPS (mm, mm, 0-20 steps)");
+  sub->add_option("--stair", opt->stair, "SWhegPro3: staircase TREAD:RISER:STEPS (tread 10-10000 mm, riser 10-1000 mm, 0-20 steps; "
+                                         "sizes " + std::string(kStairLimitsReason) + ")");
   sub->add_option("--modules", opt->modules, "Wheel-leg modules: 4 or 6 (default: the robot's; SWhegPro3 with 6 is the paper's "
                                              "six-wheeled comparison)")
       ->check(one_of({"4", "6"}));
@@ -138,7 +145,8 @@ void setup_export(CLI::App& app) {
                                              "stair:TREAD:RISER:STEPS (1-20 steps) or step:HEIGHT (mm)");
   sub->add_option("--load-kg", opt->load_kg, "SWhegPro: payload on the body, kg (a box of sand on its top face; at most 100)")
       ->check(number_in("a load", 0, 100, "kg", true));
-  sub->add_option("-o,--output", opt->output, "MJCF file to write (atomically)")->required();
+  add_output_file_option(*sub, "-o,--output", opt->output, "MJCF file to write (SWhegPro on a rough field: a regular file, "
+                                                          "the field's elevations go beside it)")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_mjcf(*opt); });
   setup_export_outline(*ex);

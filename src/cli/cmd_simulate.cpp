@@ -118,7 +118,7 @@ void setup_simulate(CLI::App& app) {
                                              "SWhegPro in wheel, RHex or SWheg mode on a terrain");
   add_robot_option(*sub, opt->robot, "swhegpro3");
   sub->add_option("--tread", opt->tread_mm, "SWhegPro3 (required): tread (the paper's L), mm")
-      ->check(number_in("a stair tread", 0, 10000, "mm"));
+      ->check(stair_size_in("a stair tread", kMinStairTread_mm, sim::kMaxSceneTread_mm));
   sub->add_option("--riser", opt->riser_mm, "SWhegPro3 (required): riser (the paper's H), mm")->check(kStairRiserMm);
   sub->add_option("--steps", opt->steps, "SWhegPro3: stair steps (risers), 1 to 20 (default 6)")->check(whole_number_in(1, sim::kMaxStairSteps));
   add_extension_option(*sub, opt->extension_mm);
@@ -135,14 +135,15 @@ void setup_simulate(CLI::App& app) {
   sub->add_option("--terrain", opt->terrain, "SWhegPro: flat (default), grass, pebbles[:SEED], uneven[:SEED], stair:TREAD:RISER:STEPS "
                                              "(1-20 steps) or step:HEIGHT (mm)");
   sub->add_option("--speed", opt->speed, "Commanded speed: SWhegPro3 wheel speed, rad/s (default: the robot file's; at most the motors' "
-                                         "no-load speed); SWhegPro forward speed, m/s (default 0.25, at most 2)")
+                                         "no-load speed, at least the speed the stall rule can tell from a stall: 0.0303 rad/s for swhegpro3); SWhegPro forward "
+                                         "speed, m/s (default 0.25, at most 2, at least stall_min_progress_mm per stall_window_s: 0.00667 m/s)")
       ->check(number_in("a speed", 0, 1000, "rad/s or m/s"));
   sub->add_option("--load-kg", opt->load_kg, "SWhegPro: payload on the body, kg (a box of sand; at most 100)")
       ->check(number_in("a load", 0, 100, "kg", true));
   sub->add_option("--duration", opt->duration_s, "Longest simulated time, s: SWhegPro3 default 60, at most 120; SWhegPro default 5 "
                                                  "(30 on a stair or step), at most 60; the run ends at its status")
-      ->check(number_in("a duration", 0, 120, "s"));
-  sub->add_option("--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz (written atomically)");
+      ->check(number_in("a duration", sim::kMinDuration_s, sim::kMaxDuration_s, "s", true, "one 100 Hz attitude sample at least"));
+  add_output_file_option(*sub, "--log", opt->log, "Attitude log CSV cost,yaw,pitch,roll at 100 Hz");
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_simulate(*opt); });
 }

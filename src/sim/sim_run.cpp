@@ -27,6 +27,12 @@ int named_id(const mjModel_* m, int type, const std::string& name) {
   return id;
 }
 
+void check_duration(double duration_s, double max_s) {
+  if (!std::isfinite(duration_s) || duration_s < kMinDuration_s || duration_s > max_s)
+    throw InputError("--duration: expected [" + io::format_number(kMinDuration_s) + ", " + io::format_number(max_s) +
+                     "] s (at least one attitude sample), got " + io::format_number(duration_s));
+}
+
 long attitude_stride(double timestep_s) {
   const double stride = 1.0 / (kAttitudeRate_hz * timestep_s);
   if (std::fabs(stride - std::round(stride)) > 1e-9 || std::round(stride) < 1)

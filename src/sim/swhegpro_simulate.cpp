@@ -59,6 +59,15 @@ struct ProSetup {
   SwhegproLayout modules;  ///< the module layout without a scene (for the clock)
 };
 
+}  // namespace
+
+double min_pro_speed_m_s(const Robot& robot) {
+  const DynamicsParams& dyn = require_dynamics(robot);
+  return dyn.stall_min_progress_mm / (dyn.stall_window_s * kProMToMm);
+}
+
+namespace {
+
 // Every bound before any work (error contract).
 ProSetup validate_pro(const Robot& robot, const SwhegproSimRequest& req) {
   const DynamicsParams& dyn = require_dynamics(robot);
@@ -66,11 +75,14 @@ ProSetup validate_pro(const Robot& robot, const SwhegproSimRequest& req) {
   s.modules = swhegpro_modules(robot, req.mode, req.rod_mm, req.modules);
   const RimModuleDynamics& rm = *dyn.rim_modules;
   s.speed = req.speed_m_s.value_or(rm.default_speed_m_s);
-  if (!std::isfinite(s.speed) || s.speed <= 0 || s.speed > kProMaxSpeed_m_s)
-    throw InputError("--speed: expected (0, " + io::format_number(kProMaxSpeed_m_s) + "] m/s, got " + io::format_number(s.speed));
+  if (!std::isfinite(s.speed) || s.speed > kProMaxSpeed_m_s)
+    throw InputError("--speed: expected at most " + io::format_number(kProMaxSpeed_m_s) + " m/s, got " + io::format_number(s.speed));
+  if (!(s.speed >= min_pro_speed_m_s(robot)))
+    throw InputError("--speed: " + io::format_number(s.speed) + " m/s cannot be told from a stall: below " +
+                     io::format_number(min_pro_speed_m_s(robot), 4) + " m/s the body advances less than "
+                     "stall_min_progress_mm per stall_window_s (robot file), so every run would end \"stalled\"");
   s.duration = req.duration_s.value_or(has_risers(req.terrain) ? kProDefaultClimbDuration_s : kProDefaultDuration_s);
-  if (!std::isfinite(s.duration) || s.duration <= 0 || s.duration > kProMaxDuration_s)
-    throw InputError("--duration: expected (0, " + io::format_number(kProMaxDuration_s) + "] s, got " + io::format_number(s.duration));
+  check_duration(s.duration, kProMaxDuration_s);
   if (!std::isfinite(req.load_kg) || req.load_kg < 0 || req.load_kg > kMaxLoad_kg)
     throw InputError("--load-kg: expected [0, " + io::format_number(kMaxLoad_kg) + "] kg, got " + io::format_number(req.load_kg));
   (void)attitude_stride(dyn.timestep_s);

@@ -195,7 +195,7 @@ std::string terrain_xml(const TerrainSpec& spec, const DynamicsParams& dyn, doub
   }
   // The plane meets the robot's edges (1) and its body (2).
   x << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"3\"" << contact << "/>\n";
-  if (spec.kind == TerrainKind::Pebbles || spec.kind == TerrainKind::Uneven) {
+  if (is_rough(spec)) {
     const TerrainParams& t = require_terrains(dyn);
     const bool pebbles = spec.kind == TerrainKind::Pebbles;
     const RoughField& f = pebbles ? t.pebbles : t.uneven;

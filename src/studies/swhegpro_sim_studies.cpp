@@ -284,7 +284,8 @@ void parse_stairs_step_loads(const io::JsonNode& p, ProPlan& plan, ProBatch& bat
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto e = list.at(i);
     e.only_keys({"id", "tread_mm", "riser_mm"});
-    const double L = e.at("tread_mm").number_in(1.0, 1e4), H = e.at("riser_mm").number_in(1.0, 1e3);
+    const double L = e.at("tread_mm").number_in(kMinStairTread_mm, sim::kMaxSceneTread_mm),
+                 H = e.at("riser_mm").number_in(kMinStairRiser_mm, kMaxStairRiser_mm);
     const std::string t = "stair:" + io::format_number(L) + ":" + io::format_number(H) + ":" + std::to_string(steps);
     const double climb = sim::kProDefaultClimbDuration_s;
     plan.stairs.push_back({e.at("id").string(), L, H, batch.add({sim::ProMode::RHex, sg, 6, t, plan.speed, 0, climb}),
@@ -295,8 +296,8 @@ void parse_stairs_step_loads(const io::JsonNode& p, ProPlan& plan, ProBatch& bat
   const auto sm = bounded_list(st.at("modes"));
   for (std::size_t i = 0; i < sm.size(); ++i) plan.step_modes.push_back(legged_mode_of(sm.at(i)));
   plan.step_gait = gait_of(st.at("gait"));
-  plan.step_lo = st.at("lo_mm").number_in(1.0, 1000.0);
-  plan.step_hi = st.at("hi_mm").number_in(plan.step_lo, 1000.0);
+  plan.step_lo = st.at("lo_mm").number_in(kMinStairRiser_mm, kMaxStairRiser_mm);
+  plan.step_hi = st.at("hi_mm").number_in(plan.step_lo, kMaxStairRiser_mm);
   plan.step_res = st.at("resolution_mm").number_in(1.0, 1000.0);
   const double k = (plan.step_hi - plan.step_lo) / plan.step_res;
   if (std::fabs(k - std::round(k)) > 1e-9 || k > 200) st.at("resolution_mm").fail_expected("a step dividing hi_mm - lo_mm into at most 200 steps");
@@ -318,12 +319,13 @@ void parse_stairs_step_loads(const io::JsonNode& p, ProPlan& plan, ProBatch& bat
   }
 }
 
-void parse_pro3_energy(const io::JsonNode& p, const StudyContext& ctx, ProPlan& plan, ProBatch& batch) {
+void parse_pro3_energy(const io::JsonNode& p, const StudyContext& ctx, const Robot& robot, ProPlan& plan, ProBatch& batch) {
   const auto m = p.at("pro3_modules");
   m.only_keys({"robot", "tread_mm", "riser_mm", "steps", "modules", "reason"});
   plan.pro3 = io::load_robot_named_at(m.at("robot"), std::filesystem::path(ctx.problem_file).parent_path().string());
   if (!plan.pro3->pro3) m.at("robot").fail_expected("a SWhegPro3 robot (with a wheel_linkage)");
-  plan.pro3_stair = {m.at("tread_mm").number_in(1.0, 1e4), m.at("riser_mm").number_in(1.0, 1e3),
+  plan.pro3_stair = {m.at("tread_mm").number_in(kMinStairTread_mm, sim::kMaxSceneTread_mm),
+                     m.at("riser_mm").number_in(kMinStairRiser_mm, kMaxStairRiser_mm),
                      m.at("steps").integer_in(1, sim::kMaxStairSteps)};
   const auto mods = bounded_list(m.at("modules"));
   for (std::size_t i = 0; i < mods.size(); ++i) {
@@ -343,7 +345,7 @@ void parse_pro3_energy(const io::JsonNode& p, const StudyContext& ctx, ProPlan& 
     r.only_keys({"mode", "terrain", "speed_m_s", "paper"});
     const sim::ProMode mode = mode_of(r.at("mode"));
     const std::string t = terrain_of(r.at("terrain"));
-    const double v = r.at("speed_m_s").number_in(1e-3, sim::kProMaxSpeed_m_s);
+    const double v = r.at("speed_m_s").number_in(sim::min_pro_speed_m_s(robot), sim::kProMaxSpeed_m_s);
     const std::string paper = r.at("paper").string();
     bool known = false;
     for (const auto& pr : paper_data("velocity_energy").at("runs")) known = known || pr.at("id") == paper;
@@ -557,11 +559,11 @@ StudyOutput run_swhegpro_sim_study(const io::JsonNode& p, const StudyContext& ct
   if (!robot.pro || !robot.dynamics || !robot.dynamics->rim_modules) p.fail("the study needs a SWhegPro robot with dynamics/rim_modules");
   ProPlan plan;
   plan.duration = p.at("duration_s").number_in(1.0, sim::kProMaxDuration_s);
-  plan.speed = p.at("speed_m_s").number_in(1e-3, sim::kProMaxSpeed_m_s);
+  plan.speed = p.at("speed_m_s").number_in(sim::min_pro_speed_m_s(robot), sim::kProMaxSpeed_m_s);
   ProBatch batch;
   parse_modules_flat_uneven(p, plan, batch);
   parse_stairs_step_loads(p, plan, batch);
-  parse_pro3_energy(p, ctx, plan, batch);
+  parse_pro3_energy(p, ctx, robot, plan, batch);
 
   // Both cores, each task taken when one is free, the longest first: the step scans (each a
   // few sequential runs), the two SWhegPro3 climbs, then every listed run.

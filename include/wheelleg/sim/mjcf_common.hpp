@@ -17,12 +17,16 @@
 #include <vector>
 
 #include "wheelleg/models/planar.hpp"
+#include "wheelleg/models/stair.hpp"
 #include "wheelleg/robot.hpp"
 
 namespace wheelleg::sim {
 
 /// Bounds every scene count up front.
 inline constexpr int kMaxStairSteps = 20;
+/// Longest tread of a simulated stair, mm (a long tread is a landing between flights). The
+/// shortest tread and riser, and the highest riser, are every command's (models/stair.hpp).
+inline constexpr double kMaxSceneTread_mm = 1e4;
 
 /// A straight flight: `steps` risers of `riser_mm`, treads of `tread_mm` between them, then a
 /// landing. steps = 0 is flat ground only.
@@ -32,8 +36,8 @@ struct StairScene {
   int steps = 6;
 };
 
-/// Checks a stair scene: tread in (0, 10000] mm, riser in (0, 1000] mm, steps in
-/// [0, kMaxStairSteps]. InputError naming the flag given for each (the CLI spells them
+/// Checks a stair scene: tread in [kMinStairTread_mm, kMaxSceneTread_mm], riser in
+/// [kMinStairRiser_mm, kMaxStairRiser_mm] (models/stair.hpp), steps in [0, kMaxStairSteps]. InputError naming the flag given for each (the CLI spells them
 /// differently in `export mjcf --stair` and `simulate --tread/--riser/--steps`).
 void check_stair(const StairScene& s, const std::string& tread_flag, const std::string& riser_flag,
                  const std::string& steps_flag);

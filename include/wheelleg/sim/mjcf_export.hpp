@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelleg/models/planar.hpp"
+#include "wheelleg/models/stair.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/sim/mjcf_common.hpp"
 

@@ -24,6 +24,12 @@ namespace wheelleg::sim {
 
 /// Attitude sample rate, Hz (the SWheg logs' rate).
 inline constexpr double kAttitudeRate_hz = 100.0;
+/// Shortest duration a request may ask for, s: one attitude sample.
+inline constexpr double kMinDuration_s = 1.0 / kAttitudeRate_hz;
+
+/// Checks `--duration` against [kMinDuration_s, max_s] (at least one attitude sample).
+/// InputError naming --duration otherwise.
+void check_duration(double duration_s, double max_s);
 
 /// ZYX Euler angles (yaw about z, pitch about y, roll about x) of a unit quaternion in
 /// MuJoCo's order (w, x, y, z), radians.

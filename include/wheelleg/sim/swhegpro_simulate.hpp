@@ -118,12 +118,18 @@ struct SwhegproSimResult {
 };
 
 /// Runs the simulation. InputError naming the flag, before any work: --mode/--gait/--modules
-/// as export_swhegpro_mjcf, --gait in wheel mode, --speed outside (0, kProMaxSpeed_m_s] or
+/// as export_swhegpro_mjcf, --gait in wheel mode, --speed above kProMaxSpeed_m_s, below
+/// min_pro_speed_m_s (what the stall rule can tell from a stall) or
 /// needing a module speed (wheel speed, or the clock's flight speed) above the motors'
-/// no-load speed, --duration outside (0, kProMaxDuration_s] or running the robot off the end
+/// no-load speed, --duration outside [kMinDuration_s, kProMaxDuration_s] or running the robot off the end
 /// of a rough field, --load-kg, --rod, --terrain; --robot without the sections.
 /// std::runtime_error when MuJoCo rejects the generated model (an internal failure).
 SwhegproSimResult simulate_swhegpro(const Robot& robot, const SwhegproSimRequest& req);
+
+/// Slowest forward speed that can be told from a stall, m/s: stall_min_progress_mm per
+/// stall_window_s of the robot file (swhegpro: 20 mm / 3 s = 0.00667 m/s). Slower runs
+/// could only end "stalled". InputError without a "dynamics" section.
+double min_pro_speed_m_s(const Robot& robot);
 
 /// The summary printed by `wheelleg simulate --robot swhegpro --json`: status, times, the
 /// smoothness block (the `wheelleg smoothness --json` shape, over the window), per-motor

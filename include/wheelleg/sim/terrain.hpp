@@ -46,6 +46,8 @@ std::string terrain_kind_name(TerrainKind k);
 std::string terrain_text(const TerrainSpec& t);
 /// True for a stair or a step (the run's goal is the top landing).
 inline bool has_risers(const TerrainSpec& t) { return t.kind == TerrainKind::Stair || t.kind == TerrainKind::Step; }
+/// True for pebbles or uneven ground (a heightfield whose elevations are a file beside the MJCF).
+inline bool is_rough(const TerrainSpec& t) { return t.kind == TerrainKind::Pebbles || t.kind == TerrainKind::Uneven; }
 
 /// Parses a `--terrain` value (spellings in the file comment). InputError naming `flag` for
 /// anything else: an unknown kind, a missing or extra field, a seed outside [0, 2^32), a
