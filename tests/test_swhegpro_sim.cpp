@@ -335,6 +335,15 @@ TEST(SwhegproSim, ErrorsNameTheFlag) {
   q = req();
   q.duration_s = sim::kProMaxDuration_s + 1;
   expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--duration");
+  // Physical lower bounds (issue 24): one attitude sample, and a speed the stall rule can tell
+  // from a stall (20 mm per 3 s in the robot file).
+  q = req();
+  q.duration_s = 0.5 * sim::kMinDuration_s;
+  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--duration");
+  EXPECT_NEAR(sim::min_pro_speed_m_s(pro()), 0.020 / 3.0, 1e-12);
+  q = req();
+  q.speed_m_s = 0.99 * sim::min_pro_speed_m_s(pro());
+  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "stall");
   q = req();
   q.terrain = sim::parse_terrain("uneven", "--terrain");
   q.duration_s = 40;  // off the end of the 3 m field

@@ -2,6 +2,7 @@
 // six modules, the stairs, the step scan and SR against the energy table. Plotted by gnuplot
 // from the CSV written here, from the study's result only (studies/figures.hpp).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,21 +28,38 @@ struct Curve {
   const nlohmann::json* series;
 };
 
-/// CSV t_s,<curve 1>,<curve 2>,... (empty cells where a curve is shorter).
-std::string series_csv(const std::vector<Curve>& curves) {
+/// A column name for a curve: its panel's and its own title, lower case, letters and digits
+/// joined by single '_' ("uneven:1 (heightfield)", "RHex, 4 modules" -> uneven_1_heightfield_rhex_4_modules).
+std::string column_name(const std::string& panel, const std::string& curve) {
+  std::string out;
+  for (char c : panel + " " + curve) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) out += static_cast<char>(std::tolower(u));
+    else if (!out.empty() && out.back() != '_') out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+/// CSV t_s,<panel 1 curve 1>,<panel 1 curve 2>,...,<panel 2 curve 1>,... (empty cells where a
+/// curve is shorter): every panel's data in the one CSV beside the SVG.
+std::string series_csv(const std::vector<std::pair<std::string, std::vector<Curve>>>& panels) {
   std::string csv = "t_s";
   std::size_t n = 0;
   double dt = 0.05;
-  for (const auto& c : curves) {
-    csv += "," + c.title;
-    if (c.series) n = std::max(n, c.series->at("J_deg").size()), dt = c.series->at("dt_s").get<double>();
-  }
+  std::vector<const nlohmann::json*> cols;
+  for (const auto& [title, curves] : panels)
+    for (const auto& c : curves) {
+      csv += "," + column_name(title, c.title);
+      cols.push_back(c.series);
+      if (c.series) n = std::max(n, c.series->at("J_deg").size()), dt = c.series->at("dt_s").get<double>();
+    }
   csv += "\n";
   for (std::size_t i = 0; i < n; ++i) {
     csv += f4(dt * static_cast<double>(i));
-    for (const auto& c : curves) {
+    for (const auto* c : cols) {
       csv += ",";
-      if (c.series && i < c.series->at("J_deg").size()) csv += f4(c.series->at("J_deg")[i].get<double>());
+      if (c && i < c->at("J_deg").size()) csv += f4(c->at("J_deg")[i].get<double>());
     }
     csv += "\n";
   }
@@ -50,22 +68,23 @@ std::string series_csv(const std::vector<Curve>& curves) {
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#7f7f7f"};
 
-/// One multiplot panel per (title, csv name, curves); J against time in the window.
+/// One multiplot panel per (title, curves); J against time in the window.
 Figure panels_figure(const std::string& name, const std::string& title, const std::string& caption,
                      const std::vector<std::pair<std::string, std::vector<Curve>>>& panels) {
   Figure fig;
   fig.name = name;
   fig.title = title;
   fig.caption = caption;
+  const std::string csv = name + ".csv";
+  fig.data.push_back({csv, series_csv(panels)});
   std::string script = io::gnuplot_figure_head(760, 300 * static_cast<int>(panels.size())) + "set multiplot layout " +
                        std::to_string(panels.size()) + ",1\nset key outside right top\nset xlabel 'time in the smoothness window (s)'\nset ylabel 'J (deg)'\n";
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    const std::string csv = name + "_" + std::to_string(p) + ".csv";
-    fig.data.push_back({csv, series_csv(panels[p].second)});
-    script += "set title '" + panels[p].first + "'\nplot ";
-    for (std::size_t c = 0; c < panels[p].second.size(); ++c)
-      script += std::string(c ? ", \\\n  " : "") + "'" + csv + "' skip 1 using 1:" + std::to_string(c + 2) + " with lines lw 1.5 lc rgb '" +
-                kColours[c % 6] + "' title '" + panels[p].second[c].title + "'";
+  std::size_t column = 2;
+  for (const auto& [ptitle, curves] : panels) {
+    script += "set title '" + ptitle + "'\nplot ";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      script += std::string(c ? ", \\\n  " : "") + "'" + csv + "' skip 1 using 1:" + std::to_string(column++) + " with lines lw 1.5 lc rgb '" +
+                kColours[c % 6] + "' title '" + curves[c].title + "'";
     script += "\n";
   }
   script += "unset multiplot\n";
@@ -138,7 +157,7 @@ std::vector<Figure> swhegpro_sim_figures(const nlohmann::json& res) {
   out.push_back(panels_figure("swhegpro_J_ground", "SWhegPro J(t) in the three modes on flat and on uneven ground (MuJoCo, six modules)",
                               "J = sqrt(roll^2 + pitch^2 + yaw^2), yaw about its linear trend, over each run's smoothness window (after "
                               "the settling time), 20 Hz; legged modes in the tripod gait, 0.25 m/s.",
-                              {{"flat ground", three("flat")}, {uneven + " (uneven blocks)", three(uneven)}}));
+                              {{"flat ground", three("flat")}, {uneven + " (heightfield)", three(uneven)}}));
   auto fours = [&](const std::string& terrain) {
     return std::vector<Curve>{{"RHex, 4 modules", find_series(res, "rhex", 4, terrain)}, {"RHex, 6", find_series(res, "rhex", 6, terrain)},
                               {"SWheg, 4 modules", find_series(res, "swheg", 4, terrain)}, {"SWheg, 6", find_series(res, "swheg", 6, terrain)}};

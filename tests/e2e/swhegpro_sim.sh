@@ -42,6 +42,10 @@ expect_exit 2 "--extension" export mjcf --robot swhegpro --extension 30 -o "$E2E
 expect_exit 2 "--terrain" export mjcf --robot swhegpro3 --terrain flat -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--wheelbase" export mjcf --robot swhegpro3 --modules 6 --wheelbase 600 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--terrain" export mjcf --robot swhegpro --terrain uneven:x -o "$E2E_TMP/bad.xml"
+expect_exit 2 "--terrain" export mjcf --robot swhegpro --terrain stair:5:120:3 -o "$E2E_TMP/bad.xml"
+# A rough field's MJCF names its elevations' file beside it: a regular file only, refused before work.
+expect_exit 2 "-o" export mjcf --robot swhegpro --terrain uneven -o /dev/null
+expect_ok export mjcf --robot swhegpro --terrain flat -o /dev/null --json
 expect_true "no file left by a failed export" test ! -e "$E2E_TMP/bad.xml" -a ! -e "$E2E_TMP/bad.field.bin"
 
 # Progress (issue 12): silent in a pipe, a bar on a terminal, the same stdout.
@@ -81,6 +85,8 @@ expect_json 'd["status"] == "climbed" and d["steps_climbed"] == 1 and d["smoothn
 expect_exit 2 "--speed" simulate --robot swhegpro --speed 3 --log "$E2E_TMP/bad.csv"
 expect_exit 2 "--speed" simulate --robot swhegpro --mode rhex --speed 1.5
 expect_exit 2 "--speed" simulate --robot swhegpro --speed nan
+expect_exit 2 "--speed.*stall" simulate --robot swhegpro --speed 0.005
+expect_exit 2 "--duration" simulate --robot swhegpro --duration 0.001
 expect_exit 2 "--duration" simulate --robot swhegpro --duration 61
 expect_exit 2 "--duration" simulate --robot swhegpro --terrain uneven --duration 40 --log "$E2E_TMP/bad.csv"
 expect_exit 2 "--gait" simulate --robot swhegpro --mode wheel --gait tripod
