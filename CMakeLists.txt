@@ -80,6 +80,7 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_rod_length.json
   problems/swhegpro3_climb.json
   problems/swhegpro_rim_mapping.json
+  problems/swhegpro_sim.json
   problems/swhegpro_rim.json
   problems/swhegpro3_sim.json
   data/stairs/paper_stairs.json
@@ -152,10 +153,18 @@ add_library(wheelleg
   src/solvers/rod_table.cpp
   src/studies/rod_length_study.cpp
   src/studies/climb_verdict_study.cpp
+  src/sim/mjcf_common.cpp
+  src/sim/mujoco_load.cpp
+  src/sim/sim_run.cpp
   src/sim/mjcf_export.cpp
+  src/sim/terrain.cpp
+  src/sim/swhegpro_mjcf.cpp
+  src/sim/swhegpro_simulate.cpp
   src/sim/simulate.cpp
   src/sim/hub_path.cpp
   src/studies/sim_studies.cpp
+  src/studies/swhegpro_sim_studies.cpp
+  src/studies/swhegpro_figures.cpp
   src/io/smoothness_report.cpp
   src/models/outline.cpp
   src/io/outline_writer.cpp
