@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "common.hpp"
 #include "wheelleg/errors.hpp"
@@ -69,13 +70,21 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
     (void)io::check_output_file((out.parent_path() / req.field_file).string());
   }
   const sim::SwhegproModel model = sim::export_swhegpro_mjcf(robot, req);
+  // Every file is written to its temporary first and renamed only once all are written, so a
+  // failure leaves neither the MJCF nor an elevations' file behind.
   nlohmann::json written = nlohmann::json::array();
+  std::vector<std::unique_ptr<io::AtomicFile>> files;
   for (const auto& [name, bytes] : model.files) {
     const std::string path = (out.parent_path() / name).string();
-    io::write_file_atomic(path, bytes);
+    files.push_back(std::make_unique<io::AtomicFile>(path));
+    files.back()->stream() << bytes;
     written.push_back(path);
   }
-  io::write_file_atomic(o.output, model.xml);
+  files.push_back(std::make_unique<io::AtomicFile>(o.output));
+  files.back()->stream() << model.xml;
+  for (auto& f : files)
+    if (!f->stream().flush()) throw InputError(f->path() + ": write failed");
+  for (auto& f : files) f->commit();
   nlohmann::json j = sim::swhegpro_mjcf_summary_json(robot, model.layout);
   j["file"] = o.output;
   j["files"] = written;
