@@ -117,7 +117,8 @@ static void BM_RodTableSolvesOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_RodTableSolvesOnly)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-// 2: the bilinear-error pass (corner solves + midpoint solves, about 2 solves per cell).
+// 2: the bilinear-error bound (no solve per cell: the cell's T_Aim range and the verified
+// curvature bins; issue 21, target with the rows: the whole 1e6-cell command <= 1 s).
 static void BM_RodTableBilinearError(benchmark::State& state) {
   const RodTableSpec s = grid();
   const SpanInverse inv(*robot().pro3);
@@ -127,6 +128,16 @@ static void BM_RodTableBilinearError(benchmark::State& state) {
   state.counters["max_err_reachable_mm"] = e.max_reachable_mm;
 }
 BENCHMARK(BM_RodTableBilinearError)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// 2b: the verified curvature bins alone (built once per table).
+static void BM_RodTableCurvatureBins(benchmark::State& state) {
+  const SpanInverse inv(*robot().pro3);
+  for (auto _ : state) {
+    const BilinearErrorBound b(inv);
+    benchmark::DoNotOptimize(b.certified());
+  }
+}
+BENCHMARK(BM_RodTableCurvatureBins)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // 3: formatting and writing alone: the same rows with a cheap stand-in for the solve.
 static void BM_RodTableFormatOnly(benchmark::State& state) {

@@ -19,6 +19,7 @@ add_executable(wheelleg_tests
   test_wheelbase.cpp
   test_rod_length.cpp
   test_rod_table.cpp
+  test_interval.cpp
   test_pro_rim.cpp
   test_rim_optimize.cpp
   test_sim.cpp

@@ -83,48 +83,90 @@ TEST(RodTable, SpecValidationNamesTheFlag) {
   EXPECT_NE(expect_input_error(spec(240, 0, 3, 100, 1, 3)).find("--tread"), std::string::npos);
   EXPECT_NE(expect_input_error(spec(240, 1, 3, 100, -1, 3)).find("--riser"), std::string::npos);
   EXPECT_NE(expect_input_error(spec(240, 1, 3, NAN, 1, 3)).find("--riser"), std::string::npos);
-  const std::string big = expect_input_error(spec(240, 1e-3, 1001, 100, 1e-3, 1000));
-  EXPECT_NE(big.find("1e6"), std::string::npos) << big;
+  const std::string big = expect_input_error(spec(240, 1e-5, 100001, 100, 1e-3, 1000));
+  EXPECT_NE(big.find("1e8"), std::string::npos) << big;
   EXPECT_NE(big.find("--tread"), std::string::npos);
-  EXPECT_EQ(expect_input_error(spec(240, 1, 1000, 100, 1, 1000)), "(no error)");  // exactly 1e6
+  EXPECT_EQ(expect_input_error(spec(240, 1e-5, 100000, 100, 1e-3, 1000)), "(no error)");  // exactly 1e8
+  EXPECT_EQ(expect_input_error(spec(240, 1, 1001, 100, 1, 1001)), "(no error)");  // the 1 mm grid
 }
 
-TEST(RodTable, BilinearErrorMatchesBruteForce) {
-  const RodTableSpec s = spec(240, 15, 15, 60, 9, 13);  // crosses the reach boundary
+// Brute force per cell: the largest error on an n x n lattice of the cell (a lower bound of
+// the cell's true maximum).
+double cell_brute_force(double t0, double dt, double r0, double dr, int n = 41) {
+  const double c00 = exact(t0, r0), c10 = exact(t0 + dt, r0), c01 = exact(t0, r0 + dr), c11 = exact(t0 + dt, r0 + dr);
+  double worst = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      const double u = a / (n - 1.0), v = b / (n - 1.0);
+      const double interp = (1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + (1 - u) * v * c01 + u * v * c11;
+      worst = std::max(worst, std::fabs(interp - exact(t0 + u * dt, r0 + v * dr)));
+    }
+  return worst;
+}
+
+TEST(RodTable, BilinearErrorBoundIsATrueUpperBound) {
+  const BilinearErrorBound bound(inverse());
+  ASSERT_TRUE(bound.certified());
+  // Coarse cells across the reach boundary (the clamp's kink) and the C range below it.
+  const RodTableSpec s = spec(240, 15, 15, 60, 9, 13);
   const BilinearError e = rod_table_bilinear_error(inverse(), s);
   EXPECT_EQ(e.cells, 14u * 12u);
-  // The stated figure is the maximum over whole cells: never below a dense evaluation, and
-  // not above it by more than what the 41 x 41 lattice can miss between its points.
+  // Never below a dense evaluation, cell by cell; and not loose: within a small factor of it
+  // on the cells that carry the table's figure.
   const double brute = brute_force_error(s);
-  EXPECT_GE(e.max_mm, brute - 1e-12);
-  EXPECT_LE(e.max_mm, brute * 1.01 + 1e-12);
-  // It exceeds the error at the cell midpoints alone (the former figure) somewhere.
-  double mid_only = 0;
+  EXPECT_GE(e.max_mm + 1e-12, brute);
+  EXPECT_LE(e.max_mm, 2.5 * brute) << e.max_mm << " vs " << brute;
+  double worst_ratio = 0;
   for (std::size_t i = 0; i + 1 < s.tread.count; ++i)
     for (std::size_t j = 0; j + 1 < s.riser.count; ++j) {
-      const double interp = 0.25 * (exact(s.tread.at(i), s.riser.at(j)) + exact(s.tread.at(i + 1), s.riser.at(j)) +
-                                    exact(s.tread.at(i), s.riser.at(j + 1)) + exact(s.tread.at(i + 1), s.riser.at(j + 1)));
-      mid_only = std::max(mid_only, std::fabs(interp - exact(s.tread.at(i) + 0.5 * s.tread.step_mm,
-                                                             s.riser.at(j) + 0.5 * s.riser.step_mm)));
+      const double b = bound.cell(s.tread.at(i), 15, s.riser.at(j), 9);
+      const double c = cell_brute_force(s.tread.at(i), 15, s.riser.at(j), 9, 21);
+      // (+1e-12: the bound is for exact arithmetic; interpolating in double and the exact
+      // solves' own 1e-13 mm add a few ulps, e.g. 7e-15 mm on cells clamped at x = 50 mm.)
+      EXPECT_GE(b + 1e-12, c) << s.tread.at(i) << " x " << s.riser.at(j);
+      if (c > 1e-2 * brute) worst_ratio = std::max(worst_ratio, b / c);
     }
-  EXPECT_GE(e.max_mm, mid_only);
+  EXPECT_LT(worst_ratio, 50.0);  // loosest where the kink just grazes a cell
   EXPECT_GT(e.max_mm, 0.0);
   EXPECT_LE(e.max_reachable_mm, e.max_mm);
-  // Halving the steps cuts the error in the reachable cells roughly fourfold (O(h^2)).
+  // Halving the steps cuts the bound in the reachable cells fourfold (O(h^2)), like the error.
   const RodTableSpec coarse = spec(240, 10, 7, 80, 10, 6), fine = spec(240, 5, 13, 80, 5, 11);
   const double ec = rod_table_bilinear_error(inverse(), coarse).max_reachable_mm;
   const double ef = rod_table_bilinear_error(inverse(), fine).max_reachable_mm;
   EXPECT_GT(ec / ef, 3.0);
   EXPECT_LT(ec / ef, 5.0);
+  EXPECT_GE(ef, brute_force_error(fine, 21) * (1 - 1e-9));
 }
 
-TEST(RodTable, BilinearErrorAcrossBlocksAndDegenerateAxes) {
-  // More riser points than one block of the streamed evaluation.
-  const RodTableSpec s = spec(250, 20, 2, 60, 100.0 / static_cast<double>(kRodTableErrorBlock + 10),
-                              kRodTableErrorBlock + 11);
-  const double brute = brute_force_error(s, 9);
-  EXPECT_GE(rod_table_bilinear_error(inverse(), s).max_mm, brute - 1e-12);
-  EXPECT_LE(rod_table_bilinear_error(inverse(), s).max_mm, brute * 1.05 + 1e-12);
+TEST(RodTable, BilinearErrorBoundHoldsAtRandomPointsOfFirmwareCells) {
+  // Firmware-sized cells (0.21 x 0.1 mm and 1 x 1 mm) at random places of the A/B/C ranges
+  // and across the reach boundary: the interpolation error at random points never exceeds the
+  // cell's bound, and the bound is not far above the largest error found.
+  const BilinearErrorBound bound(inverse());
+  std::mt19937_64 rng(2101);
+  std::uniform_real_distribution<double> tread(240, 450), riser(80, 180), unit(0, 1);
+  double worst_smooth_ratio = 0;
+  for (int c = 0; c < 400; ++c) {
+    const bool fine = c % 2 == 0;
+    const double dt = fine ? 0.21 : 1.0, dr = fine ? 0.1 : 1.0;
+    const double t0 = tread(rng), r0 = riser(rng);
+    const double b = bound.cell(t0, dt, r0, dr);
+    const double c00 = exact(t0, r0), c10 = exact(t0 + dt, r0), c01 = exact(t0, r0 + dr), c11 = exact(t0 + dt, r0 + dr);
+    double worst = 0;
+    for (int k = 0; k < 50; ++k) {
+      const double u = unit(rng), v = unit(rng);
+      const double interp = (1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + (1 - u) * v * c01 + u * v * c11;
+      worst = std::max(worst, std::fabs(interp - exact(t0 + u * dt, r0 + v * dr)));
+    }
+    ASSERT_LE(worst, b + 1e-12) << t0 << " x " << r0;  // + the exact solves' own 1e-13 mm
+    const double span_hi = inverse().interval().span_hi_mm;
+    const double tmax = pro3_target_span_mm(*robot().pro3, t0 + dt, r0 + dr);
+    if (tmax < span_hi - 2 && worst > 0) worst_smooth_ratio = std::max(worst_smooth_ratio, b / cell_brute_force(t0, dt, r0, dr, 9));
+  }
+  EXPECT_LT(worst_smooth_ratio, 3.0);  // smooth cells: the bound is close to the true maximum
+}
+
+TEST(RodTable, BilinearErrorOnDegenerateAxes) {
   // One tread: linear interpolation along the riser.
   const RodTableSpec line = spec(280, 1, 1, 60, 10, 9);
   const BilinearError el = rod_table_bilinear_error(inverse(), line);
@@ -136,9 +178,11 @@ TEST(RodTable, BilinearErrorAcrossBlocksAndDegenerateAxes) {
       worst = std::max(worst, std::fabs((1 - u) * exact(280, line.riser.at(j)) + u * exact(280, line.riser.at(j + 1)) -
                                         exact(280, line.riser.at(j) + 10 * u)));
     }
-  EXPECT_GE(el.max_mm, worst - 1e-12);
-  EXPECT_LE(el.max_mm, worst * 1.001 + 1e-12);
+  EXPECT_GE(el.max_mm + 1e-12, worst);
+  EXPECT_LE(el.max_mm, worst * 3);
   EXPECT_EQ(rod_table_bilinear_error(inverse(), spec(280, 1, 1, 60, 1, 1)).cells, 0u);
+  // Every corner clamped at full extension (B range, far out of reach): x* is constant.
+  EXPECT_EQ(rod_table_bilinear_error(inverse(), spec(420, 1, 5, 160, 1, 5)).max_mm, 0.0);
 }
 
 TEST(RodTable, CsvReadsBack) {

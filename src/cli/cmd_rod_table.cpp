@@ -53,8 +53,7 @@ void run_rod_table(const RodTableOptions& o) {
   const double cells = static_cast<double>(spec.tread.count) * static_cast<double>(spec.riser.count);
   if (cells > static_cast<double>(kMaxRodTableCells))
     throw InputError("--tread/--riser: the grid has " + std::to_string(spec.tread.count) + " x " +
-                     std::to_string(spec.riser.count) + " cells, more than the limit of " +
-                     std::to_string(kMaxRodTableCells));
+                     std::to_string(spec.riser.count) + " cells, more than the limit of 1e8");
   if (!o.no_climb && cells > kClimbTableMaxCells)
     throw InputError("--tread/--riser: climb verdicts are limited to " + std::to_string(static_cast<long>(kClimbTableMaxCells)) +
                      " cells; this grid has " + std::to_string(spec.tread.count * spec.riser.count) +
@@ -97,8 +96,7 @@ void setup_rod_table(CLI::App& app) {
   auto* sub = app.add_subcommand("rod-table", "SWhegPro3 push-rod extension table over a (tread, riser) grid, for firmware");
   sub->add_option("--tread", opt->tread, "Tread grid LO:HI:STEP, mm; values in (0, 2000], HI on the grid")->required();
   sub->add_option("--riser", opt->riser, "Riser grid LO:HI:STEP, mm; values in (0, 1000], HI on the grid")->required();
-  sub->footer("Limits: at most " + std::to_string(kMaxRodTableCells) +
-              " cells with --no-climb, 20000 with the climb verdicts (docs/formats.md, \"Limits\").");
+  sub->footer("Limits: at most 1e8 cells with --no-climb, 20000 with the climb verdicts (docs/formats.md, \"Limits\").");
   add_table_format_option(*sub, opt->format);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");

@@ -46,7 +46,7 @@ CLI::Validator one_of(const std::vector<std::string>& choices);
 /// Wheelbase sweep points (wheelbase --min/--max/--step).
 inline constexpr std::size_t kMaxSweepPoints = 20000;
 /// Cells of a rod-table grid (tread points x riser points) without climb verdicts.
-inline constexpr std::size_t kMaxRodTableCells = 1000000;
+inline constexpr std::size_t kMaxRodTableCells = 100000000;
 /// Rows of a rim-angle table.
 inline constexpr std::size_t kMaxRimTableRows = 100000;
 /// Samples of a gait table (one period at --rate-hz).

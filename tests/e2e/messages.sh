@@ -31,7 +31,7 @@ expect_exit 2 '--rod: 100:130:0.7 does not land on HI' rim-angle --table --rod 1
 # Help: choices and limits are shown.
 expect_ok rod-table --help
 expect_true "rod-table --format help lists the choices" grep -q 'csv,json,c-header,ros2-yaml' "$E2E_OUT"
-expect_true "rod-table help states the cell limit" grep -q '1000000 cells' "$E2E_OUT"
+expect_true "rod-table help states the cell limit" grep -q '1e8 cells' "$E2E_OUT"
 # The valid extension range is one fact: rod-length, climb, wheelbase and their --help.
 expect_ok rod-length --tread 300 --riser 160
 range=$(grep -oE 'valid extension \[[^]]*\] mm' "$E2E_OUT" | sed 's/valid extension //')
@@ -60,7 +60,7 @@ expect_exit 2 '^wheelleg: --tread: expected a stair tread in \(0, 2000\] mm, got
 expect_exit 2 '^wheelleg: --tread: expected a stair tread in \(0, 2000\] mm, got 1e5' climb --tread=1e5 --riser 160 --csv c.csv
 expect_true "no CSV from a refused climb" test ! -e c.csv
 expect_exit 2 '^wheelleg: --tread: 1:10000:1 has 1e\+04 points|--tread: every value must be at most 2000' rod-table --tread 1:10000:1 --riser 1:10000:1
-expect_exit 2 'limit of 1e6' rod-table --tread 1:2000:1 --riser 1:1000:1 --no-climb
+expect_exit 2 'limit of 1e8' rod-table --tread 1:2000:0.01 --riser 1:1000:1 --no-climb
 expect_exit 2 'climb verdicts are limited to 20000 cells' rod-table --tread 100:1000:1 --riser 100:200:1
 expect_exit 2 '^wheelleg: --rod: 100:130:1e-9 has .* points, more than the limit of 100000' rim-angle --table --rod 100:130:1e-9
 expect_exit 2 'more than the limit of 20000' wheelbase --tread 300 --riser 160 --min 450 --max 2900 --step 0.01

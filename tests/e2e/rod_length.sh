@@ -84,7 +84,7 @@ expect_exit 2 "--tread" rod-table --tread 0:300:10 --riser 80:165:5
 expect_exit 2 "--tread" rod-table --tread abc --riser 80:165:5
 expect_exit 2 "--format.*expected one of" rod-table --tread 240:300:10 --riser 80:165:5 --format xml
 expect_exit 2 "--tread: every value must be at most 2000" rod-table --tread 1:10001:0.5 --riser 1:10000:1
-expect_exit 2 "--tread/--riser.*1e6" rod-table --tread 1:1001:0.5 --riser 1:1000:1
+expect_exit 2 "--tread/--riser.*1e8" rod-table --tread 1:1001:0.005 --riser 1:1000:1
 expect_exit 2 "plainfile/sub" rod-table --tread 240:300:10 --riser 80:165:5 -o "$E2E_TMP/plainfile/sub/t.csv"
 touch "$E2E_TMP/plainfile"
 expect_exit 2 "plainfile" rod-table --tread 240:300:10 --riser 80:165:5 -o "$E2E_TMP/plainfile/t.csv"

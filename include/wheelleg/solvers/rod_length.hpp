@@ -13,6 +13,7 @@
 /// interval and the residual T(x) - T_Aim is reported. A linkage that never assembles in its
 /// stroke throws std::invalid_argument; a Ceres run that does not converge is reported in
 /// `solver.converged` (false), never hidden.
+#include <cmath>
 #include <string>
 
 #include "wheelleg/models/pro3_linkage.hpp"
@@ -67,6 +68,30 @@ RodLengthResult solve_rod_length(const Pro3Linkage& k, const Pro3Interval& inter
                                  double tread_mm, double riser_mm);
 /// As above, computing the interval first.
 RodLengthResult solve_rod_length(const Pro3Linkage& k, double tread_mm, double riser_mm);
+
+/// T(x) through the identity T = sqrt(3) L5 (docs/paper-notes.md §11: Eqs. (alpha3) ... (T)
+/// are one triangle, so only Eqs. (alpha1), (alpha2), (L5) matter), with Eq. (L5) written
+/// without cancellation: r1^2 + L3^2 - 2 r1 L3 cos(alpha2) = (r1 - L3)^2 + 4 r1 L3 sin^2(alpha2 / 2),
+/// and L5 = 2 r1 sin(alpha2 / 2) when r1 = L3 (the paper's constants). Equal to pro3_chain's
+/// span on the assembled branch (tests: values to 1e-9 mm, derivatives to 1e-9); templated
+/// like the chain. Its enclosures over an interval of x (interval.hpp) are tight, where the
+/// full chain's blow up (alpha3 ... alpha6 swing fast and cancel), so the table's error bound
+/// (rod_table.hpp, BilinearErrorBound) differentiates this form.
+template <typename T>
+T pro3_span_by_identity(const Pro3Linkage& k, const T& x_mm) {
+  using std::acos;
+  using std::sin;
+  using std::sqrt;
+  const T L1 = T(k.L1_mm), L2 = T(k.L2_mm), L3 = T(k.L3_mm), r1 = T(k.r1_mm);
+  const T rod = T(k.rod_base_length_mm) + x_mm;
+  const T alpha1 = acos((L1 * L1 + L2 * L2 - rod * rod) / (T(2.0) * L1 * L2));  // Eq. (alpha1)
+  const T alpha2 = alpha1 + T(k.theta2_rad) - (T(kPi) - T(k.theta4_rad)) / T(2.0);  // Eq. (alpha2)
+  const T s = sin(alpha2 / T(2.0));
+  const T sqrt3 = T(std::sqrt(3.0));
+  if (k.r1_mm == k.L3_mm) return sqrt3 * T(2.0) * r1 * s;  // Eq. (L5), r1 = L3
+  const T d = r1 - L3;
+  return sqrt3 * sqrt(d * d + T(4.0) * r1 * L3 * (s * s));  // Eq. (L5)
+}
 
 /// T'(x) by forward-mode autodiff of the paper's chain (Ceres Jet). x inside the interval.
 double pro3_span_derivative(const Pro3Linkage& k, double x_mm);

@@ -7,8 +7,8 @@
 /// Rows run row-major with the riser varying fastest:
 ///   row = i_tread * riser.count + i_riser,  tread = tread.origin + i_tread * tread.step, ...
 /// Columns: tread_mm, riser_mm, slope_deg, type (A/B/C/none), extension_mm, status.
-/// Memory stays flat: rows are generated and written one at a time; the error pass keeps
-/// two lines of at most kRodTableErrorBlock values.
+/// Memory stays flat: rows are generated and written one at a time, and the error bound is a
+/// pass over the cells that keeps nothing per cell.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,11 +20,14 @@
 
 namespace wheelleg {
 
-/// Grids of more than this many points (rows) are refused: a 1000 x 1000 grid, a CSV of about
-/// 60 MB written in seconds; past it a command would run for minutes or hours (issue 9).
-inline constexpr double kRodTableMaxCells = 1e6;
-/// Riser points per block of the streamed error evaluation.
-inline constexpr std::size_t kRodTableErrorBlock = 4096;
+/// Grids of more than this many points (rows) are refused. A streamed table has flat memory,
+/// so the limit is time: 1e6 cells take under a second (bench/bench_rod_table.cpp), so 1e8
+/// cells (a CSV of about 6 GB) take a few minutes; past it a command would run for hours
+/// (issue 9, issue 21).
+inline constexpr double kRodTableMaxCells = 1e8;
+/// Bins of the verified curvature table of x*(T_Aim) (BilinearErrorBound), uniform in T_Aim
+/// over the reachable spans.
+inline constexpr std::size_t kRodTableCurvatureBins = 4096;
 
 /// A regular axis: origin, step (> 0) and count (>= 1) points. mm.
 struct RodTableAxis {
@@ -45,19 +48,55 @@ struct RodTableSpec {
 /// of the grid > 0, and at most kRodTableMaxCells points. Throws InputError naming the flag.
 void validate_rod_table_spec(const RodTableSpec& spec);
 
-/// The maximum bilinear interpolation error of extension_mm over the grid:
-/// max over every cell and every point (u, v) of the whole cell (edges, corners, interior) of
-/// |bilinear interpolant of the four corner values - exact solve at the point|. Each cell is
-/// sampled on a 5 x 5 lattice (edge midpoints and quarter points included) and the largest
-/// value is refined by a compass search down to 1e-4 of the cell size; the test checks the
-/// figure against a 41 x 41 evaluation of every cell. An axis with one point degenerates to
-/// linear interpolation along the other; a 1 x 1 grid has no cell (cells = 0, error 0).
-/// `max_reachable_mm` is the same maximum over the points with status "ok" in the cells whose
-/// four corners have status "ok" (the clamp at the edge of reach makes a kink that
-/// interpolation smooths over).
+/// A true upper bound of the bilinear interpolation error of extension_mm over any cell of
+/// the stair plane, from the chain's second derivatives (docs/paper-notes.md §11, "Tables").
+///
+/// x*(L, H) = g(clamp(tau)) with tau = T_Aim(L, H) = |(L - L_Arc, H)| and g the inverse of the
+/// chain's span T(x) (Eqs. alpha1 ... T). Over [span_lo, span_hi] the reachable spans are cut
+/// into kRodTableCurvatureBins bins; on each bin's extension interval the chain is evaluated
+/// in verified second-order interval arithmetic (interval.hpp: Taylor2<Interval> through
+/// pro3_span_by_identity, the chain's Eqs. (alpha1), (alpha2), (L5) with T = sqrt(3) L5),
+/// giving enclosures of T' and T'' and so of g' = 1 / T' and g'' = -T'' / T'^3.
+/// For a cell of sides h_L, h_H:
+///   - the smooth part: |f - I f| <= h_L^2 / 8 max|f_LL| + h_H^2 / 8 max|f_HH| with
+///     f_LL = g'' tau_L^2 + g' tau_LL (and likewise in H), all factors enclosed over the cell;
+///   - the clamp at full extension: x* = h(tau) - g'(span_hi) (tau - span_hi)^+ with h the
+///     linear extension of g; tau is convex, so the ramp's interpolation error lies in
+///     [0, g'(span_hi) (h_L dtau_L + h_H dtau_H) / 4] (dtau: the range of its slopes);
+///   - the clamp at the lowest extension (T_Aim < T(lo), stairs within a hundredth of a mm
+///     of (L_Arc, 0)): a Lipschitz bound g'(span_lo) (h_L + h_H) / 2.
+/// A cell whose spans are all clamped has no error (x* is constant on it). `certified()` is
+/// false when a bin's enclosure could not be made finite (then `cell` returns +inf); for the
+/// paper's chain every bin is certified. The test checks the bound against a 41 x 41
+/// evaluation of every cell and against random points (tests/test_rod_table.cpp).
+class BilinearErrorBound {
+ public:
+  explicit BilinearErrorBound(const SpanInverse& inv, std::size_t bins = kRodTableCurvatureBins);
+  /// Bound over [t0, t0 + dt] x [r0, r0 + dr], mm; dt or dr may be 0 (linear interpolation
+  /// along the other axis). t0 > 0, r0 > 0.
+  double cell(double t0_mm, double dt_mm, double r0_mm, double dr_mm) const;
+  bool certified() const { return certified_; }
+
+ private:
+  struct Bin {
+    double g1_lo, g1_hi, g2_lo, g2_hi;  ///< enclosures of g' and g'' over the bin
+  };
+  double span_lo_ = 0, span_hi_ = 0, width_ = 0, l_arc_ = 0;
+  std::vector<Bin> bins_;
+  bool certified_ = true;
+};
+
+/// The bilinear interpolation error of extension_mm over the grid, as a true upper bound:
+/// max over every cell of BilinearErrorBound::cell, i.e. an upper bound of |bilinear
+/// interpolant of the four corner values - exact x*| over every point of every cell (edges,
+/// corners, interior). An axis with one point degenerates to linear interpolation along the
+/// other; a 1 x 1 grid has no cell (cells = 0, error 0). `at_*` is the centre of the cell with
+/// the largest bound. `max_reachable_mm` is the same bound over the cells whose four corners
+/// have status "ok" (the clamp at the edge of reach makes a kink that interpolation smooths
+/// over). Cost: a few hundred nanoseconds per cell and no solve (the bins: about 20 ms once).
 struct BilinearError {
   double max_mm = 0;
-  double at_tread_mm = 0, at_riser_mm = 0;  ///< point where max_mm occurs
+  double at_tread_mm = 0, at_riser_mm = 0;  ///< centre of the cell where max_mm occurs
   double max_reachable_mm = 0;
   std::size_t cells = 0;
 };
