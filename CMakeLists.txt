@@ -118,7 +118,9 @@ add_library(wheelleg
   src/models/climb/motion.cpp
   src/models/climb/events.cpp
   src/models/climb/steady.cpp
+  src/models/periodic_orbit.cpp
   src/models/stair_climb.cpp
+  src/roots.cpp
   src/solvers/wheelbase.cpp
   src/solvers/max_step.cpp
   src/solvers/climb_plan.cpp

@@ -30,7 +30,7 @@ BENCHMARK(BM_ClimbFrictionC1AtTAim)->Unit(benchmark::kMillisecond);
 
 void BM_ClimbVerdictOnly300x160(benchmark::State& state) {
   for (auto _ : state)
-    benchmark::DoNotOptimize(climb_at(robot(), 300, 160, 50, ContactModel::Friction, std::nullopt, true).steady);
+    benchmark::DoNotOptimize(climb_at(robot(), 300, 160, 50, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).steady);
 }
 BENCHMARK(BM_ClimbVerdictOnly300x160)->Unit(benchmark::kMillisecond);
 

@@ -457,7 +457,9 @@ TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
       RodStatus st;
       const double L = spec.tread.at(i), H = spec.riser.at(j);
       const double x = std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
-      const ClimbResult c = climb_at(robot(), L, H, x);
+      // The table's detail: the approach and the orbit's steady cycle (the verdict is the same
+      // at every detail; the clearance leaves out the transient between them).
+      const ClimbResult c = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
       const ClimbCell& cell = t.cells[i * 13 + j];
       if (cell.climbed) {  // climbed cells are exact
         EXPECT_EQ(cell.code, climb_code(c.verdict())) << L << " x " << H;

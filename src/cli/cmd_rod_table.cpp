@@ -79,9 +79,10 @@ void run_rod_table(const RodTableOptions& o) {
     meta.facts.push_back({"climb_no_steady_state_cells", climb->counts[1]});
     meta.facts.push_back({"climb_cannot_climb_cells", climb->counts[2]});
     meta.usage += "\nclimb_status is the climb verdict of the wheel at extension_mm (friction contact model unless\n"
-                  "stated); least_clearance_mm the least spoke-riser clearance of that climb (0 with riser contacts).\n"
-                  "Both are exact for climbed cells and taken from the surrounding lattice block elsewhere\n"
-                  "(verdict_check_* and clearance_check_max_error_mm state the check by full climbs).";
+                  "stated), decided for every cell by its own climb: the approach simulated, then the periodic orbit of\n"
+                  "the step-to-step map (ok: the approach settles on a stable orbit; no_steady_state: it drifts;\n"
+                  "cannot_climb: it jams). least_clearance_mm is the least spoke-riser clearance over the approach and\n"
+                  "the orbit's steady cycle (0 with riser contacts).";
   }
   const auto columns = rod_table_columns(spec, climb.has_value());
 
@@ -96,11 +97,11 @@ void setup_rod_table(CLI::App& app) {
   auto* sub = app.add_subcommand("rod-table", "SWhegPro3 push-rod extension table over a (tread, riser) grid, for firmware");
   sub->add_option("--tread", opt->tread, "Tread grid LO:HI:STEP, mm; values in (0, 2000], HI on the grid")->required();
   sub->add_option("--riser", opt->riser, "Riser grid LO:HI:STEP, mm; values in (0, 1000], HI on the grid")->required();
-  sub->footer("Limits: at most 1e8 cells with --no-climb, 20000 with the climb verdicts (docs/formats.md, \"Limits\").");
+  sub->footer("Limits: at most 1e8 cells with --no-climb, 1e6 with the climb verdicts (docs/formats.md, \"Limits\").");
   add_table_format_option(*sub, opt->format);
   add_robot_option(*sub, opt->robot, "swhegpro3");
   sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");
-  sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 20000 cells)");
+  sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 1e6 cells)");
   add_contact_option(*sub, opt->contact, "Contact model of the climb verdicts");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   sub->callback([opt]() { run_rod_table(*opt); });

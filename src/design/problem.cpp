@@ -251,7 +251,8 @@ Robot apply_candidate(const DesignProblem& pb, const std::vector<double>& x) {
 StairOutcome evaluate_stair(const DesignProblem& pb, const Robot& robot, const PopulationStair& s) {
   StairOutcome o;
   const ExtensionChoice ch =
-      choose_extension(robot, s.tread_mm, s.riser_mm, pb.rod_objective, pb.contact, std::nullopt, robot.specs.hip_to_hip_mm);
+      choose_extension(robot, s.tread_mm, s.riser_mm, pb.rod_objective, pb.contact, std::nullopt, robot.specs.hip_to_hip_mm,
+                       ClimbDetail::Steady);
   o.rod_status = ch.status;
   o.extension_mm = ch.extension_mm;
   o.verdict = ch.climb.status;

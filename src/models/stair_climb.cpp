@@ -11,9 +11,12 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 
 #include "wheelleg/models/climb/events.hpp"
 #include "wheelleg/models/climb/steady.hpp"
+#include "wheelleg/models/periodic_orbit.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -25,6 +28,7 @@ std::string to_string(ContactModel m) { return m == ContactModel::Rigid ? "rigid
 
 std::string ClimbResult::verdict() const {
   if (status != "ok") return "cannot_climb";
+  if (orbit.analysed) return orbit.found ? "ok" : "no_steady_state";
   return steady ? "ok" : "no_steady_state";
 }
 
@@ -102,20 +106,109 @@ std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, con
   return out;
 }
 
+// Lowest point of a world arc (or link) over the face xa < X <= xb, +inf when none of it lies
+// there. The face's left end is the top of a riser: a point on that riser's face (X = xa within
+// the 1e-6 mm the contacts allow) touches the stair without entering it, so that edge counts
+// only where the feature goes on into the strip; the right end is the foot of the next riser,
+// where anything below the face is inside the stair. (`face_y`: points on the left edge at or
+// above it count too; the rest pose passes +inf, so a vertex balanced on a nosing corner is
+// let down the riser face: docs/paper-notes.md §18.)
+constexpr double kFaceTolMm = 1e-6;
+bool over_face(Vec2 q, double xa, double xb, double face_y) {
+  if (q.x > xb + 1e-12) return false;
+  return q.x > xa + kFaceTolMm || (q.x >= xa - kFaceTolMm && q.y >= face_y - kFaceTolMm);
+}
+double low_in_strip(const planar::Arc& a, double xa, double xb, double face_y) {
+  double low = kInf;
+  auto inside = [&](Vec2 q) { return over_face(q, xa, xb, face_y); };
+  auto consider = [&](double t) {
+    if (!a.contains_angle(t, 1e-12)) return;
+    const Vec2 q = a.point_at(t);
+    if (inside(q)) low = std::min(low, q.y);
+  };
+  consider(a.start_rad);
+  consider(a.start_rad + a.sweep_rad);
+  consider(-0.5 * kPi);
+  for (int edge = 0; edge < 2; ++edge) {
+    const double X = edge == 0 ? xa : xb;
+    const double c = (X - a.centre.x) / a.radius_mm;
+    if (std::fabs(c) > 1) continue;
+    for (const double t : {std::acos(c), -std::acos(c)}) {
+      if (!a.contains_angle(t, 1e-12)) continue;
+      const double y = a.centre.y + a.radius_mm * std::sin(t);
+      if (edge == 1) {
+        low = std::min(low, y);
+        continue;
+      }
+      // Into the strip from the left edge: X grows along the arc as -sin(t) per unit of angle.
+      const double d = 1e-7;
+      if ((a.contains_angle(t + d, 1e-12) && -std::sin(t) > 0) || (a.contains_angle(t - d, 1e-12) && std::sin(t) > 0))
+        low = std::min(low, y);
+    }
+  }
+  return low;
+}
+double low_in_strip(const planar::Segment& l, double xa, double xb, double face_y) {
+  double low = kInf;
+  for (const Vec2 q : {l.a, l.b})
+    if (over_face(q, xa, xb, face_y)) low = std::min(low, q.y);
+  const double dx = l.b.x - l.a.x;
+  if (dx != 0)
+    for (double X : {xa, xb}) {
+      const double t = (X - l.a.x) / dx;
+      if (t > 0 && t < 1) low = std::min(low, l.a.y + t * (l.b.y - l.a.y));
+    }
+  return low;
+}
+
+// The return map's rest pose: the lowest hub height at hub_x, angle theta, at which no part of
+// the wheel enters the stair. The stair's solid lies below its profile (downward closed), so
+// that height is the largest lift any horizontal face (approach, tread, landing) needs under
+// the wheel parts above it: max over faces of (face height - lowest wheel point over the face).
+double rest_height(const Scene& sc, double hub_x, double theta) {
+  const WheelFeatures& f = sc.wheel;
+  std::vector<planar::Arc> arcs;
+  std::vector<planar::Segment> links;
+  const WheelPose p{{hub_x, 0}, theta};
+  for (const auto& a : f.arcs) {
+    planar::Arc w = a;
+    w.centre = climb::to_world(p, a.centre);
+    w.start_rad = a.start_rad + theta;
+    arcs.push_back(w);
+  }
+  for (const auto& l : f.links) links.push_back({climb::to_world(p, l.a), climb::to_world(p, l.b)});
+  double y = -kInf;
+  for (const auto& q : sc.stair.segs) {
+    if (q.n.y < 0.5) continue;  // risers: lowering never enters them
+    const double xa = std::min(q.seg.a.x, q.seg.b.x), xb = std::max(q.seg.a.x, q.seg.b.x);
+    if (xb < hub_x - f.reach_mm - 1 || xa > hub_x + f.reach_mm + 1) continue;
+    const double face_y = q.seg.a.y;
+    double low = kInf;
+    for (const auto& a : arcs) low = std::min(low, low_in_strip(a, xa, xb, kInf));
+    for (const auto& l : links) low = std::min(low, low_in_strip(l, xa, xb, kInf));
+    for (const auto& v : f.vertices) {
+      const Vec2 w = climb::to_world(p, v.b);
+      if (over_face(w, xa, xb, kInf)) low = std::min(low, w.y);
+    }
+    if (low < kInf) y = std::max(y, face_y - low);
+  }
+  return y;
+}
+
 // The climb in progress.
 struct Climber {
   const Pro3Wheel& wheel;
   const ClimbOptions& opt;
   StairProfile st;
-  Scene scene;
+  const Scene& scene;
   EventSearch search;
   double pitch;  // wheel rotation per spoke: one step of a steady climb
   bool friction;
   ClimbResult& res;
   std::vector<ContactPair> current;  // pairs in force: 1 (pivot, roll, drop) or 2 (double slide)
 
-  Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, ClimbResult& r)
-      : wheel(w), opt(o), st(s), scene{wheel_features(w), build_stair(s)}, search(scene, o.closed_form_pivots),
+  Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, const Scene& sc, ClimbResult& r)
+      : wheel(w), opt(o), st(s), scene(sc), search(scene, o.closed_form_pivots),
         pitch(w.spoke_pitch_rad()), friction(o.contact == ContactModel::Friction), res(r) {}
 
   void stop(const std::string& jam, const std::string& why, Vec2 hub, int step) {
@@ -302,15 +395,36 @@ struct Climber {
   }
 
   // A double slide: sampled over d, every function that can end it is watched.
-  Ending slide_ending(ClimbPhase& ph) const {
+  // The pose of a double slide at d, and whether the two contact equations have a solution
+  // there (the same arithmetic as pose_at).
+  static bool slide_pose(const ClimbPhase& ph, double d, PhasePose& p) {
+    p.theta_rad = ph.theta_start_rad - d;
+    p.cos_theta = std::cos(p.theta_rad);
+    p.sin_theta = std::sin(p.theta_rad);
+    const bool solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, p.hub);
+    if (!solved) p.hub = ph.hub_start;
+    p.ic = p.hub;
+    return solved;
+  }
+
+  // A double slide: sampled every kSlideStepRad, every function that can end it is watched.
+  // The candidate new contacts are many and mostly far: a pair whose gap G > 0 cannot close
+  // before its material points have moved G, and they move at most |hub velocity| + reach per
+  // radian, so it is evaluated again only at the last sample before that can happen (with the
+  // largest hub speed seen so far, doubled, as the bound; a faster hub re-checks every pair).
+  // Every sample where a pair could have closed is evaluated, so the events are those of
+  // evaluating every pair at every sample.
+  Ending slide_ending(ClimbPhase& ph, double stop_d = kInf) const {
     Ending e;
     const ContactPair a = current[0], b = current[1];
-    const double limit = kPi;
+    const double limit = std::min(kPi, stop_d);
     const double sa0 = ph.slip_sign[0], sb0 = ph.slip_sign[1];
     // Candidate new contacts: every pair near the wheel, with its starting gap.
     struct Watch {
       ContactPair p;
       double shift;
+      double gap = 0;       // last evaluated gap + shift
+      double next_d = 0;    // next sample at which it must be evaluated
     };
     std::vector<Watch> watch;
     const PhasePose p0 = pose_at(ph, 0.0);
@@ -319,24 +433,24 @@ struct Climber {
       const double g = scene.gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
-    // One evaluation of everything at d: returns false where the hub has no solution.
+    const double reach = 2.0 * scene.wheel.reach_mm + 1.0;
+    double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
+    // The slide's own quantities at d: false where the hub has no solution.
     struct State {
       bool solved = false;
-      double sa = 0, sb = 0, force = 0, torque = 0;
+      double sa = 0, sb = 0, force = 0, torque = 0, speed = 0;
       bool va = true, vb = true;
-      std::vector<double> gaps;
     };
-    auto eval = [&](double d, bool record) {
+    auto eval = [&](double d, bool record, PhasePose& p) {
       State s;
-      const PhasePose p = pose_at(ph, d);
-      Vec2 h;
-      s.solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, h);
+      s.solved = slide_pose(ph, d, p);
       if (!s.solved) return s;
       Vec2 v;
       if (!slide_kinematics(p, a, b, v, s.sa, s.sb)) {
         s.solved = false;
         return s;
       }
+      s.speed = planar::norm(v);
       const ModeCheck m = slide_check(p, a, sa0, b, sb0);
       s.force = m.force_margin_n;
       s.torque = m.torque_margin_nmm;
@@ -347,17 +461,30 @@ struct Climber {
       }
       s.va = scene.valid(wp(p), a);
       s.vb = scene.valid(wp(p), b);
-      s.gaps.reserve(watch.size());
-      for (const auto& w : watch) s.gaps.push_back(scene.gap(wp(p), w.p) + w.shift);
       return s;
     };
-    State prev = eval(0.0, true);
+    auto schedule = [&](Watch& w, double d) {
+      const double rate = v_bound + reach;
+      w.next_d = w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
+    };
+    PhasePose pp;
+    State prev = eval(0.0, true, pp);
+    v_bound = 2 * prev.speed + 50;
+    for (auto& w : watch) {
+      w.gap = scene.gap(wp(pp), w.p) + w.shift;
+      schedule(w, 0.0);
+    }
     double dprev = 0;
     for (double d = kSlideStepRad;; d += kSlideStepRad) {
       d = std::min(d, limit);
-      const State cur = eval(d, true);
+      PhasePose pc;
+      const State cur = eval(d, true, pc);
+      if (cur.solved && cur.speed > v_bound) {  // faster than scheduled: every pair now
+        v_bound = 2 * cur.speed + 50;
+        for (auto& w : watch) w.next_d = 0;
+      }
       // Which watched quantity ends the phase first in (dprev, d]?
-      auto bisect = [&](const std::function<double(double)>& f) {
+      auto bisect = [&](const auto& f) {
         double lo = dprev, hi = d;
         while (hi - lo > kAngleTolRad) {
           const double m = 0.5 * (lo + hi);
@@ -365,40 +492,52 @@ struct Climber {
         }
         return hi;
       };
+      auto at = [&](double m) {
+        PhasePose q;
+        return eval(m, false, q);
+      };
       double best = kInf;
-      auto take = [&](Ending::Kind k, double at, int which, Event ev = {}) {
-        if (at < best) {
-          best = at;
+      auto take = [&](Ending::Kind k, double where, int which, Event ev = {}) {
+        if (where < best) {
+          best = where;
           e.kind = k;
-          e.d = at;
+          e.d = where;
           e.which = which;
           e.ev = ev;
         }
       };
       if (!cur.solved) {
-        take(Ending::Singular, bisect([&](double m) { return eval(m, false).solved ? 1.0 : -1.0; }), -1);
+        take(Ending::Singular, bisect([&](double m) { return at(m).solved ? 1.0 : -1.0; }), -1);
       } else {
-        if (cur.sa * sa0 <= 0)
-          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sa * sa0; }), 0);
-        if (cur.sb * sb0 <= 0)
-          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sb * sb0; }), 1);
-        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return eval(m, false).force; }), -1);
-        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return eval(m, false).torque; }), -1);
-        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).va ? 1.0 : -1.0; }), 0);
-        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).vb ? 1.0 : -1.0; }), 1);
+        if (cur.sa * sa0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sa * sa0; }), 0);
+        if (cur.sb * sb0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sb * sb0; }), 1);
+        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return at(m).force; }), -1);
+        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return at(m).torque; }), -1);
+        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).va ? 1.0 : -1.0; }), 0);
+        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).vb ? 1.0 : -1.0; }), 1);
         for (std::size_t j = 0; j < watch.size(); ++j) {
-          if (prev.solved && j < prev.gaps.size() && prev.gaps[j] > 0 && cur.gaps[j] <= 0) {
-            const double at = bisect([&](double m) { return eval(m, false).gaps[j]; });
-            const PhasePose pr = pose_at(ph, at);
-            if (!scene.valid(wp(pr), watch[j].p)) continue;
-            Event ev;
-            ev.d = at;
-            ev.kind = kind_of(watch[j].p.kind);
-            ev.a = watch[j].p.wheel;
-            ev.b = watch[j].p.stair;
-            ev.side = watch[j].p.side;
-            take(Ending::Contact, at, -1, ev);
+          Watch& w = watch[j];
+          if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
+          const double g = scene.gap(wp(pc), w.p) + w.shift;
+          if (prev.solved && w.gap > 0 && g <= 0) {
+            const double where = bisect([&](double m) {
+              PhasePose q;
+              slide_pose(ph, m, q);
+              return scene.gap(wp(q), w.p) + w.shift;
+            });
+            const PhasePose pr = pose_at(ph, where);
+            if (scene.valid(wp(pr), w.p)) {
+              Event ev;
+              ev.d = where;
+              ev.kind = kind_of(w.p.kind);
+              ev.a = w.p.wheel;
+              ev.b = w.p.stair;
+              ev.side = w.p.side;
+              take(Ending::Contact, where, -1, ev);
+            }
           }
+          w.gap = g;
+          schedule(w, d);
         }
       }
       if (best < kInf) return e;
@@ -519,8 +658,8 @@ struct Climber {
 
   // ---------------------------------------------------------------- the run
 
-  void run() {
-    const double L = st.tread_mm;
+  // The first phase: hub above the approach, the wheel resting on its lowest point.
+  ClimbPhase approach_start() {
     const double rmax = wheel.max_radius_mm;
     ClimbPhase ph;
     ph.phi_start_rad = 0;
@@ -564,7 +703,25 @@ struct Climber {
       }
       current = {ph.pair};
     }
+    return ph;
+  }
 
+  // Where a run stops besides the landing and a jam: at wheel rotation phi_stop (the phase in
+  // force is cut there), once the hub has passed x_stop (after the phase that passes it), or
+  // when the climb repeats over two whole cycles (until_steady, simulate_transient).
+  struct RunStop {
+    double phi_stop = kInf;
+    double x_stop = kInf;
+    bool steady = false;
+    double x_steady_min = 0;      ///< steady stops only once the hub is past this
+    bool stopped_at_phi = false;  ///< out: the run reached phi_stop
+  };
+
+  void run(RunStop& stop_at) { run_from(approach_start(), stop_at); }
+
+  void run_from(ClimbPhase ph, RunStop& stop_at) {
+    const double L = st.tread_mm;
+    const double rmax = wheel.max_radius_mm;
     const double x_finish = (st.steps - 1) * L + 2 * rmax;
     // "No progress" cap on the rotation. A revolution carries the hub roughly three tip chords
     // (about 5 rmax) forward, so one revolution per rmax of path is a wide margin that still
@@ -581,9 +738,10 @@ struct Climber {
       // ---- how this phase ends
       Ending end;
       if (ph.motion == MotionKind::Pivot || ph.motion == MotionKind::Roll) {
-        const double d_limit = ph.motion == MotionKind::Roll ? 2 * kPi : kPi;
+        const double d_turn = ph.motion == MotionKind::Roll ? 2 * kPi : kPi;
+        const double d_limit = std::min(d_turn, stop_at.phi_stop - ph.phi_start_rad);
         const Event ev = search.next_event(ph, d_limit);
-        if (ev.d < kInf) {
+        if (ev.d <= d_limit) {  // (the closed forms may report an event past the limit)
           end.kind = Ending::Contact;
           end.d = ev.d;
           end.ev = ev;
@@ -591,6 +749,13 @@ struct Climber {
         if (friction) {
           const Ending fe = single_force_ending(ph, std::min(end.d, d_limit));
           if (fe.kind != Ending::None && fe.d < end.d) end = fe;
+        }
+        if (end.kind == Ending::None && d_limit < d_turn) {  // the run's stop angle comes first
+          ph.phi_end_rad = stop_at.phi_stop;
+          ph.ended_by = "limit";
+          res.phases.push_back(ph);
+          stop_at.stopped_at_phi = true;
+          break;
         }
         if (end.kind == Ending::None) {
           ph.phi_end_rad = ph.phi_start_rad + d_limit;
@@ -602,7 +767,14 @@ struct Climber {
           break;
         }
       } else if (ph.motion == MotionKind::DoubleSlide) {
-        end = slide_ending(ph);
+        end = slide_ending(ph, stop_at.phi_stop - ph.phi_start_rad);
+        if (end.kind == Ending::None && ph.phi_start_rad + end.d >= stop_at.phi_stop) {
+          ph.phi_end_rad = stop_at.phi_stop;
+          ph.ended_by = "limit";
+          res.phases.push_back(ph);
+          stop_at.stopped_at_phi = true;
+          break;
+        }
       } else {
         end = drop_ending(ph);
         if (end.kind == Ending::None) {
@@ -624,18 +796,18 @@ struct Climber {
       }
       res.phases.push_back(ph);
       const PhasePose pe = pose_at(ph, end.d);
-      if (pe.hub.x >= x_finish) break;
+      if (pe.hub.x >= x_finish || pe.hub.x >= stop_at.x_stop) break;
       if (ph.phi_end_rad > phi_cap) {
         stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
                                 " deg without reaching the landing", pe.hub, ph.contact.step);
         break;
       }
       res.steps_simulated = std::max(res.steps_simulated, clamped_int(std::floor(pe.hub.x / L)) + 1);
-      if (opt.until_steady && ph.phi_end_rad >= next_steady_check) {
+      if (stop_at.steady && ph.phi_end_rad >= next_steady_check) {
         next_steady_check = ph.phi_end_rad + pitch / 2;
         if (repeats_over_two_cycles(hub_now, ph.phi_end_rad, opt.output_step_rad, L, st.riser_mm,
                                     opt.steady_tol_mm, pitch) &&
-            pe.hub.x > 2 * L)
+            pe.hub.x > std::max(2 * L, stop_at.x_steady_min))
           break;
       }
       // ---- what comes next
@@ -744,6 +916,53 @@ struct Climber {
       search.set_current(kind_of(nx.pair.kind), nx.pair.wheel, nx.pair.stair, nx.pair.side);
     }
     ph = nx;
+  }
+
+  // ---------------------------------------------------------------- restarts (the return map)
+
+  // The wheel at rest at angle theta above hub_x (rest_height) and the motion the contact
+  // model starts there from the contacts touching: friction, the transitions' own choice
+  // (choose); rigid, the one touching pair the others come free of, a riser face jamming.
+  // False when no motion is admissible: the step from this state jams (res says why).
+  bool start_at_rest(double hub_x, double theta, ClimbPhase& ph) {
+    PhasePose pe;
+    pe.hub = {hub_x, rest_height(scene, hub_x, theta)};
+    pe.theta_rad = theta, pe.cos_theta = std::cos(theta), pe.sin_theta = std::sin(theta), pe.ic = pe.hub;
+    if (std::getenv("WHEELLEG_DEBUG_ORBIT")) {
+      std::fprintf(stderr, "rest x %.9f theta %.9f y %.9f touching:", hub_x, theta, pe.hub.y);
+      for (const auto& q : touching(pe, pe)) std::fprintf(stderr, " %s(gap %.3g)", scene.kind(q).c_str(), scene.gap(wp(pe), q));
+      std::fprintf(stderr, "\n");
+    }
+    if (friction) {
+      std::string why;
+      const auto nx = choose(pe, pe, 0.0, {}, std::nullopt, [](const ClimbPhase&) { return false; }, why);
+      if (std::getenv("WHEELLEG_DEBUG_ORBIT") && nx) std::fprintf(stderr, "  chose %s %s\n", to_string(nx->motion).c_str(), nx->contact.kind().c_str());
+      if (!nx) {
+        stop("wedged", "no admissible motion from rest: " + why, pe.hub, clamped_int(std::floor(hub_x / st.tread_mm)) + 1);
+        return false;
+      }
+      enter(ph, *nx);
+      return true;
+    }
+    const std::vector<ContactPair> T = touching(pe, pe);
+    for (const auto& q : T)
+      if (on_riser(scene, q)) {
+        res.riser_hit = true;
+        stop("riser_face", "the " + scene.kind(q) + " contact at rest jams (step " + std::to_string(scene.stair_step(q)) + ")",
+             pe.hub, scene.stair_step(q));
+        return false;
+      }
+    for (const auto& q : T) {
+      const ClimbPhase nx = single_phase(pe, 0.0, q);
+      bool free = true;
+      for (const auto& o : T) free = free && (o == q || separates(nx, o));
+      if (free) {
+        enter(ph, nx);
+        return true;
+      }
+    }
+    stop("wedged", "the wheel at rest is wedged between its contacts", pe.hub, T.empty() ? 0 : scene.stair_step(T.front()));
+    return false;
   }
 
   // The friction model's transitions.
@@ -856,10 +1075,251 @@ double ClimbResult::theta_at(double phi) const {
   return phases.front().theta_start_rad - phi;
 }
 
+namespace {
+
+// Uniform output samples of a piecewise motion.
+std::vector<ClimbSample> sample_phases(const std::vector<ClimbPhase>& phases, const Scene& scene, double out_step) {
+  std::vector<ClimbSample> samples;
+  if (phases.empty()) return samples;
+  const double phi0 = phases.front().phi_start_rad, phi_end = phases.back().phi_end_rad;
+  const auto n_samples = static_cast<std::size_t>(std::floor((phi_end - phi0) / out_step + 1e-9)) + 1;
+  samples.reserve(n_samples);
+  std::size_t pi = 0;
+  for (std::size_t i = 0; i < n_samples; ++i) {
+    const double phi = phi0 + out_step * static_cast<double>(i);
+    while (pi + 1 < phases.size() && phases[pi + 1].phi_start_rad <= phi) ++pi;
+    const ClimbPhase& p = phases[pi];
+    const PhasePose ps = pose_at(p, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
+    ClimbSample s;
+    s.phi_rad = phi;
+    s.hub = ps.hub;
+    s.theta_rad = ps.theta_rad;
+    s.info = p.contact;
+    s.motion = p.motion;
+    if (p.motion == MotionKind::Pivot) s.contact = p.pivot;
+    else if (p.motion == MotionKind::Roll) s.contact = ps.ic;
+    else s.contact = scene.frame(wp(ps), p.pair).point;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+// Spoke-riser check (paper, section "Parameters of the Wheels": the geometric demands
+// "ensure that the spokes will not collide with the vertical surface of the stairs"): the
+// least horizontal gap between each riser face (its open height band, below the nosing) and
+// the wheel parts within that band, leaving out the part resting on that riser's nosing.
+struct RiserClearance {
+  double best_mm = kInf;
+  int step = 0;
+};
+RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const std::vector<ClimbPhase>& phases,
+                               const Scene& scene, const StairProfile& st, double rmax) {
+  RiserClearance c;
+  const double L = st.tread_mm;
+  std::size_t pi_c = 0;
+  for (const auto& s : samples) {
+    while (pi_c + 1 < phases.size() && phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
+    const WorldWheel ww = wheel_in_world(scene.wheel, s.hub, s.theta_rad);
+    // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
+    const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
+    const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
+    for (int kr = k_lo; kr <= k_hi; ++kr) {
+      const StairSeg& q = scene.stair.segs[ix(2 * kr - 1)];
+      const double xr = q.seg.a.x;
+      if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
+      const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
+      // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
+      auto resting = [&](const FeatureOwner& owner) {
+        for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < phases.size(); ++pj)
+          for (const ContactInfo* ci : {&phases[pj].contact, &phases[pj].contact2}) {
+            if (ci == &phases[pj].contact2 && phases[pj].motion != MotionKind::DoubleSlide) continue;
+            if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == owner.spoke &&
+                ci->wheel_part == owner.part)
+              return true;
+          }
+        return false;
+      };
+      auto take = [&](const auto& feature, const FeatureOwner& owner) {
+        double mx = 0;
+        if (!resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 && xr - mx < c.best_mm) {
+          c.best_mm = xr - mx;
+          c.step = q.step;
+        }
+      };
+      // Arc k, then link k.
+      for (std::size_t k = 0; k < std::max(ww.arcs.size(), ww.links.size()); ++k) {
+        if (k < ww.arcs.size()) take(ww.arcs[k], ww.arc_owner[k]);
+        if (k < ww.links.size()) take(ww.links[k], ww.link_owner[k]);
+      }
+    }
+  }
+  return c;
+}
+
+// ------------------------------------------------------------------ the return map (§18)
+
+// Where the return map takes over from the simulated approach: the first phase end with the
+// hub past x_handover; the section angle in the middle of the longest sticking single-contact
+// phase (pivot or roll) of the spoke pitch before it.
+struct Section {
+  bool ok = false;
+  double phi = 0, theta = 0;
+  int step = 0;         // the state is measured from the nosing of this step, at (step - 1) L
+  double state = 0;
+  std::vector<double> history;  // the approach's earlier crossing and this one, when both stick
+};
+
+bool sticking_single(const ClimbPhase& p) { return p.motion == MotionKind::Pivot || p.motion == MotionKind::Roll; }
+
+Section choose_section(const ClimbResult& res, double pitch, double x_handover) {
+  Section sec;
+  const auto& ph = res.phases;
+  std::size_t h = ph.size();
+  for (std::size_t i = 0; i < ph.size(); ++i)
+    if (pose_at(ph[i], ph[i].motion == MotionKind::Drop ? ph[i].drop_mm : ph[i].phi_end_rad - ph[i].phi_start_rad).hub.x >=
+        x_handover) {
+      h = i;
+      break;
+    }
+  if (h == ph.size()) return sec;
+  const double w1 = ph[h].phi_end_rad, w0 = w1 - pitch;
+  double best = -1, mid = 0;
+  for (std::size_t i = 0; i <= h; ++i) {
+    if (!sticking_single(ph[i])) continue;
+    const double a = std::max(ph[i].phi_start_rad, w0), b = std::min(ph[i].phi_end_rad, w1);
+    if (b - a > best) best = b - a, mid = 0.5 * (a + b);
+  }
+  if (best <= 0) return sec;
+  const double L = res.stair.tread_mm;
+  sec.ok = true;
+  sec.phi = mid;
+  sec.theta = res.theta_at(mid);
+  const Vec2 hub = res.hub_at(mid);
+  sec.step = clamped_int(std::floor(hub.x / L)) + 1;
+  sec.state = hub.x - (sec.step - 1) * L;
+  // The crossing one pitch earlier is an iterate of the map when that step, too, crossed the
+  // section in a sticking single contact (a restart from rest continues it exactly).
+  if (mid - pitch >= 0) {
+    auto it = std::upper_bound(ph.begin(), ph.end(), mid - pitch,
+                               [](double v, const ClimbPhase& p) { return v < p.phi_start_rad; });
+    const ClimbPhase& prev = it == ph.begin() ? ph.front() : *(it - 1);
+    const double x_prev = res.hub_at(mid - pitch).x;
+    if (sticking_single(prev) && x_prev > 2 * res.wheel.max_radius_mm) sec.history = {x_prev - (sec.step - 2) * L, sec.state};
+  }
+  return sec;
+}
+
+// P: the state one spoke pitch after rest at state s on the section's step, one step higher.
+struct ReturnMap {
+  const Pro3Wheel& wheel;
+  const ClimbOptions& opt;
+  const StairProfile& st;
+  const Scene& scene;
+  const Section& sec;
+  double pitch;
+
+  // Runs `periods` spoke pitches from rest at s into `run`; the hub at the end, or nullopt.
+  std::optional<Vec2> run(double s, ClimbResult& run, double periods = 1) const {
+    Climber c(wheel, opt, st, scene, run);
+    ClimbPhase ph;
+    if (!c.start_at_rest(s + (sec.step - 1) * st.tread_mm, sec.theta, ph)) return std::nullopt;
+    Climber::RunStop stop;
+    stop.phi_stop = periods * pitch;
+    c.run_from(ph, stop);
+    if (std::getenv("WHEELLEG_DEBUG_ORBIT")) {
+      std::fprintf(stderr, " restart s=%.9f status %s (%s)\n", s, run.status.c_str(), run.reason.c_str());
+      for (const auto& q : run.phases) {
+        const PhasePose e = pose_at(q, q.motion == MotionKind::Drop ? q.drop_mm : q.phi_end_rad - q.phi_start_rad);
+        std::fprintf(stderr, "   %8.4f..%8.4f %s %s hub1 (%.4f, %.4f) %s\n", rad_to_deg(q.phi_start_rad), rad_to_deg(q.phi_end_rad),
+                     to_string(q.motion).c_str(), q.contact.kind().c_str(), e.hub.x, e.hub.y, q.ended_by.c_str());
+      }
+    }
+    if (run.status != "ok" || !stop.stopped_at_phi) return std::nullopt;
+    return run.hub_at(stop.phi_stop);
+  }
+  orbit::MapValue operator()(double s) const {
+    ClimbResult r;
+    const auto hub = run(s, r);
+    if (!hub) return {false, 0};
+    return {true, hub->x - sec.step * st.tread_mm};
+  }
+};
+
+OrbitFixedPoint fixed_point_of(const orbit::FixedPoint& f) {
+  return {f.state, f.multiplier, f.slope_left, f.slope_right, f.stable, f.marginal};
+}
+
+// The orbit decides (ClimbOptions::until_steady): the section, the map's fixed points and the
+// fate of the approach's state; the orbit's cycle; a jam the drift leads to (res.status).
+void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions& opt, const StairProfile& st,
+                   const Scene& scene, double x_handover, bool scan) {
+  const double pitch = wheel.spoke_pitch_rad(), L = st.tread_mm;
+  const Section sec = choose_section(res, pitch, x_handover);
+  if (!sec.ok) return;
+  ClimbOrbit& o = res.orbit;
+  o.analysed = true;
+  o.theta_section_rad = std::remainder(sec.theta, pitch);
+  o.phi_section_rad = sec.phi;
+  o.section_step = sec.step;
+  o.start_state_mm = sec.state;
+  const ReturnMap P{wheel, opt, st, scene, sec, pitch};
+  orbit::OrbitOptions oo;
+  oo.period = L;
+  oo.settle_tol = opt.steady_tol_mm;
+  oo.marginal_band = kMarginalMultiplierBand;
+  oo.scan = scan;
+  oo.reuse_evaluations = opt.verdict_only;
+  const orbit::OrbitSearch r = orbit::find_periodic_orbit(P, sec.state, oo, sec.history);
+  o.found = r.found;
+  o.fate = orbit::to_string(r.fate);
+  o.method = "section: wheel angle " + fmt(rad_to_deg(o.theta_section_rad)) + " deg (mod " + fmt(rad_to_deg(pitch)) +
+             " deg), state: hub position along the tread from the nosing, wheel at rest; " + r.method;
+  o.drift_mm = r.drift;
+  o.evaluations = r.evaluations;
+  o.scanned = r.scanned;
+  for (const auto& f : r.fixed_points) o.fixed_points.push_back(fixed_point_of(f));
+  if (r.has_orbit) {
+    o.has_fixed_point = true;
+    o.fixed_point_mm = r.orbit.state;
+    o.multiplier = r.orbit.multiplier;
+    o.stable = r.orbit.stable;
+    o.marginal = r.orbit.marginal;
+  }
+  if (r.found) {
+    o.steps_to_settle = sec.step + r.steps;
+    ClimbResult cyc;
+    if (!opt.verdict_only && P.run(r.orbit.state, cyc, 2)) {
+      o.cycle = cyc.phases;
+      o.contact = cyc.phases.front().contact;
+      const ClimbPhase& c0 = cyc.phases.front();
+      const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
+      const StairPart part = c0.contact.stair_part;
+      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * st.riser_mm;
+      o.contact_from_nosing_mm = part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
+    }
+  }
+  if (r.fate == orbit::Fate::Jams && res.status == "ok") {
+    ClimbResult jam;
+    P.run(r.jam_state, jam);
+    const int ahead = r.steps;
+    res.status = "cannot_climb";
+    res.jam = jam.jam.empty() ? "no_progress" : jam.jam;
+    res.where_step = jam.where_step + ahead;
+    res.where_x_mm = jam.where_x_mm + ahead * L;
+    res.reason = ahead == 0 ? jam.reason
+                            : "the step-to-step map drifts " + fmt(std::fabs(r.drift)) + " mm per step " +
+                                  (r.drift > 0 ? "forward" : "back") + " along the treads into a jam " +
+                                  (r.steps_exact ? "" : "about ") + std::to_string(ahead) + " steps later: " + jam.reason;
+  }
+}
+
+}  // namespace
+
 // Paper, section "Wheelbase Identification": "We assume there is no slippage between the
 // spokes and the stairs" (ContactModel::Rigid); ContactModel::Friction keeps that rule while
 // Coulomb friction can carry it (docs/paper-notes.md §15). The stair is the paper's parallel
-// stair of tread L_s and riser H_s (section "Work Scenario Definition").
+// stair of tread L_s and riser H_s (section "Work Scenario Definition"). With until_steady the
+// steady state is the periodic orbit of the step-to-step map (docs/paper-notes.md §18).
 ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in, const ClimbOptions& opt) {
   auto bad = [](double v) { return !std::isfinite(v) || v <= 0; };
   if (bad(stair_in.tread_mm) || bad(stair_in.riser_mm) || stair_in.steps < 1 ||
@@ -878,9 +1338,21 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * rmax;
   res.stair = st;
   const double L = st.tread_mm, H = st.riser_mm;
+  const double pitch = wheel.spoke_pitch_rad();
 
-  Climber climber(wheel, opt, st, res);
-  climber.run();
+  const Scene scene{wheel_features(wheel), build_stair(st)};
+  // The return map takes over once the hub is one tread beyond the wheel's reach from the
+  // approach, and at least two treads up: every restart then sees the repeating stair.
+  const double x_handover = std::max(2 * rmax + L, 2 * L);
+  {
+    Climber climber(wheel, opt, st, scene, res);
+    Climber::RunStop stop;
+    const bool by_orbit = opt.until_steady && opt.decide_by_orbit;
+    if (opt.until_steady && (opt.simulate_transient || !opt.decide_by_orbit)) stop.steady = true;
+    if (by_orbit && opt.simulate_transient) stop.x_steady_min = x_handover;
+    if (by_orbit && !opt.simulate_transient) stop.x_stop = x_handover;
+    climber.run(stop);
+  }
 
   // Contact statistics.
   for (const auto& p : res.phases) {
@@ -892,35 +1364,16 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
 
   // Uniform output samples.
   const double out_step = opt.verdict_only ? kPi / 180.0 : opt.output_step_rad;
-  const double phi_end = res.phases.back().phi_end_rad;
-  const auto n_samples = static_cast<std::size_t>(std::floor(phi_end / out_step)) + 1;
-  res.samples.reserve(n_samples);
-  std::size_t pi = 0;
-  for (std::size_t i = 0; i < n_samples; ++i) {
-    const double phi = out_step * static_cast<double>(i);
-    while (pi + 1 < res.phases.size() && res.phases[pi + 1].phi_start_rad <= phi) ++pi;
-    const ClimbPhase& p = res.phases[pi];
-    const PhasePose ps = pose_at(p, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
-    ClimbSample s;
-    s.phi_rad = phi;
-    s.hub = ps.hub;
-    s.theta_rad = ps.theta_rad;
-    s.info = p.contact;
-    s.motion = p.motion;
-    if (p.motion == MotionKind::Pivot) s.contact = p.pivot;
-    else if (p.motion == MotionKind::Roll) s.contact = ps.ic;
-    else s.contact = climber.scene.frame(wp(ps), p.pair).point;
-    res.samples.push_back(s);
-  }
+  res.samples = sample_phases(res.phases, scene, out_step);
 
-  // Steady state: hub(phi + 120 deg) - hub(phi) = (L, H), on the stair (not the landing).
+  // Steady state of the simulation: hub(phi + p) - hub(phi) = (L, H), on the stair (not the landing).
   {
     std::vector<SteadySample> ss;
     ss.reserve(res.samples.size());
     for (const auto& s : res.samples) ss.push_back({s.phi_rad, s.hub, s.contact, s.info.stair_part});
     const double x_last = (st.steps - 1) * L;  // top nosing
     const SteadyState sst = analyse_steady_state(ss, out_step, L, H, x_last, opt.steady_tol_mm,
-                                                 [&res](double phi) { return res.hub_at(phi); }, wheel.spoke_pitch_rad());
+                                                 [&res](double phi) { return res.hub_at(phi); }, pitch);
     res.drift_mm = sst.drift_mm;
     res.steady = sst.steady;
     res.steady_phi_start_rad = sst.phi_start_rad;
@@ -929,56 +1382,83 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     res.steady_from_step = sst.from_step;
   }
 
-  // Spoke-riser check (paper, section "Parameters of the Wheels": the geometric demands
-  // "ensure that the spokes will not collide with the vertical surface of the stairs"): the
-  // least horizontal gap between each riser face (its open height band, below the nosing) and
-  // the wheel parts within that band, leaving out the part resting on that riser's nosing.
-  if (!opt.verdict_only) {
-    double best = kInf;
-    int best_step = 0;
-    std::size_t pi_c = 0;
-    for (const auto& s : res.samples) {
-      while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
-      const WorldWheel ww = wheel_in_world(climber.scene.wheel, s.hub, s.theta_rad);
-      // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
-      const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
-      const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
-      for (int kr = k_lo; kr <= k_hi; ++kr) {
-        const StairSeg& q = climber.scene.stair.segs[ix(2 * kr - 1)];
-        const double xr = q.seg.a.x;
-        if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
-        const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
-        // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
-        auto resting = [&](const FeatureOwner& owner) {
-          for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < res.phases.size(); ++pj)
-            for (const ContactInfo* ci : {&res.phases[pj].contact, &res.phases[pj].contact2}) {
-              if (ci == &res.phases[pj].contact2 && res.phases[pj].motion != MotionKind::DoubleSlide) continue;
-              if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == owner.spoke &&
-                  ci->wheel_part == owner.part)
-                return true;
-            }
-          return false;
-        };
-        auto take = [&](const auto& feature, const FeatureOwner& owner) {
-          double mx = 0;
-          if (!resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 && xr - mx < best) {
-            best = xr - mx;
-            best_step = q.step;
-          }
-        };
-        // Arc k, then link k.
-        for (std::size_t k = 0; k < std::max(ww.arcs.size(), ww.links.size()); ++k) {
-          if (k < ww.arcs.size()) take(ww.arcs[k], ww.arc_owner[k]);
-          if (k < ww.links.size()) take(ww.links[k], ww.link_owner[k]);
-        }
+  // The periodic orbit decides the verdict (until_steady); a jam the simulation met stays.
+  if (opt.until_steady && opt.decide_by_orbit) {
+    analyse_orbit(res, wheel, opt, st, scene, x_handover, !opt.verdict_only && opt.simulate_transient);
+    if (res.orbit.analysed) {
+      res.steady = res.status == "ok" && res.orbit.found;
+      res.drift_mm = std::fabs(res.orbit.drift_mm);
+      if (res.steady) res.steady_from_step = res.orbit.steps_to_settle;
+      for (const auto& p : res.orbit.cycle) {  // the steady state's own force needs
+        res.max_friction_ratio = std::max(res.max_friction_ratio, p.max_friction_ratio);
+        res.max_torque_nm = std::max(res.max_torque_nm, p.max_torque_nmm / 1000.0);
+        res.max_push_n = std::max(res.max_push_n, p.max_push_n);
       }
     }
+  }
+
+  if (!opt.verdict_only) {
+    RiserClearance c = riser_clearance(res.samples, res.phases, scene, st, rmax);
+    if (!res.orbit.cycle.empty()) {  // the steady state's own clearance: the orbit's cycle
+      const RiserClearance oc = riser_clearance(sample_phases(res.orbit.cycle, scene, out_step), res.orbit.cycle, scene, st, rmax);
+      if (oc.best_mm < c.best_mm) c = oc;
+      for (const auto& p : res.orbit.cycle)
+        if ((p.contact.stair_part == StairPart::Riser) ||
+            (p.motion == MotionKind::DoubleSlide && p.contact2.stair_part == StairPart::Riser))
+          res.riser_hit = true;
+    }
     const bool touched = res.riser_hit || res.riser_contacts > 0;
-    res.riser_hit = touched || best <= 1e-9;
-    res.riser_clearance_mm = res.riser_hit ? 0.0 : (best < kInf ? best : 0.0);
-    if (res.riser_clearance_step == 0) res.riser_clearance_step = best_step;
+    res.riser_hit = touched || c.best_mm <= 1e-9;
+    res.riser_clearance_mm = res.riser_hit ? 0.0 : (c.best_mm < kInf ? c.best_mm : 0.0);
+    if (res.riser_clearance_step == 0) res.riser_clearance_step = c.step;
   }
   return res;
+}
+
+std::string no_steady_state_reason(const ClimbResult& c) {
+  if (c.status != "ok" || c.steady) return "";
+  const ClimbOrbit& o = c.orbit;
+  if (!o.analysed)
+    return "no periodic cycle within " + std::to_string(c.stair.steps) + " steps; drift " + fmt(c.drift_mm) +
+           " mm per step at the end";
+  const std::string drift = "the step-to-step map drifts " + fmt(std::fabs(o.drift_mm)) + " mm per step " +
+                            (o.drift_mm >= 0 ? "forward" : "back") + " along the treads";
+  if (!o.has_fixed_point) return "no periodic orbit: " + drift + " and never settles";
+  const std::string at = "the periodic orbit at " + fmt(o.fixed_point_mm) + " mm from the nosing (multiplier " +
+                         fmt(o.multiplier) + ")";
+  if (o.marginal) return at + " is marginal (within " + fmt(kMarginalMultiplierBand) + " of 1); " + drift;
+  if (!o.stable) return at + " repels; " + drift;
+  return at + " is stable but the approach does not reach it; " + drift;
+}
+
+double climb_rest_height(const Pro3Wheel& wheel, const StairProfile& stair, double hub_x, double theta) {
+  StairProfile st = stair;
+  if (st.approach_mm == 0) st.approach_mm = 2 * wheel.max_radius_mm + 50;
+  if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * wheel.max_radius_mm;
+  const Scene scene{wheel_features(wheel), build_stair(st)};
+  return rest_height(scene, hub_x, theta);
+}
+
+Vec2 ClimbResult::steady_hub(double phi) const {
+  const double p = wheel.spoke_pitch_rad();
+  const double base = steady_cycle_start_rad();
+  const double q = std::floor((phi - base) / p);
+  const double m = phi - base - q * p;
+  const Vec2 step{stair.tread_mm, stair.riser_mm};
+  if (orbit.analysed && !orbit.cycle.empty()) {
+    auto it = std::upper_bound(orbit.cycle.begin(), orbit.cycle.end(), base + m,
+                               [](double v, const ClimbPhase& ph) { return v < ph.phi_start_rad; });
+    const ClimbPhase& ph = it == orbit.cycle.begin() ? orbit.cycle.front() : *(it - 1);
+    const Vec2 h = ph.motion == MotionKind::Drop ? pose_at(ph, ph.drop_mm).hub : pose_at(ph, base + m - ph.phi_start_rad).hub;
+    return h + q * step;
+  }
+  return hub_at(base + m) + q * step;
+}
+
+double ClimbResult::steady_cycle_start_rad() const {
+  if (orbit.analysed && !orbit.cycle.empty()) return 0;
+  // The latest whole cycle that is verified periodic together with the next one.
+  return std::max(steady_phi_start_rad, steady_phi_end_rad - 2.0 * wheel.spoke_pitch_rad());
 }
 
 }  // namespace wheelleg

@@ -37,8 +37,7 @@ ClimbVerdict verdict_of(const ClimbResult& c) {
   v.status = c.verdict();
   if (c.status != "ok") v.reason = c.reason;
   else if (!c.steady)
-    v.reason = "no periodic cycle within " + std::to_string(c.stair.steps) + " steps; drift " +
-               std::to_string(c.drift_mm) + " mm per step at the end";
+    v.reason = no_steady_state_reason(c);
   v.riser_contacts = c.riser_contacts;
   v.slip_mm = c.slip_mm;
   v.least_clearance_mm = c.riser_clearance_mm;
@@ -48,14 +47,15 @@ ClimbVerdict verdict_of(const ClimbResult& c) {
 }
 
 ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double x, ContactModel model,
-                     std::optional<double> mu, bool verdict_only) {
+                     std::optional<double> mu, ClimbDetail detail) {
   const Pro3Wheel wheel = pro3_wheel_for(robot, x);
   StairProfile st;
   st.tread_mm = tread_mm;
   st.riser_mm = riser_mm;
   st.steps = kClimbStepCap;
   ClimbOptions o = pro3_climb_options(robot, tread_mm, riser_mm, model, mu, true);
-  o.verdict_only = verdict_only;
+  o.verdict_only = detail == ClimbDetail::Verdict;
+  o.simulate_transient = detail == ClimbDetail::Full;
   return simulate_climb(wheel, st, o);
 }
 
@@ -106,7 +106,7 @@ struct Objective {
   // Minimised: -clearance or pitch RMSE; a stair that does not climb scores kPenalty.
   double value(double x) {
     ++evaluations;
-    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu);
+    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::Steady);
     if (c.verdict() != "ok") return kPenalty;
     if (objective == RodObjective::Clearance) return -c.riser_clearance_mm;
     const PitchMetrics p = pitch_metrics(c, W);
@@ -121,7 +121,7 @@ double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void*
 // Section "Wheel Module Control": x with T(x) = T_Aim is the paper's optimal length; the
 // clearance and pitch objectives go beyond the paper (docs/paper-notes.md §15).
 ExtensionChoice choose_extension(const Robot& robot, double tread, double riser, RodObjective objective,
-                                 ContactModel model, std::optional<double> mu, double wheelbase_mm) {
+                                 ContactModel model, std::optional<double> mu, double wheelbase_mm, ClimbDetail detail) {
   if (!(tread > 0) || !(riser > 0) || !std::isfinite(tread) || !std::isfinite(riser))
     throw std::invalid_argument("choose_extension: stair sizes must be finite and positive");
   const double W = wheelbase_mm > 0 ? wheelbase_mm : robot.specs.hip_to_hip_mm;
@@ -176,7 +176,7 @@ ExtensionChoice choose_extension(const Robot& robot, double tread, double riser,
       ch.objective_value = objective == RodObjective::Clearance ? -best_f : best_f;
     }
   }
-  const ClimbResult c = climb_at(robot, tread, riser, ch.extension_mm, model, mu);
+  const ClimbResult c = climb_at(robot, tread, riser, ch.extension_mm, model, mu, detail);
   ch.climb = verdict_of(c);
   ch.pitch = pitch_metrics(c, W);
   return ch;

@@ -29,7 +29,7 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
   if (static_cast<double>(nt) * static_cast<double>(nr) > kClimbTableMaxCells)
     throw InputError(spec.tread_flag + "/" + spec.riser_flag + ": climb verdicts are limited to " +
                      std::to_string(static_cast<long>(kClimbTableMaxCells)) +
-                     " cells (a climb per cell near verdict boundaries, about 20 ms each); this grid has " +
+                     " cells (a climb and its return map per cell, about 1 ms each); this grid has " +
                      std::to_string(nt * nr) + "; use --no-climb for larger tables");
   const ClimbableStroke stroke = climbable_stroke(robot);
   return build_verdict_map(
@@ -40,14 +40,14 @@ ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const R
         RodStatus st;
         const double L = spec.tread.at(i), H = spec.riser.at(j);
         const double x = std::clamp(local.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
-        const ClimbResult c = climb_at(robot, L, H, x, model, mu);
+        const ClimbResult c = climb_at(robot, L, H, x, model, mu, ClimbDetail::Steady);
         ClimbCell cell;
         cell.code = climb_code(c.verdict());
         cell.climbed = true;
         cell.clearance_mm = static_cast<float>(c.riser_clearance_mm);
         return cell;
       },
-      threads, nt * nr <= kClimbTableExactCells && stride == kClimbTableStride ? 1 : stride, progress);
+      threads, stride, progress);
 }
 
 ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function<ClimbCell(std::size_t, std::size_t)>& climb_cell,

@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/roots.hpp"
 
 namespace wheelleg {
 
@@ -134,8 +135,7 @@ RodLengthResult solve_rod_length(const Pro3Linkage& k, const Pro3Interval& iv, d
   return r;
 }
 
-// Brent's method (R. P. Brent, "Algorithms for Minimization without Derivatives", ch. 4),
-// on f(x) = T(x) - target over [lo, hi].
+// Brent's method (roots.hpp) on f(x) = T(x) - target over [lo, hi].
 BracketedRoot solve_span_bracketed(const Pro3Linkage& k, const Pro3Interval& iv, double target,
                                    double xtol) {
   BracketedRoot out;
@@ -148,51 +148,10 @@ BracketedRoot solve_span_bracketed(const Pro3Linkage& k, const Pro3Interval& iv,
     out.extension_mm = iv.lo_mm;
     return out;
   }
-  double a = iv.lo_mm, b = iv.hi_mm;
-  double fa = iv.span_lo_mm - target, fb = iv.span_hi_mm - target;
-  if (fa == 0) return out.extension_mm = a, out;
-  if (fb == 0) return out.extension_mm = b, out;
-  double c = a, fc = fa, d = b - a, e = d;
-  const double eps = std::numeric_limits<double>::epsilon();
-  for (int it = 1; it <= 200; ++it) {
-    out.iterations = it;
-    if ((fb > 0) == (fc > 0)) c = a, fc = fa, d = e = b - a;
-    if (std::fabs(fc) < std::fabs(fb)) {
-      a = b, b = c, c = a;
-      fa = fb, fb = fc, fc = fa;
-    }
-    const double tol = 2 * eps * std::fabs(b) + 0.5 * xtol;
-    const double m = 0.5 * (c - b);
-    if (std::fabs(m) <= tol || fb == 0) break;
-    if (std::fabs(e) >= tol && std::fabs(fa) > std::fabs(fb)) {
-      double p, q, s = fb / fa;
-      if (a == c) {
-        p = 2 * m * s;
-        q = 1 - s;
-      } else {
-        const double qq = fa / fc, rr = fb / fc;
-        p = s * (2 * m * qq * (qq - rr) - (b - a) * (rr - 1));
-        q = (qq - 1) * (rr - 1) * (s - 1);
-      }
-      if (p > 0) q = -q;
-      else p = -p;
-      if (2 * p < std::min(3 * m * q - std::fabs(tol * q), std::fabs(e * q))) {
-        e = d;
-        d = p / q;
-      } else {
-        d = m;
-        e = m;
-      }
-    } else {
-      d = m;
-      e = m;
-    }
-    a = b;
-    fa = fb;
-    b += std::fabs(d) > tol ? d : (m > 0 ? tol : -tol);
-    fb = span_at(k, b) - target;
-  }
-  out.extension_mm = b;
+  const BrentResult r = brent_root([&](double x) { return span_at(k, x) - target; }, iv.lo_mm, iv.hi_mm,
+                                   iv.span_lo_mm - target, iv.span_hi_mm - target, xtol);
+  out.extension_mm = r.root;
+  out.iterations = r.iterations;
   return out;
 }
 

@@ -20,17 +20,14 @@ PeriodicTrajectory::PeriodicTrajectory(const ClimbResult& climb) : climb_(&climb
   period_ = climb.wheel.spoke_pitch_rad();  // one step per spoke
   L_ = climb.stair.tread_mm;
   H_ = climb.stair.riser_mm;
-  // The latest whole cycle that is verified periodic together with the next one.
-  phi_base_ = std::max(climb.steady_phi_start_rad, climb.steady_phi_end_rad - 2.0 * period_);
+  // The periodic orbit's cycle, or the latest whole simulated cycle verified periodic together
+  // with the next one (ClimbResult::steady_hub).
+  phi_base_ = climb.steady_cycle_start_rad();
 }
 
 double PeriodicTrajectory::slope_rad() const { return std::atan2(H_, L_); }
 
-Vec2 PeriodicTrajectory::hub(double phi) const {
-  const double q = std::floor((phi - phi_base_) / period_);
-  const double m = phi - phi_base_ - q * period_;
-  return climb_->hub_at(phi_base_ + m) + q * Vec2{L_, H_};
-}
+Vec2 PeriodicTrajectory::hub(double phi) const { return climb_->steady_hub(phi); }
 
 namespace {
 // The rear angle phi_r < phi_f with |hub(phi_f) - hub(phi_r)| = W, searched from `guess`

@@ -205,12 +205,12 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   auto some_seed_climbs = [&](double L, double H) {
     for (int i = 0; i < kPlanStarts; ++i) {
       const double x = stroke.lo_mm + (stroke.hi_mm - stroke.lo_mm) * (i + 0.5) / kPlanStarts;
-      if (climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, true).verdict() == "ok") return true;
+      if (climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok") return true;
     }
     return false;
   };
-  auto open_climbs = [&](double L, double H) { return climb_at(robot, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
-  auto aim_climbs = [&](double L, double H) { return climb_at(robot, L, H, t_aim_x(L, H), ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
+  auto open_climbs = [&](double L, double H) { return climb_at(robot, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok"; };
+  auto aim_climbs = [&](double L, double H) { return climb_at(robot, L, H, t_aim_x(L, H), ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok"; };
   double a_fraction = 0;
   for (const char* name : {"A", "B", "C"}) {
     if (!ranges.has(name)) continue;
@@ -257,7 +257,7 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
       rr.pro3->spoke_offset_mm = off;
       nlohmann::json info;
       const double f = map_fraction(
-          g, [&](double L, double H) { return climb_at(rr, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; }, info);
+          g, [&](double L, double H) { return climb_at(rr, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok"; }, info);
       const Pro3Wheel w = make_pro3_wheel(*rr.pro3, stroke.hi_mm);
       rj.push_back({{"reading", name}, {"spoke_offset_mm", off}, {"tip_radius_mm", w.tip_radius_mm},
                     {"A_fully_opened_fraction", f}, {"step_mm", rstep}, {"map", info}});

@@ -122,7 +122,7 @@ KinematicClimb kinematic_climb(const Robot& robot, double tread_mm, double riser
     const int n = static_cast<int>(std::lround(pitch / kCycleStep_rad));
     sim::PeriodicPath ref;
     ref.period = {tread_mm, riser_mm};
-    for (int i = 0; i <= n; ++i) ref.cycle.push_back(c.hub_at(c.steady_phi_start_rad + pitch * i / n));
+    for (int i = 0; i <= n; ++i) ref.cycle.push_back(c.steady_hub(c.steady_cycle_start_rad() + pitch * i / n));
     k.steady = ref;
   }
   return k;

@@ -65,7 +65,7 @@ expect_progress rod-table rod-table --tread 280:300:10 --riser 120:160:20 --form
 # Bounded before any work starts: exit 2 naming the flag, nothing written.
 expect_exit 2 "--tread.*2000" plan --tread 1e5 --riser 160
 expect_exit 2 "--friction.*\(0, 10\]" rod-length --tread 300 --riser 120 --objective pitch --friction 1e9
-expect_exit 2 "limited to 20000 cells" rod-table --tread 240:450:1 --riser 80:180:1 -o "$E2E_TMP/big.csv"
+expect_exit 2 "limited to 1000000 cells" rod-table --tread 240:450:0.1 --riser 80:180:0.1 -o "$E2E_TMP/big.csv"
 expect_true "no table left behind" test ! -e "$E2E_TMP/big.csv"
 cp "$E2E_TMP/t.csv" "$E2E_TMP/keep.csv"
 expect_exit 2 "--friction" rod-table --tread 280:300:10 --riser 120:160:20 --friction 0 -o "$E2E_TMP/t.csv"

@@ -61,7 +61,7 @@ expect_exit 2 '^wheelleg: --tread: expected a stair tread in \(0, 2000\] mm, got
 expect_true "no CSV from a refused climb" test ! -e c.csv
 expect_exit 2 '^wheelleg: --tread: 1:10000:1 has 1e\+04 points|--tread: every value must be at most 2000' rod-table --tread 1:10000:1 --riser 1:10000:1
 expect_exit 2 'limit of 1e8' rod-table --tread 1:2000:0.01 --riser 1:1000:1 --no-climb
-expect_exit 2 'climb verdicts are limited to 20000 cells' rod-table --tread 100:1000:1 --riser 100:200:1
+expect_exit 2 'climb verdicts are limited to 1000000 cells' rod-table --tread 100:1000:0.5 --riser 100:200:0.1
 expect_exit 2 '^wheelleg: --rod: 100:130:1e-9 has .* points, more than the limit of 100000' rim-angle --table --rod 100:130:1e-9
 expect_exit 2 'more than the limit of 20000' wheelbase --tread 300 --riser 160 --min 450 --max 2900 --step 0.01
 expect_exit 2 '^wheelleg: --rate-hz: one period must hold between 2 and 1000000 samples' gait --gait tripod --mode swheg --period-s 100 --stance-s 60 --theta-s-deg -30 --theta-f-deg 30 --rate-hz 90000

@@ -17,7 +17,9 @@ inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z component of the 3-D cross product.
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+/// Length (sqrt of the sum of squares: the climb's coordinates are far from overflow, and
+/// std::hypot costs several times more in the event searches).
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 /// Unit vector at angle `a_rad` from +x.
 inline Vec2 unit(double a_rad) { return {std::cos(a_rad), std::sin(a_rad)}; }
 /// `v` rotated counter-clockwise by the angle whose cosine and sine are `c` and `s`.

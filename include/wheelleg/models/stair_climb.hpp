@@ -40,8 +40,12 @@ std::string to_string(ContactModel m);
 /// thousandth of a millimetre is a hundred times finer than the PLA spokes are printed, and
 /// far below anything the body's pitch could show.
 inline constexpr double kSteadyTolerance_mm = 1e-3;
-/// Most steps simulated while waiting for the climb to settle (ClimbOptions::until_steady).
+/// Most steps simulated while waiting for the climb to settle (ClimbOptions::until_steady), and
+/// the length of the stair the return map's steps are taken on.
 inline constexpr int kClimbStepCap = 150;
+/// A multiplier |dP/ds| within this of 1 is marginal: from 1 mm away such an orbit needs more
+/// than 6900 steps to come within 1 um, so the climb is not called steady (docs/paper-notes.md §18).
+inline constexpr double kMarginalMultiplierBand = 1e-3;
 
 struct ClimbOptions {
   double output_step_rad = 0.25 * 3.14159265358979323846 / 180.0;  ///< output sampling
@@ -50,9 +54,21 @@ struct ClimbOptions {
   /// Pivot phases in closed form (default); false uses the branch-and-bound root search for
   /// them too (a cross-check: both must give the same events).
   bool closed_form_pivots = true;
-  /// Stop as soon as the climb is steady over two whole cycles (the stair's `steps` is then
-  /// only a cap); false simulates every step and the landing.
+  /// The verdict from the climb's periodic orbit (docs/paper-notes.md §18): the approach from
+  /// the flat is simulated until the hub has passed the handover point (two maximum radii and
+  /// one tread onto the stair, at least two treads), then the step-to-step return map P on the
+  /// Poincare section decides (ClimbResult::orbit). false: simulate exactly the stair's steps
+  /// and the landing, the verdict from the simulation (`climb --steps N`).
   bool until_steady = false;
+  /// With until_steady: also simulate on from the handover until the climb repeats over two
+  /// whole cycles (within steady_tol_mm; the stair's `steps` is the cap), for the trajectory,
+  /// the statistics and the clearance. false: the approach and the orbit's cycle only (tables,
+  /// designs, objectives); the verdict is the same either way.
+  bool simulate_transient = true;
+  /// With until_steady: the orbit decides (default). false: the verdict of the simulation
+  /// alone, run until it repeats over two whole cycles or the stair's steps end (the rule before
+  /// the return map; the cross-check test compares both).
+  bool decide_by_orbit = true;
   ContactModel contact = ContactModel::Rigid;
   climb::WheelLoads loads;            ///< Friction: mu, torque limit, load cases (see pro3_wheel_loads)
   /// Only the verdict is wanted: the spoke-riser clearance is not computed (left 0) and the
@@ -67,6 +83,50 @@ struct ClimbSample {
   planar::Vec2 contact;          ///< current contact point (world)
   ContactInfo info;
   MotionKind motion = MotionKind::Pivot;
+};
+
+/// One fixed point of the climb's return map (docs/paper-notes.md §18).
+struct OrbitFixedPoint {
+  double state_mm = 0;           ///< hub position along its tread from the nosing, at the section
+  double multiplier = 0;         ///< dP/ds (central bracketed difference)
+  double slope_left = 0, slope_right = 0;  ///< one-sided differences over 1e-4 mm
+  bool stable = false;           ///< both |one-sided slopes| < 1
+  bool marginal = false;         ///< |multiplier| within kMarginalMultiplierBand of 1
+};
+
+/// The climb's steady state as a periodic orbit of its step-to-step map P (until_steady).
+///
+/// Section: the wheel angle theta_section (mod one spoke pitch), chosen in the middle of the
+/// longest sticking single-contact phase (pivot or roll) of the approach's last step before
+/// the handover. State s: the hub's position along its tread from the tread's nosing, with
+/// the wheel at rest on the stair at that angle (the lowest hub height at which no part of the
+/// wheel enters the stair). P(s): the state one spoke pitch later, one step higher, computed
+/// by the exact event machinery from rest (the contact model's own choice of motion from the
+/// contacts touching there). Fixed points, multipliers and the fate of the approach's state
+/// by models/periodic_orbit.hpp.
+struct ClimbOrbit {
+  bool analysed = false;         ///< the return map was analysed (until_steady and the approach reached the handover)
+  bool found = false;            ///< the approach settles on a stable, non-marginal fixed point
+  bool stable = false, marginal = false;
+  double multiplier = 0;         ///< dP/ds at `fixed_point_mm` (0 without a fixed point)
+  double fixed_point_mm = 0;     ///< the orbit's state (valid when has_fixed_point)
+  bool has_fixed_point = false;
+  int steps_to_settle = 0;       ///< found: the step from which the climb is within 1 um of the orbit
+                                 ///< (handover step + steps from the multiplier)
+  std::string fate;              ///< "settles", "drifts" (no steady state) or "jams" (cannot_climb)
+  std::string method;
+  double theta_section_rad = 0;  ///< section angle (body-to-world rotation, mod the spoke pitch)
+  double phi_section_rad = 0;    ///< wheel rotation of the approach's handover crossing
+  int section_step = 0;          ///< step whose nosing the handover state is measured from
+  double start_state_mm = 0;     ///< the approach's state at the handover
+  double drift_mm = 0;           ///< P(s) - s there: the drift per step the map gives
+  int evaluations = 0;           ///< steps of P computed
+  bool scanned = false;          ///< the whole tread of states was scanned
+  std::vector<OrbitFixedPoint> fixed_points;  ///< every fixed point found (scan)
+  /// Two spoke pitches of the orbit from the section (phi from 0), on `section_step`.
+  std::vector<ClimbPhase> cycle;
+  ContactInfo contact;           ///< the contact at the fixed point's section crossing
+  double contact_from_nosing_mm = 0;  ///< that contact's distance along its stair part from the nosing
 };
 
 struct ClimbResult {
@@ -104,14 +164,30 @@ struct ClimbResult {
   double max_torque_nm = 0;      ///< largest drive torque needed
   double max_push_n = 0;         ///< largest body push needed
   int slide_phases = 0, drop_phases = 0;
+  /// until_steady: the periodic orbit, which decides the verdict.
+  ClimbOrbit orbit;
 
   /// "ok" (climbs and settles), "no_steady_state" (climbs but never settles) or
-  /// "cannot_climb".
+  /// "cannot_climb". With until_steady the orbit decides: ok when the approach settles on a
+  /// stable orbit; no_steady_state when it drifts (no stable orbit, a marginal one, or one the
+  /// approach does not reach); cannot_climb when the climb jams, in the simulated approach or
+  /// where the map's drift carries it.
   std::string verdict() const;
+  /// The steady cycle extended periodically, hub(phi + k p) = hub(phi) + k (L, H): with
+  /// until_steady the orbit's cycle (phi from the section), else the latest verified steady
+  /// cycle of the simulation. `steady_cycle_start_rad` is the first angle of that cycle.
+  /// Only when steady.
+  planar::Vec2 steady_hub(double phi_rad) const;
+  double steady_cycle_start_rad() const;
   /// Exact hub position at rotation phi (within [0, last phase end]).
   planar::Vec2 hub_at(double phi_rad) const;
   double theta_at(double phi_rad) const;
 };
+
+/// Why a climb that does not jam is not steady ("" when it is): from the orbit (until_steady:
+/// no fixed point, a repelling or marginal one, or one the approach does not reach, with the
+/// map's drift per step), or from the simulation (the drift left after the stair's steps).
+std::string no_steady_state_reason(const ClimbResult& climb);
 
 /// Simulates the climb. Throws std::invalid_argument on a non-finite or non-positive stair
 /// size, steps < 1, or a friction model without load cases (callers validate user input
@@ -119,6 +195,12 @@ struct ClimbResult {
 /// with `reason`, `jam` and the place.
 ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair,
                            const ClimbOptions& options = {});
+
+/// The return map's rest pose: the lowest hub height at hub x `hub_x_mm` and body-to-world
+/// rotation `theta_rad` at which no part of the wheel enters the stair (approach/landing filled
+/// in as simulate_climb does). A wheel carried from below (a contact whose normal points up)
+/// is at this height; tests check it against the simulated poses.
+double climb_rest_height(const Pro3Wheel& wheel, const StairProfile& stair, double hub_x_mm, double theta_rad);
 
 /// Wheel features in world coordinates at a pose (for checks and plots), in the order of
 /// climb::wheel_features: every spoke arc, then the hub plate (when the wheel has one), and

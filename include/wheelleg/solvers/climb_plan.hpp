@@ -44,12 +44,22 @@ struct ClimbVerdict {
 };
 ClimbVerdict verdict_of(const ClimbResult& climb);
 
-/// The climb of the robot's wheel at extension `x` on a stair (until steady, at most
-/// kClimbStepCap steps). Throws InputError when x lies outside the wheel's buildable stroke.
-/// `verdict_only` skips the clearance and samples coarsely (ClimbOptions::verdict_only).
+/// How much of a climb to compute. The verdict is the periodic orbit's in every case
+/// (ClimbOptions::until_steady, docs/paper-notes.md §18), so it is the same at every detail.
+enum class ClimbDetail {
+  Verdict,  ///< the approach and the return map only: no clearance, coarse samples
+  Steady,   ///< the approach and the orbit's cycle: the verdict, the least clearance (approach and
+            ///< steady cycle) and the steady cycle for the pitch metrics (tables, designs, objectives)
+  Full,     ///< also the simulated transient until the climb repeats (at most kClimbStepCap steps):
+            ///< the whole trajectory and its statistics (climb, plan's reported climbs, studies)
+};
+
+/// The climb of the robot's wheel at extension `x` on a stair of kClimbStepCap steps, its
+/// verdict from the periodic orbit. Throws InputError when x lies outside the wheel's
+/// buildable stroke.
 ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, double extension_mm,
                      ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
-                     bool verdict_only = false);
+                     ClimbDetail detail = ClimbDetail::Full);
 
 /// Body pitch over one steady cycle with wheelbase W (the robot's hip_to_hip_mm by default).
 struct PitchMetrics {
@@ -82,8 +92,10 @@ struct ExtensionChoice {
 
 /// Chooses the extension for `objective` and climbs there. `wheelbase_mm` <= 0 uses the
 /// robot's hip_to_hip_mm.
+/// The clearance and pitch objectives climb at ClimbDetail::Steady; the climb reported at the
+/// chosen extension at `detail`.
 ExtensionChoice choose_extension(const Robot& robot, double tread_mm, double riser_mm, RodObjective objective,
                                  ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
-                                 double wheelbase_mm = 0);
+                                 double wheelbase_mm = 0, ClimbDetail detail = ClimbDetail::Full);
 
 }  // namespace wheelleg

@@ -3,17 +3,15 @@
 /// Climb verdicts over a (tread, riser) grid at the per-stair push-rod extension x*(L, H) of
 /// the paper's rule (rod-table's climb_status and least_clearance_mm columns).
 ///
-/// A climb per cell costs milliseconds, too much for a million cells. The verdict is a
-/// function of the stair that changes only across boundary curves of the stair plane, so it
-/// is located by a quadtree: climbs on a coarse lattice of the grid (every kClimbTableStride
-/// points), then every block whose four corners disagree is split, and its new points
-/// climbed, down to neighbouring grid points. Inside a block whose corners agree the verdict
-/// is theirs and least_clearance_mm is interpolated bilinearly between them; cells climbed
-/// are exact. The assumption - no verdict region thinner than a block that does not touch a
-/// block corner - is checked by full climbs on a fixed sample of interpolated cells, and the
-/// table states the result (`verdict_check_cells`, `verdict_check_mismatches`,
-/// `clearance_check_max_error_mm`). Deterministic at any thread count. Memory: one small
-/// record per cell, so grids above kClimbTableMaxCells are refused (use --no-climb).
+/// Every cell is decided by its own climb: the approach simulated and the verdict from the
+/// periodic orbit of the step-to-step map (models/stair_climb.hpp, docs/paper-notes.md §18),
+/// about a millisecond of CPU per cell, so no verdict is inferred from a neighbour. (The verdict
+/// map is irregular at the scale of a cell, §15, which is why inference was given up.)
+/// least_clearance_mm is the least spoke-riser clearance over the simulated approach and the
+/// orbit's steady cycle. build_verdict_map also offers a quadtree (stride > 1) that infers
+/// the verdicts inside blocks whose corners agree, checked by full climbs; rod-table does not
+/// use it. Deterministic at any thread count. Memory: one small record per cell, so grids
+/// above kClimbTableMaxCells are refused (use --no-climb).
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -27,13 +25,12 @@
 
 namespace wheelleg {
 
-inline constexpr std::size_t kClimbTableStride = 32;
-/// Tables up to this many cells climb every cell (exact verdicts, no quadtree).
-inline constexpr std::size_t kClimbTableExactCells = 4096;
-/// Largest grid with climb verdicts: about 20 ms per climb and, on irregular verdict maps, a
-/// climb for most cells (101 x 101 took 7325 climbs, 159 s), so larger grids are refused
-/// before any work starts (use --no-climb).
-inline constexpr double kClimbTableMaxCells = 2.0e4;
+/// Lattice stride of build_verdict_map's quadtree (1: every cell exact, as rod-table climbs).
+inline constexpr std::size_t kClimbTableStride = 1;
+/// Largest grid with climb verdicts: a climb per cell at about 1 ms of CPU, so 1e6 cells take
+/// about ten minutes on two cores (bench/bench_climb.cpp); larger grids are refused before any
+/// work starts (use --no-climb).
+inline constexpr double kClimbTableMaxCells = 1.0e6;
 /// Interpolated cells re-checked by full climbs.
 inline constexpr std::size_t kClimbTableCheckCells = 64;
 
@@ -64,8 +61,9 @@ ClimbTable build_verdict_map(std::size_t nt, std::size_t nr, const std::function
                              unsigned threads, std::size_t stride = kClimbTableStride, const ProgressFn& progress = {});
 
 /// Builds the verdict map for `spec` with the robot's wheel at x*(L, H) (clamped to the
-/// climbable stroke); tables of at most kClimbTableExactCells cells climb every cell. `threads` >= 1. Throws InputError naming the flags when the grid has
-/// more than kClimbTableMaxCells cells.
+/// climbable stroke), a climb per cell (stride 1; a larger stride uses the quadtree).
+/// `threads` >= 1. Throws InputError naming the flags when the grid has more than
+/// kClimbTableMaxCells cells.
 ClimbTable build_climb_table(const Robot& robot, const SpanInverse& inv, const RodTableSpec& spec,
                              ContactModel model, std::optional<double> mu, unsigned threads,
                              std::size_t stride = kClimbTableStride, const ProgressFn& progress = {});

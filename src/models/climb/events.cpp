@@ -86,6 +86,139 @@ double first_root(const std::function<double(double)>& g, const std::function<bo
   return s.found;
 }
 
+// A gap of the form g(d) = A + B d + C cos d + D sin d (a vertex, or an arc's centre, on a
+// face's line while the wheel rolls: docs/paper-notes.md §18, "speed"). The first d in
+// [w0, w1] where g + shift crosses from > 0 to <= 0 at a point accepted by `valid`, with the
+// shift rule of first_root. F' = B + R cos(d + phi) (R = |(C, D)|, phi = atan2(C, D)) vanishes
+// at d = -phi +- acos(-B / R) + 2 k pi, so F is monotone between those critical points: each
+// piece holds at most one crossing, found by bisection to kRootTolRad like the branch-and-
+// bound's leaves. Exact: no graze is missed, however shallow.
+struct Trig {
+  double A, B, C, D;
+  double operator()(double d) const { return A + B * d + C * std::cos(d) + D * std::sin(d); }
+};
+template <typename Valid>
+double first_root_trig(const Trig& g, const Valid& valid, double w0, double w1) {
+  const double ga = g(w0);
+  const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+  const Trig F{g.A + shift, g.B, g.C, g.D};
+  // Critical points inside (w0, w1), in order.
+  double cuts[8];
+  int nc = 0;
+  const double R = std::hypot(g.C, g.D);
+  if (R > 0 && std::fabs(g.B) < R) {
+    const double phi = std::atan2(g.C, g.D), a = std::acos(-g.B / R);
+    for (const double base : {-phi + a, -phi - a}) {
+      const double k0 = std::ceil((w0 - base) / (2 * kPi)), k1 = std::floor((w1 - base) / (2 * kPi));
+      for (double k = k0; k <= k1 && nc < 6; k += 1) {
+        const double c = base + 2 * kPi * k;
+        if (c > w0 && c < w1) cuts[nc++] = c;
+      }
+    }
+    std::sort(cuts, cuts + nc);
+  }
+  cuts[nc++] = w1;
+  double lo = w0, flo = F(w0);
+  for (int i = 0; i < nc; ++i) {
+    const double hi = cuts[i], fhi = F(hi);
+    if (flo > 0 && fhi <= 0) {
+      double a = lo, b = hi;
+      while (b - a > kRootTolRad) {
+        const double m = 0.5 * (a + b);
+        if (F(m) > 0) a = m; else b = m;
+      }
+      if (valid(b)) return b;
+    }
+    lo = hi, flo = fhi;
+  }
+  return kInf;
+}
+
+// h(d) = a0 + a1 d + a2 d^2 + (b0 + b1 d) cos d + (c0 + c1 d) sin d: the corner pairs' gaps
+// while the wheel rolls, in a form whose second derivative is bounded in closed form
+// (docs/paper-notes.md §18, "speed"). `first_root_poly` is a branch-and-bound like RootSearch,
+// pruning with second-order bounds: on [lo, hi] of width w, h >= h(lo) + h'(lo) t - M t^2 / 2
+// (and the same from hi), M >= |h''| there; a concave lower bound positive at both ends proves
+// no root. Intervals where h is monotone (h'(lo) + M w < 0) are bisected directly; leaves of
+// width kLeafRad as RootSearch does. Decisions depend only on signs of h, a positive multiple
+// of the pair's gap plus its shift, so the roots bisected are those of the gap itself.
+struct TrigPoly {
+  double a0 = 0, a1 = 0, a2 = 0, b0 = 0, b1 = 0, c0 = 0, c1 = 0;
+  double value(double d) const {
+    return a0 + d * (a1 + a2 * d) + (b0 + b1 * d) * std::cos(d) + (c0 + c1 * d) * std::sin(d);
+  }
+  void value_slope(double d, double& v, double& dv) const {
+    const double c = std::cos(d), s = std::sin(d);
+    v = a0 + d * (a1 + a2 * d) + (b0 + b1 * d) * c + (c0 + c1 * d) * s;
+    dv = a1 + 2 * a2 * d + b1 * c - (b0 + b1 * d) * s + c1 * s + (c0 + c1 * d) * c;
+  }
+  // |h''| <= 2|a2| + 2|b1| + |b0| + |b1||d| + 2|c1| + |c0| + |c1||d| for |d| <= dm.
+  double curvature_bound(double lo, double hi) const {
+    const double dm = std::max(std::fabs(lo), std::fabs(hi));
+    return (2 * std::fabs(a2) + 2 * std::fabs(b1) + std::fabs(b0) + std::fabs(b1) * dm + 2 * std::fabs(c1) +
+            std::fabs(c0) + std::fabs(c1) * dm) * (1 + 1e-12) + 1e-12;
+  }
+};
+template <typename Valid>
+struct PolyRootSearch {
+  const TrigPoly& h;
+  const Valid& valid;
+  double found = kInf;
+
+  double bisect_h(double lo, double hi) const {
+    while (hi - lo > kRootTolRad) {
+      const double m = 0.5 * (lo + hi);
+      if (h.value(m) > 0) lo = m; else hi = m;
+    }
+    return hi;
+  }
+  bool accept(double r) {
+    if (!valid(r)) return false;
+    found = r;
+    return true;
+  }
+  bool leaf(double lo, double hi, double hlo, double hhi) {
+    if (hlo > 0 && hhi <= 0) return accept(bisect_h(lo, hi));
+    if (hlo > 0 && hhi > 0) {
+      const double m = 0.5 * (lo + hi), hm = h.value(m);
+      if (hm <= 0) return accept(bisect_h(lo, m));
+      const double w = 0.5 * (hi - lo);
+      const double a2 = (hlo - 2 * hm + hhi) / (2 * w * w), a1 = (hhi - hlo) / (2 * w);
+      if (a2 > 0) {
+        const double t = -a1 / (2 * a2);
+        if (std::fabs(t) < w && h.value(m + t) <= 0) return accept(bisect_h(lo, m + t));
+      }
+    }
+    return false;
+  }
+  bool run(double lo, double hi, double hlo, double dlo, double hhi, double dhi) {
+    const double w = hi - lo, M = h.curvature_bound(lo, hi);
+    const double bend = 0.5 * M * w * w;
+    if (hlo > 0 && hlo + std::min(0.0, dlo * w) - bend > 0) return false;  // positive throughout
+    if (hhi > 0 && hhi - std::max(0.0, dhi * w) - bend > 0 && hlo > 0) return false;
+    if (dlo - M * w > 0) return false;  // increasing: no crossing from > 0 to <= 0
+    // Never positive (a convex upper bound <= 0 at both ends): no crossing from > 0 either.
+    if (hlo <= 0 && hlo + std::max(0.0, dlo * w) + bend <= 0) return false;
+    if (hhi <= 0 && hhi - std::min(0.0, dhi * w) + bend <= 0 && hlo <= 0) return false;
+    if (w <= kLeafRad) return leaf(lo, hi, hlo, hhi);
+    if (hlo > 0 && hhi <= 0 && dlo + M * w < 0) return accept(bisect_h(lo, hi));  // one crossing
+    const double m = 0.5 * (lo + hi);
+    double hm, dm;
+    h.value_slope(m, hm, dm);
+    if (run(lo, m, hlo, dlo, hm, dm)) return true;
+    return run(m, hi, hm, dm, hhi, dhi);
+  }
+};
+template <typename Valid>
+double first_root_poly(const TrigPoly& h, const Valid& valid, double w0, double w1) {
+  PolyRootSearch<Valid> s{h, valid};
+  double h0, d0, h1, d1;
+  h.value_slope(w0, h0, d0);
+  h.value_slope(w1, h1, d1);
+  s.run(w0, w1, h0, d0, h1, d1);
+  return s.found;
+}
+
 }  // namespace
 
 ContactPair pair_of(const Event& e) {
@@ -375,8 +508,64 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
             1e-9;
       return std::min(V, v);
     };
+    // Rolling: a vertex or an arc's centre q moves as c0 + r d u + R(theta0 - d)(q - c_b), so its
+    // height over a face's line is A + B d + C cos d + D sin d (first_root_trig).
+    auto roll_trig = [&](Vec2 q_body, const StairSeg& q, double offset) {
+      const Vec2 q0 = planar::rotate(q_body - ph.arc_centre_body, ph.theta_start_rad);
+      return Trig{planar::dot(q.n, ph.roll_centre_start - q.seg.a) - offset,
+                  ph.roll_radius_mm * planar::dot(q.n, ph.roll_dir), planar::dot(q.n, q0), planar::cross(q.n, q0)};
+    };
     auto run = [&](EvKind kind, int a, int b, int side) {
       if (is_current(kind, a, b)) return;
+      if (ph.motion == MotionKind::Roll && (kind == EvKind::VertexSeg || kind == EvKind::ArcSeg)) {
+        const auto& q = geom.segs[static_cast<std::size_t>(b)];
+        double d = kInf;
+        if (kind == EvKind::VertexSeg) {
+          const Vec2 vb = body.vertices[static_cast<std::size_t>(a)].b;
+          d = first_root_trig(roll_trig(vb, q, 0.0), [&](double x) { return in_seg(q, to_world(pose_at(ph, x), vb)); }, w0, w1);
+        } else {
+          const auto& arc = body.arcs[static_cast<std::size_t>(a)];
+          d = first_root_trig(roll_trig(arc.centre, q, arc.radius_mm),
+                              [&](double x) { return arc_seg_valid(pose_at(ph, x), a, b); }, w0, w1);
+        }
+        if (d < kInf) consider({d, kind, a, b, side});
+        return;
+      }
+      if (ph.motion == MotionKind::Roll && (kind == EvKind::CornerArc || kind == EvKind::CornerLink)) {
+        const Vec2 K = geom.corners[static_cast<std::size_t>(b)].p;
+        const Vec2 U = K - ph.roll_centre_start, u = ph.roll_dir;
+        const double r = ph.roll_radius_mm;
+        // The pair's raw gap at the window start decides its shift, as in first_root.
+        const PhasePose pw0 = pose_at(ph, w0);
+        TrigPoly h;
+        double d = kInf;
+        if (kind == EvKind::CornerArc) {
+          const auto& arc = body.arcs[static_cast<std::size_t>(a)];
+          const double ga = side * gap_corner_arc(pw0, b, a);
+          const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+          // |K - c_k(d)|^2 with c_k(d) = c0 + r d u + R(-d) q0 (q0: the arc's centre from the
+          // rolling centre, world, at d = 0); f <= 0  <=>  side (|K - c_k|^2 - (r_k - side shift)^2) <= 0.
+          const Vec2 q0 = planar::rotate(arc.centre - ph.arc_centre_body, ph.theta_start_rad);
+          const double re = arc.radius_mm - side * shift;
+          h = {side * (planar::dot(U, U) + planar::dot(q0, q0) - re * re), side * (-2 * r * planar::dot(U, u)), side * r * r,
+               side * (-2 * planar::dot(U, q0)), side * (2 * r * planar::dot(u, q0)), side * (-2 * planar::cross(U, q0)),
+               side * (2 * r * planar::cross(u, q0))};
+          d = first_root_poly(h, [&](double x) { return corner_arc_valid(pose_at(ph, x), b, a); }, w0, w1);
+        } else {
+          const planar::Segment& link = body.links[static_cast<std::size_t>(a)];
+          const Vec2 e = link.b - link.a;
+          const double el = link_len[static_cast<std::size_t>(a)];
+          const double ga = side * gap_corner_link(pw0, b, a);
+          const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+          // |e| (gap + shift): cross(e, c_b - a) + cross(R(-d) e0, U - r d u), e0 = R(theta0) e.
+          const Vec2 e0 = planar::rotate(e, ph.theta_start_rad);
+          h = {side * planar::cross(e, ph.arc_centre_body - link.a) + shift * el, 0, 0, side * planar::cross(e0, U),
+               side * (-r * planar::cross(e0, u)), side * planar::dot(e0, U), side * (-r * planar::dot(e0, u))};
+          d = first_root_poly(h, [&](double x) { return corner_link_valid(pose_at(ph, x), b, a); }, w0, w1);
+        }
+        if (d < kInf) consider({d, kind, a, b, side});
+        return;
+      }
       std::function<double(double)> f;
       std::function<bool(double)> valid;
       if (kind == EvKind::VertexSeg) {
