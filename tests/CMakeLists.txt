@@ -21,6 +21,7 @@ add_executable(wheelleg_tests
   test_rod_table.cpp
   test_interval.cpp
   test_periodic_orbit.cpp
+  test_climb_orbit.cpp
   test_pro_rim.cpp
   test_rim_optimize.cpp
   test_sim.cpp

@@ -91,22 +91,37 @@ TEST(PeriodicOrbit, DriftIntoAJamIsCountedAndADriftWithoutOneNeverSettles) {
     };
     const OrbitSearch r = find_periodic_orbit(P, 20, options());
     EXPECT_FALSE(r.found);
-    EXPECT_EQ(r.fate, Fate::Jams) << drift;
     bool jammed = false;
     const int n = iterate_until(P, 20, 0, -1, 100000, jammed);  // (tol < 0: until it jams)
     ASSERT_TRUE(jammed);
-    if (drift > kP / 32) {
-      EXPECT_TRUE(r.steps_exact);
-      EXPECT_EQ(r.steps, n);
+    if (drift >= kP / 16) {
+      // A fast drift crosses the period in a few steps: reported as such, for the caller (the
+      // climb) to follow those steps itself.
+      EXPECT_EQ(r.fate, Fate::Drifts) << drift;
+      EXPECT_TRUE(r.fast_drift);
     } else {
+      EXPECT_EQ(r.fate, Fate::Jams) << drift;
+      EXPECT_FALSE(r.fast_drift);
       EXPECT_NEAR(r.steps, n, 0.05 * n + 2) << "estimated from the scan";  // 180 / 0.6 = 300 steps
+      const double m = r.jam_state - kP * std::floor(r.jam_state / kP);
+      EXPECT_GE(m, 200 - 1e-9);
+      EXPECT_LE(m, 210 + 1e-9);
     }
-    const double m = r.jam_state - kP * std::floor(r.jam_state / kP);
-    EXPECT_GE(m, 200 - 1e-9);
-    EXPECT_LE(m, 210 + 1e-9);
     const OrbitSearch free = find_periodic_orbit([=](double s) { return MapValue{true, s + drift}; }, 20, options());
     EXPECT_EQ(free.fate, Fate::Drifts);
     EXPECT_TRUE(free.fixed_points.empty());
+  }
+  // A slow drift that the scan sees jam a few states ahead, followed exactly to the jam.
+  {
+    const StepMap P = [](double s) {
+      const double m = s - kP * std::floor(s / kP);
+      if (m >= 30.5 && m <= 40) return MapValue{false, 0};
+      return MapValue{true, s + 15.0};
+    };
+    const OrbitSearch r = find_periodic_orbit(P, 20, options());
+    EXPECT_EQ(r.fate, Fate::Jams);
+    EXPECT_TRUE(r.steps_exact);
+    EXPECT_EQ(r.steps, 1);  // 20 -> 35 jams
   }
   // A start state whose own step jams.
   const OrbitSearch j = find_periodic_orbit([](double) { return MapValue{false, 0}; }, 5, options());

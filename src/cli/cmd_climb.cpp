@@ -51,6 +51,11 @@ void run_climb(const ClimbOptionsCli& o) {
   }
   std::cout << c.verdict();
   if (c.status != "ok") std::cout << ": " << c.reason;
+  else if (!c.steady) std::cout << ": " << no_steady_state_reason(c);
+  else if (c.orbit.analysed)
+    std::cout << ": periodic orbit " << io::format_number(c.orbit.fixed_point_mm, 4) << " mm from the nosing, multiplier "
+              << io::format_number(c.orbit.multiplier, 4) << ", within " << io::format_number(kSteadyTolerance_mm)
+              << " mm of it from step " << c.orbit.steps_to_settle;
   if (!o.csv.empty()) std::cout << "; " << c.samples.size() << " rows written to " << o.csv;
   std::cout << "\n";
 }
@@ -63,7 +68,7 @@ void setup_climb(CLI::App& app) {
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Also place a rear wheel this far behind, mm")->check(kWheelbaseMm);
-  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing (default: until the climb is steady, at most 150 steps)")
+  sub->add_option("--steps", opt->steps, "Simulate exactly this many steps and the landing, the verdict from that simulation (default: the approach simulated, the verdict from the climb's periodic orbit, and the climb simulated on until it repeats, at most 150 steps)")
       ->check(whole_number_in(1, kMaxClimbSteps));
   add_contact_option(*sub, opt->contact, "Contact model");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);

@@ -357,27 +357,15 @@ OrbitSearch find_periodic_orbit(const StepMap& P, double s0, const OrbitOptions&
     out.method += "; local search (iterates and secant steps from the approach)";
     return out;
   }
-  // A fast drift (a sixteenth of the period per step or more) is followed exactly, once round
-  // the period: it jams, comes to rest, or goes round without either (a drift).
-  if (!settled && !o.scan && std::fabs(g0) >= o.period / 16) {
-    double st = s0, gs = g0, travelled = 0;
-    int n = 0;
-    bool decided = false;
-    while (!decided && std::fabs(travelled) < o.period && n < 64) {
-      st += gs, travelled += gs, ++n;
-      gs = S.g(st);
-      if (!std::isfinite(gs)) {
-        out.fate = Fate::Jams, out.steps = n, out.steps_exact = true, out.jam_state = st;
-        decided = true;
-      } else if (std::fabs(gs) < o.period / 16 || (gs > 0) != (g0 > 0)) {
-        break;  // slow or reversing: the scan decides
-      }
-    }
-    if (!decided && std::fabs(travelled) >= o.period) out.fate = Fate::Drifts, decided = true;
-    if (decided) {
-      out.method += "; the drift followed exactly over " + std::to_string(n) + " steps";
-      return out;
-    }
+  // A fast drift (a sixteenth of the period per step or more) crosses the period in at most
+  // sixteen steps: no fixed point holds it. Whether it jams on the way is for the caller to
+  // follow (the climb simulates those steps); with `scan` the period is scanned for the report.
+  if (!settled && std::fabs(g0) >= o.period / 16) {
+    out.fate = Fate::Drifts, out.fast_drift = true;
+    out.method += "; a fast drift, " + num(std::fabs(g0)) + " mm per step";
+    if (o.scan) S.scan(s0), out.method += "; scan of " + std::to_string(S.grid_g.size()) + " states over one period";
+    out.fate = Fate::Drifts, out.found = false;
+    return out;
   }
   const OrbitSearch local = out;
   S.scan(s0);

@@ -719,6 +719,22 @@ struct Climber {
 
   void run(RunStop& stop_at) { run_from(approach_start(), stop_at); }
 
+  // A run stopped at x_stop can go on from where it stopped: the transition after the last
+  // phase is still to be made.
+  struct Pending {
+    bool ok = false;
+    ClimbPhase ph;
+    PhasePose pe;
+    Ending end;
+  } pending;
+  void resume(RunStop& stop_at) {
+    if (!pending.ok) return;
+    pending.ok = false;
+    ClimbPhase ph = pending.ph;
+    if (!(friction ? next_friction(ph, pending.pe, pending.end) : next_rigid(ph, pending.pe, pending.end))) return;
+    run_from(ph, stop_at);
+  }
+
   void run_from(ClimbPhase ph, RunStop& stop_at) {
     const double L = st.tread_mm;
     const double rmax = wheel.max_radius_mm;
@@ -796,7 +812,11 @@ struct Climber {
       }
       res.phases.push_back(ph);
       const PhasePose pe = pose_at(ph, end.d);
-      if (pe.hub.x >= x_finish || pe.hub.x >= stop_at.x_stop) break;
+      if (pe.hub.x >= x_finish) break;
+      if (pe.hub.x >= stop_at.x_stop) {
+        pending = {true, ph, pe, end};
+        break;
+      }
       if (ph.phi_end_rad > phi_cap) {
         stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
                                 " deg without reaching the landing", pe.hub, ph.contact.step);
@@ -1245,6 +1265,56 @@ struct ReturnMap {
   }
 };
 
+// Where along its spoke the contact of a phase's first instant lies: the arc length from the
+// spoke's root to the contact on the spoke's arc, mm (the tip is L_Arc from the root); NaN for
+// a contact that is not on a spoke's arc or its ends (a link, the hub).
+double contact_along_spoke(const Scene& sc, const ClimbPhase& ph) {
+  const WheelFeatures& f = sc.wheel;
+  const ContactPair& q = ph.pair;
+  const PhasePose p = pose_at(ph, 0.0);
+  auto along = [&](int arc, double angle) {
+    const auto& a = f.arcs[ix(arc)];
+    if (f.arc_owner[ix(arc)].part != WheelPart::Arc) return std::numeric_limits<double>::quiet_NaN();
+    double root_offset = 0;
+    for (const auto& v : f.vertices)
+      if (v.arc == arc && v.part == WheelPart::Root) {
+        const Vec2 d = v.b - a.centre;
+        root_offset = a.offset_of(std::atan2(d.y, d.x));
+        if (root_offset > a.sweep_rad) root_offset = 0;
+      }
+    double off = a.offset_of(angle);
+    if (off > a.sweep_rad) off = off > a.sweep_rad + 0.5 * (2 * kPi - a.sweep_rad) ? 0 : a.sweep_rad;
+    return a.radius_mm * std::fabs(off - root_offset);
+  };
+  switch (q.kind) {
+    case PairKind::VertexLine: {
+      const WheelVertex& v = f.vertices[ix(q.wheel)];
+      if (v.arc < 0) return std::numeric_limits<double>::quiet_NaN();
+      const Vec2 d = v.b - f.arcs[ix(v.arc)].centre;
+      return along(v.arc, std::atan2(d.y, d.x));
+    }
+    case PairKind::CircleLine: {
+      const Vec2 d = planar::rotate_cs(-1.0 * sc.stair.segs[ix(q.stair)].n, p.cos_theta, -p.sin_theta);
+      return along(q.wheel, std::atan2(d.y, d.x));
+    }
+    case PairKind::CornerCircle: {
+      const Vec2 d = climb::to_body(wp(p), sc.stair.corners[ix(q.stair)].p) - f.arcs[ix(q.wheel)].centre;
+      return along(q.wheel, std::atan2(d.y, d.x));
+    }
+    case PairKind::CornerLine: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Where the next spoke touches down in a step: along that spoke, at the first phase of the step
+// whose contact is on another spoke than the one carrying the wheel at the section.
+double touchdown_along_spoke(const Scene& sc, const std::vector<ClimbPhase>& phases) {
+  for (std::size_t i = 1; i < phases.size(); ++i)
+    if (phases[i].contact.spoke >= 0 && phases[i].contact.spoke != phases.front().contact.spoke)
+      return contact_along_spoke(sc, phases[i]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 OrbitFixedPoint fixed_point_of(const orbit::FixedPoint& f) {
   return {f.state, f.multiplier, f.slope_left, f.slope_right, f.stable, f.marginal};
 }
@@ -1275,6 +1345,7 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
   o.method = "section: wheel angle " + fmt(rad_to_deg(o.theta_section_rad)) + " deg (mod " + fmt(rad_to_deg(pitch)) +
              " deg), state: hub position along the tread from the nosing, wheel at rest; " + r.method;
   o.drift_mm = r.drift;
+  o.fast_drift = r.fast_drift;
   o.evaluations = r.evaluations;
   o.scanned = r.scanned;
   for (const auto& f : r.fixed_points) o.fixed_points.push_back(fixed_point_of(f));
@@ -1296,6 +1367,17 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
       const StairPart part = c0.contact.stair_part;
       const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * st.riser_mm;
       o.contact_from_nosing_mm = part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
+    }
+  }
+  // Where the next spoke touches down along itself, in the step from the approach's state and in
+  // the step after: the drift the map gives, read on the wheel (the paper's B1: "closer and
+  // closer to the spoke's end").
+  if (!opt.verdict_only && !r.found) {
+    ClimbResult r0, r1;
+    if (P.run(sec.state, r0) && !r0.phases.empty()) {
+      o.contact_along_spoke_mm = touchdown_along_spoke(scene, r0.phases);
+      if (P.run(sec.state + r.drift, r1) && !r1.phases.empty())
+        o.contact_along_spoke_next_mm = touchdown_along_spoke(scene, r1.phases);
     }
   }
   if (r.fate == orbit::Fate::Jams && res.status == "ok") {
@@ -1344,14 +1426,39 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   // The return map takes over once the hub is one tread beyond the wheel's reach from the
   // approach, and at least two treads up: every restart then sees the repeating stair.
   const double x_handover = std::max(2 * rmax + L, 2 * L);
+  Climber climber(wheel, opt, st, scene, res);
+  const bool by_orbit = opt.until_steady && opt.decide_by_orbit;
   {
-    Climber climber(wheel, opt, st, scene, res);
     Climber::RunStop stop;
-    const bool by_orbit = opt.until_steady && opt.decide_by_orbit;
     if (opt.until_steady && (opt.simulate_transient || !opt.decide_by_orbit)) stop.steady = true;
     if (by_orbit && opt.simulate_transient) stop.x_steady_min = x_handover;
     if (by_orbit && !opt.simulate_transient) stop.x_stop = x_handover;
     climber.run(stop);
+  }
+
+  // The periodic orbit decides the verdict (until_steady, docs/paper-notes.md §18).
+  if (by_orbit) {
+    analyse_orbit(res, wheel, opt, st, scene, x_handover, !opt.verdict_only && opt.simulate_transient);
+    ClimbOrbit& o = res.orbit;
+    if (o.analysed) {
+      // A fast drift crosses a tread in L / |drift| steps: those steps of the climb itself say
+      // whether it jams on the way (cannot_climb) or goes on drifting (no_steady_state).
+      const double x_section = res.hub_at(o.phi_section_rad).x;
+      const double horizon_x =
+          o.fast_drift ? x_section + (std::ceil(L / std::max(std::fabs(o.drift_mm), 1e-9)) + 1) * L : x_section;
+      if (o.fast_drift && !opt.simulate_transient && res.status == "ok") {
+        Climber::RunStop more;
+        more.x_stop = horizon_x;
+        climber.resume(more);
+      }
+      // A jam the simulation meets later than that is the transient's, not the verdict's: the
+      // verdict is the same whatever is simulated after the handover.
+      if (res.status != "ok" && res.where_x_mm > horizon_x + 1e-9) {
+        res.transient_jam = res.jam, res.transient_reason = res.reason, res.transient_where_step = res.where_step;
+        res.status = "ok", res.jam.clear(), res.reason.clear(), res.where_step = 0, res.where_x_mm = 0;
+      }
+      if (o.fast_drift && res.status != "ok") o.fate = "jams";
+    }
   }
 
   // Contact statistics.
@@ -1381,19 +1488,14 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     res.steady_residual_mm = sst.residual_mm;
     res.steady_from_step = sst.from_step;
   }
-
-  // The periodic orbit decides the verdict (until_steady); a jam the simulation met stays.
-  if (opt.until_steady && opt.decide_by_orbit) {
-    analyse_orbit(res, wheel, opt, st, scene, x_handover, !opt.verdict_only && opt.simulate_transient);
-    if (res.orbit.analysed) {
-      res.steady = res.status == "ok" && res.orbit.found;
-      res.drift_mm = std::fabs(res.orbit.drift_mm);
-      if (res.steady) res.steady_from_step = res.orbit.steps_to_settle;
-      for (const auto& p : res.orbit.cycle) {  // the steady state's own force needs
-        res.max_friction_ratio = std::max(res.max_friction_ratio, p.max_friction_ratio);
-        res.max_torque_nm = std::max(res.max_torque_nm, p.max_torque_nmm / 1000.0);
-        res.max_push_n = std::max(res.max_push_n, p.max_push_n);
-      }
+  if (res.orbit.analysed) {
+    res.steady = res.status == "ok" && res.orbit.found;
+    res.drift_mm = std::fabs(res.orbit.drift_mm);
+    if (res.steady) res.steady_from_step = res.orbit.steps_to_settle;
+    for (const auto& p : res.orbit.cycle) {  // the steady state's own force needs
+      res.max_friction_ratio = std::max(res.max_friction_ratio, p.max_friction_ratio);
+      res.max_torque_nm = std::max(res.max_torque_nm, p.max_torque_nmm / 1000.0);
+      res.max_push_n = std::max(res.max_push_n, p.max_push_n);
     }
   }
 

@@ -51,11 +51,30 @@ Decision climb_decision(const ClimbResult& c) {
     note = "cannot_climb at step " + std::to_string(c.where_step) + " of " + std::to_string(c.stair.steps) +
            " (hub x " + io::format_number(c.where_x_mm, 5) + " mm, jam " + c.jam + "): " + c.reason;
   else if (!c.steady)
-    note = "reached the landing but no steady state: step-to-step drift " + io::format_number(c.drift_mm, 3) + " mm";
+    note = "no steady state: " + no_steady_state_reason(c);
+  else if (c.orbit.analysed)
+    note = "periodic orbit " + io::format_number(c.orbit.fixed_point_mm, 4) + " mm from the nosing, multiplier " +
+           io::format_number(c.orbit.multiplier, 4) + ", within " + io::format_number(kSteadyTolerance_mm) +
+           " mm of it from step " + std::to_string(c.orbit.steps_to_settle);
   else
     note = "steady from step " + std::to_string(c.steady_from_step) + ", periodicity residual " +
            io::format_number(c.steady_residual_mm, 3) + " mm <= " + io::format_number(kSteadyTolerance_mm) + " mm";
   return flag_decision("climbs_and_settles", c.verdict() == "ok", note);
+}
+
+// The map's drift on a stair that does not settle, read on the wheel: how far the contact at
+// the section moves along its spoke per step (positive: towards the tip).
+nlohmann::json drift_details(const ClimbResult& c) {
+  const ClimbOrbit& o = c.orbit;
+  nlohmann::json j = {{"drift_mm", c.drift_mm}};
+  if (!o.analysed) return j;
+  j["map_drift_per_step_mm"] = o.drift_mm;
+  j["map_fate"] = o.fate;
+  if (std::isfinite(o.contact_along_spoke_mm) && std::isfinite(o.contact_along_spoke_next_mm)) {
+    j["contact_along_spoke_mm"] = {o.contact_along_spoke_mm, o.contact_along_spoke_next_mm};
+    j["contact_towards_tip_per_step_mm"] = o.contact_along_spoke_next_mm - o.contact_along_spoke_mm;
+  }
+  return j;
 }
 }  // namespace
 
@@ -167,10 +186,23 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   for (const auto& id : unstable_ids) {
     const StairRun& r = need(id);
+    const nlohmann::json drift = drift_details(r.open);
     out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
                                        "climbing " + id + " is not stable: the spokes are too short and miss a step", false,
-                                       climb_decision(r.open), verdict_reason, paper_source::kSmoothness,
-                                       {{"drift_mm", r.open.drift_mm}}));
+                                       climb_decision(r.open), verdict_reason, paper_source::kSmoothness, drift));
+    // The paper's mechanism, "the contact point goes closer and closer to the spoke's end", as
+    // the step-to-step map states it: the contact's move along the spoke per step.
+    const double towards = drift.value("contact_towards_tip_per_step_mm", std::nan(""));
+    out.claims.push_back(bound_claim(
+        "climb.unstable." + id + ".contact_drift",
+        "the step-to-step map's drift on " + id + " fully opened, read on the wheel: the contact at the section moves "
+        "towards the spoke's tip from one step to the next (" + io::format_number(std::fabs(r.open.orbit.drift_mm), 4) +
+            " mm per step " + (r.open.orbit.drift_mm >= 0 ? "forward" : "back") + " along the treads)",
+        "the contact point goes closer and closer to the spoke's end, until the spoke misses a step",
+        Decision{"contact_towards_tip_per_step_mm", towards, Comparator::Above, 0, 0, "mm",
+                 "map fate " + r.open.orbit.fate + "; " + no_steady_state_reason(r.open) + r.open.reason},
+        "a drift towards the tip is the paper's mechanism; any positive move per step, nothing tuned",
+        paper_source::kSmoothness, drift));
   }
   for (const auto& id : shrink_ids) {
     const StairRun& r = need(id);

@@ -87,10 +87,53 @@ nlohmann::json climb_summary_json(const ClimbResult& c) {
     j["where_step"] = c.where_step;
   }
   j["drift_mm"] = c.drift_mm;
-  if (c.steady) {
-    j["steady_from_step"] = c.steady_from_step;
+  if (c.steady) j["steady_from_step"] = c.steady_from_step;
+  if (c.steady_phi_end_rad > 0) {  // the simulation itself repeated within the tolerance
     j["steady_residual_mm"] = c.steady_residual_mm;
     j["steady_phi_deg"] = {rad_to_deg(c.steady_phi_start_rad), rad_to_deg(c.steady_phi_end_rad)};
+  }
+  if (c.orbit.analysed) j["periodic_orbit"] = periodic_orbit_json(c);
+  if (!c.transient_jam.empty())
+    j["transient"] = {{"jam", c.transient_jam}, {"reason", c.transient_reason}, {"where_step", c.transient_where_step}};
+  if (c.status == "ok" && !c.steady) j["no_steady_state_reason"] = no_steady_state_reason(c);
+  return j;
+}
+
+nlohmann::json periodic_orbit_json(const ClimbResult& c) {
+  const ClimbOrbit& o = c.orbit;
+  const nlohmann::json null;
+  nlohmann::json j = {{"found", o.found},
+                      {"stable", o.has_fixed_point && o.stable},
+                      {"marginal", o.has_fixed_point && o.marginal},
+                      {"multiplier", o.has_fixed_point ? nlohmann::json(o.multiplier) : null},
+                      {"steps_to_settle", o.found ? nlohmann::json(o.steps_to_settle) : null},
+                      {"method", o.method},
+                      {"fate", o.fate},
+                      {"fast_drift", o.fast_drift},
+                      {"drift_per_step_mm", o.drift_mm},
+                      {"evaluations", o.evaluations},
+                      {"section", {{"wheel_angle_deg", rad_to_deg(o.theta_section_rad)},
+                                   {"step", o.section_step},
+                                   {"approach_state_mm", o.start_state_mm}}}};
+  if (o.has_fixed_point) {
+    nlohmann::json f = {{"state_mm", o.fixed_point_mm}};
+    if (!o.cycle.empty()) {
+      f["contact"] = o.contact.kind();
+      f["contact_from_nosing_mm"] = o.contact_from_nosing_mm;
+    }
+    j["fixed_point"] = f;
+  } else {
+    j["fixed_point"] = null;
+  }
+  if (std::isfinite(o.contact_along_spoke_mm) && std::isfinite(o.contact_along_spoke_next_mm))
+    j["contact_along_spoke_mm"] = {o.contact_along_spoke_mm, o.contact_along_spoke_next_mm};
+  if (o.scanned) {
+    j["fixed_points"] = nlohmann::json::array();
+    for (const auto& f : o.fixed_points)
+      j["fixed_points"].push_back({{"state_mm", f.state_mm},
+                                   {"multiplier", std::isfinite(f.multiplier) ? nlohmann::json(f.multiplier) : null},
+                                   {"stable", f.stable},
+                                   {"marginal", f.marginal}});
   }
   return j;
 }
@@ -114,11 +157,7 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
   if (climb.status != "ok" || !climb.steady) {
     // A climb that never settles has no steady cycle to measure: status "no_steady_state".
     j["status"] = climb.status != "ok" ? "cannot_climb" : "no_steady_state";
-    j["reason"] = climb.status != "ok"
-                      ? climb.reason
-                      : "no periodic climbing cycle within " + std::to_string(st.steps) +
-                            " steps: the hub's advance per 120 deg still differs from (L, H) by " +
-                            num(climb.drift_mm) + " mm at the last step";
+    j["reason"] = climb.status != "ok" ? climb.reason : no_steady_state_reason(climb);
     if (climb.status != "ok") j["where_x_mm"] = climb.where_x_mm;
     if (climb_out) *climb_out = std::move(climb);
     return j;

@@ -27,8 +27,9 @@
 ///   - Fate of s0: "settles" when it converges to a stable, non-marginal fixed point (steps to
 ///     settle within `settle_tol` from the multiplier: n = ceil(ln(tol / d) / ln|lambda|) after
 ///     the last computed iterate, at distance d); otherwise the state drifts by g each step:
-///     while the drift per step is larger than the scan spacing it is iterated exactly; then
-///     it is followed over the scanned states in the drift's direction: reaching an undefined
+///     a fast drift (|g| >= period / 16) is reported as such (`fast_drift`: the caller follows
+///     its few steps); a slower one is followed over the scanned states in the drift's
+///     direction (exactly while a step is longer than the scan spacing): reaching an undefined
 ///     state is "jams" (after an estimated number of steps, the sum of spacing / |g|), a full
 ///     period without a fixed point or a jam, or a fixed point that repels (|lambda| > 1 or
 ///     marginal) is "drifts".
@@ -87,6 +88,9 @@ struct OrbitSearch {
   double jam_state = 0;            ///< jams: the state whose step cannot be taken
   int evaluations = 0;
   bool scanned = false;
+  /// No fixed point was reached and |g(s0)| >= period / 16: the state crosses a whole period in
+  /// at most sixteen steps (fate Drifts); whether it jams on the way the caller follows.
+  bool fast_drift = false;
   std::vector<FixedPoint> fixed_points;  ///< every fixed point found, in increasing state
   std::string method;              ///< how the result was obtained, for reports
 };

@@ -21,6 +21,7 @@
 /// branch-and-bound, the rest bracketed and bisected (models/climb/events.hpp); the motion is
 /// never time-stepped. Output samples are taken from the exact piecewise motion afterwards.
 /// Lengths mm, angles rad, forces N, torques N mm.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,8 @@ struct ClimbOrbit {
   double theta_section_rad = 0;  ///< section angle (body-to-world rotation, mod the spoke pitch)
   double phi_section_rad = 0;    ///< wheel rotation of the approach's handover crossing
   int section_step = 0;          ///< step whose nosing the handover state is measured from
+  bool fast_drift = false;       ///< no orbit and a drift >= L / 16 per step: the climb is followed
+                                 ///< over the L / |drift| + 1 steps it takes to cross a tread
   double start_state_mm = 0;     ///< the approach's state at the handover
   double drift_mm = 0;           ///< P(s) - s there: the drift per step the map gives
   int evaluations = 0;           ///< steps of P computed
@@ -127,6 +130,11 @@ struct ClimbOrbit {
   std::vector<ClimbPhase> cycle;
   ContactInfo contact;           ///< the contact at the fixed point's section crossing
   double contact_from_nosing_mm = 0;  ///< that contact's distance along its stair part from the nosing
+  /// No orbit reached (not verdict_only): where the next spoke touches down along itself (arc
+  /// length from the spoke's root; its tip is L_Arc away) in the step from the approach's state
+  /// and in the step after it; NaN when that contact is not on a spoke's arc.
+  double contact_along_spoke_mm = std::numeric_limits<double>::quiet_NaN();
+  double contact_along_spoke_next_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ClimbResult {
@@ -166,6 +174,11 @@ struct ClimbResult {
   int slide_phases = 0, drop_phases = 0;
   /// until_steady: the periodic orbit, which decides the verdict.
   ClimbOrbit orbit;
+  /// until_steady with simulate_transient: a jam the simulation met after the orbit had decided
+  /// (beyond the steps a fast drift is followed): the trajectory ends there, the verdict is the
+  /// orbit's. Empty otherwise.
+  std::string transient_jam, transient_reason;
+  int transient_where_step = 0;
 
   /// "ok" (climbs and settles), "no_steady_state" (climbs but never settles) or
   /// "cannot_climb". With until_steady the orbit decides: ok when the approach settles on a

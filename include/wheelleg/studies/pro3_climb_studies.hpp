@@ -45,8 +45,13 @@ std::string climb_csv(const ClimbResult& climb, std::optional<double> wheelbase_
 /// Sweep CSV: wheelbase_mm, rmse_mm, pitch_rmse_deg, cost_mean_deviation_deg, cost_gap_deg.
 std::string sweep_csv(const WheelbaseStudy& study);
 
-/// Summary of a climb as JSON (status, reason, steady state, spoke-riser check).
+/// Summary of a climb as JSON (status, reason, steady state, spoke-riser check, and with the
+/// orbit analysed `periodic_orbit`, periodic_orbit_json).
 nlohmann::json climb_summary_json(const ClimbResult& climb);
+/// The climb's periodic orbit (docs/formats.md, `periodic_orbit`): found, stable, marginal,
+/// multiplier, fixed_point {state_mm, contact, contact_from_nosing_mm}, steps_to_settle,
+/// method, fate, drift_per_step_mm, evaluations, section, and fixed_points when scanned.
+nlohmann::json periodic_orbit_json(const ClimbResult& climb);
 
 /// "pro3_wheelbase": parameters {"tread_mm", "riser_mm", "extension_mm"?, "steps"?,
 /// "step_mm"?, "samples_per_cycle"?, "clearly_worse_ratio", "phase_series_points"?,
