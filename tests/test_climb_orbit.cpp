@@ -69,9 +69,10 @@ TEST(ClimbOrbit, OrbitVerdictAgreesWithTheSimulationWhereverItSettles) {
         return Outcome{o.verdict(), simulated(stairs[i].L, stairs[i].H, x, 60).verdict()};
       },
       2);
-  int settled = 0, mismatches = 0, agree = 0;
+  int settled = 0, mismatches = 0, agree = 0, orbit_ok_sim_jams = 0;
   for (std::size_t i = 0; i < out.size(); ++i) {
     agree += out[i].orbit == out[i].sim;
+    orbit_ok_sim_jams += out[i].orbit == "ok" && out[i].sim == "cannot_climb";
     if (out[i].sim != "ok") continue;
     ++settled;
     if (out[i].orbit != "ok") {
@@ -83,6 +84,25 @@ TEST(ClimbOrbit, OrbitVerdictAgreesWithTheSimulationWhereverItSettles) {
   EXPECT_GT(settled, kStairs / 5);  // the comparison is not empty
   RecordProperty("settled_in_the_simulation", settled);
   RecordProperty("same_verdict", agree);
+  RecordProperty("orbit_ok_where_the_simulation_jams", orbit_ok_sim_jams);
+  // The converse direction, where the map decides: a climb the orbit calls ok does not jam in
+  // the simulation's 60 steps (the map is checked against the climb before it decides).
+  EXPECT_LE(orbit_ok_sim_jams, kStairs / 100);
+}
+
+TEST(ClimbOrbit, MapThatDoesNotContinueTheClimbLeavesTheVerdictToTheSimulation) {
+  // 290 x 96 at its x*: the restart from rest at the section does not continue the simulated
+  // climb (the simulation's tip slides off the tread's end where the restart lets it down the
+  // riser): the orbit does not decide, and the verdict is the simulation's.
+  const double x = x_star(290, 96);
+  const ClimbResult c = climb_at(robot(), 290, 96, x);
+  ASSERT_TRUE(c.orbit.analysed);
+  EXPECT_FALSE(c.orbit.decides);
+  EXPECT_FALSE(c.orbit.not_deciding.empty());
+  EXPECT_EQ(c.verdict(), simulated(290, 96, x, kClimbStepCap).verdict());
+  EXPECT_EQ(climb_at(robot(), 290, 96, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict(), c.verdict());
+  // Where it decides, it says so.
+  EXPECT_TRUE(climb_at(robot(), 300, 160, 50).orbit.decides);
 }
 
 TEST(ClimbOrbit, FixedPointAndMultiplierAreThoseOfTheSimulatedCrossings) {

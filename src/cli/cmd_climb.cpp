@@ -52,7 +52,7 @@ void run_climb(const ClimbOptionsCli& o) {
   std::cout << c.verdict();
   if (c.status != "ok") std::cout << ": " << c.reason;
   else if (!c.steady) std::cout << ": " << no_steady_state_reason(c);
-  else if (c.orbit.analysed)
+  else if (c.orbit.analysed && c.orbit.decides)
     std::cout << ": periodic orbit " << io::format_number(c.orbit.fixed_point_mm, 4) << " mm from the nosing, multiplier "
               << io::format_number(c.orbit.multiplier, 4) << ", within " << io::format_number(kSteadyTolerance_mm)
               << " mm of it from step " << c.orbit.steps_to_settle;

@@ -28,7 +28,7 @@ std::string to_string(ContactModel m) { return m == ContactModel::Rigid ? "rigid
 
 std::string ClimbResult::verdict() const {
   if (status != "ok") return "cannot_climb";
-  if (orbit.analysed) return orbit.found ? "ok" : "no_steady_state";
+  if (orbit.analysed && orbit.decides) return orbit.found ? "ok" : "no_steady_state";
   return steady ? "ok" : "no_steady_state";
 }
 
@@ -948,15 +948,9 @@ struct Climber {
     PhasePose pe;
     pe.hub = {hub_x, rest_height(scene, hub_x, theta)};
     pe.theta_rad = theta, pe.cos_theta = std::cos(theta), pe.sin_theta = std::sin(theta), pe.ic = pe.hub;
-    if (std::getenv("WHEELLEG_DEBUG_ORBIT")) {
-      std::fprintf(stderr, "rest x %.9f theta %.9f y %.9f touching:", hub_x, theta, pe.hub.y);
-      for (const auto& q : touching(pe, pe)) std::fprintf(stderr, " %s(gap %.3g)", scene.kind(q).c_str(), scene.gap(wp(pe), q));
-      std::fprintf(stderr, "\n");
-    }
     if (friction) {
       std::string why;
       const auto nx = choose(pe, pe, 0.0, {}, std::nullopt, [](const ClimbPhase&) { return false; }, why);
-      if (std::getenv("WHEELLEG_DEBUG_ORBIT") && nx) std::fprintf(stderr, "  chose %s %s\n", to_string(nx->motion).c_str(), nx->contact.kind().c_str());
       if (!nx) {
         stop("wedged", "no admissible motion from rest: " + why, pe.hub, clamped_int(std::floor(hub_x / st.tread_mm)) + 1);
         return false;
@@ -1246,14 +1240,6 @@ struct ReturnMap {
     Climber::RunStop stop;
     stop.phi_stop = periods * pitch;
     c.run_from(ph, stop);
-    if (std::getenv("WHEELLEG_DEBUG_ORBIT")) {
-      std::fprintf(stderr, " restart s=%.9f status %s (%s)\n", s, run.status.c_str(), run.reason.c_str());
-      for (const auto& q : run.phases) {
-        const PhasePose e = pose_at(q, q.motion == MotionKind::Drop ? q.drop_mm : q.phi_end_rad - q.phi_start_rad);
-        std::fprintf(stderr, "   %8.4f..%8.4f %s %s hub1 (%.4f, %.4f) %s\n", rad_to_deg(q.phi_start_rad), rad_to_deg(q.phi_end_rad),
-                     to_string(q.motion).c_str(), q.contact.kind().c_str(), e.hub.x, e.hub.y, q.ended_by.c_str());
-      }
-    }
     if (run.status != "ok" || !stop.stopped_at_phi) return std::nullopt;
     return run.hub_at(stop.phi_stop);
   }
@@ -1358,6 +1344,19 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
   }
   if (r.found) {
     o.steps_to_settle = sec.step + r.steps;
+    ClimbResult one;
+    o.fixed_point_sticks = P.run(r.orbit.state, one) && !one.phases.empty() && sticking_single(one.phases.back());
+    if (o.fixed_point_sticks) {
+      // Where the orbit's contact lies on its stair part at the section: strictly inside it, or
+      // the orbit rests on a corner (a tip at a tread's end), decided at round-off by the rest pose.
+      const ClimbPhase& c0 = one.phases.front();
+      const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
+      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * st.riser_mm;
+      const double along = c0.contact.stair_part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
+      const double extent = c0.contact.stair_part == StairPart::Riser ? st.riser_mm : L;
+      if (c0.contact.stair_part == StairPart::Tread || c0.contact.stair_part == StairPart::Riser)
+        o.fixed_point_on_corner = !(along > 1e-6 && along < extent - 1e-6);
+    }
     ClimbResult cyc;
     if (!opt.verdict_only && P.run(r.orbit.state, cyc, 2)) {
       o.cycle = cyc.phases;
@@ -1392,6 +1391,57 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
                             : "the step-to-step map drifts " + fmt(std::fabs(r.drift)) + " mm per step " +
                                   (r.drift > 0 ? "forward" : "back") + " along the treads into a jam " +
                                   (r.steps_exact ? "" : "about ") + std::to_string(ahead) + " steps later: " + jam.reason;
+  }
+}
+
+// The map restarts the wheel at rest on the section: it describes the climb only where that
+// restart continues the simulated climb. Checked where the climb crosses the section after the
+// approach: the climb simulated one pitch further must land where P(s0) = s0 + g(s0) says
+// (1e-6 mm), and the orbit's own crossing must again be a sticking single contact (else the next
+// restart from rest is not the climb's next step). Otherwise the simulation decides.
+constexpr int kMapCheckPitches = 3;
+void check_map_continues_climb(ClimbResult& res, Climber& climber, const ClimbOptions& opt, double pitch, bool sim_ok,
+                               const std::function<std::optional<double>(double)>& map) {
+  ClimbOrbit& o = res.orbit;
+  if (!o.decides || res.phases.empty()) return;
+  const double L = res.stair.tread_mm;
+  double map_k = o.start_state_mm + o.drift_mm;
+  for (int k = 1; k <= kMapCheckPitches; ++k) {
+    const double phi_k = o.phi_section_rad + k * pitch;
+    for (int i = 0; i < 8 && !opt.simulate_transient && res.status == "ok" && climber.pending.ok &&
+                    res.phases.back().phi_end_rad < phi_k;
+         ++i) {
+      Climber::RunStop more;
+      more.x_stop = res.phases.back().hub_start.x + L;
+      climber.resume(more);
+    }
+    if (res.phases.back().phi_end_rad < phi_k) {
+      if (sim_ok && res.status != "ok" && res.orbit.fate != "jams") {
+        o.decides = false;
+        o.not_deciding = "the simulated climb jams " + std::to_string(k) + " pitches after the section, where the map goes on";
+        return;
+      }
+      break;
+    }
+    const double sim_k = res.hub_at(phi_k).x - (o.section_step - 1 + k) * L;
+    if (!(std::fabs(sim_k - map_k) <= 1e-6)) {
+      o.decides = false;
+      o.not_deciding = "the restart from rest does not continue the simulated climb (" + std::to_string(k) +
+                       " pitches after the section: " + fmt(sim_k) + " mm simulated, " + fmt(map_k) + " mm from the map)";
+      return;
+    }
+    if (k == kMapCheckPitches) break;
+    const auto next = map(map_k);
+    if (!next) break;
+    map_k = *next;
+  }
+  if (o.found && !o.fixed_point_sticks) {
+    o.decides = false;
+    o.not_deciding = "the orbit does not cross the section in a sticking single contact";
+  } else if (o.found && o.fixed_point_on_corner) {
+    o.decides = false;
+    o.not_deciding = "the orbit's contact at the section lies on a corner of the stair (a tip at a tread's end), "
+                     "where the rest pose and the continued motion part at round-off";
   }
 }
 
@@ -1438,22 +1488,36 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
 
   // The periodic orbit decides the verdict (until_steady, docs/paper-notes.md §18).
   if (by_orbit) {
+    const bool sim_ok = res.status == "ok";
     analyse_orbit(res, wheel, opt, st, scene, x_handover, !opt.verdict_only && opt.simulate_transient);
     ClimbOrbit& o = res.orbit;
     if (o.analysed) {
-      // A fast drift crosses a tread in L / |drift| steps: those steps of the climb itself say
-      // whether it jams on the way (cannot_climb) or goes on drifting (no_steady_state).
-      const double x_section = res.hub_at(o.phi_section_rad).x;
-      const double horizon_x =
-          o.fast_drift ? x_section + (std::ceil(L / std::max(std::fabs(o.drift_mm), 1e-9)) + 1) * L : x_section;
+      const Section sec = choose_section(res, pitch, x_handover);
+      const ReturnMap P{wheel, opt, st, scene, sec, pitch};
+      check_map_continues_climb(res, climber, opt, pitch, sim_ok, [&](double s) -> std::optional<double> {
+        const orbit::MapValue v = P(s);
+        return v.defined ? std::optional<double>(v.next) : std::nullopt;
+      });
+    }
+    if (o.analysed && !o.decides) o.cycle.clear();  // not the climb's steady cycle
+    if (o.analysed && !o.decides && !opt.simulate_transient && res.status == "ok") {
+      // The map does not describe this climb: the simulation decides, run on until it repeats.
+      Climber::RunStop more;
+      more.steady = true;
+      more.x_steady_min = x_handover;
+      climber.resume(more);
+    }
+    if (o.analysed && o.decides) {
+      // No orbit the approach reaches: whether the drifting climb jams on the way up
+      // (cannot_climb) or reaches the landing drifting (no_steady_state) the climb itself says,
+      // simulated on to the landing (fast drifts; a slow one was followed over the map's scan).
       if (o.fast_drift && !opt.simulate_transient && res.status == "ok") {
         Climber::RunStop more;
-        more.x_stop = horizon_x;
         climber.resume(more);
       }
-      // A jam the simulation meets later than that is the transient's, not the verdict's: the
-      // verdict is the same whatever is simulated after the handover.
-      if (res.status != "ok" && res.where_x_mm > horizon_x + 1e-9) {
+      // A settling orbit decides; a jam the output simulation meets later (after the checked
+      // pitches) is the transient's and is reported as such.
+      if (o.found && res.status != "ok" && res.where_x_mm > res.hub_at(o.phi_section_rad).x + kMapCheckPitches * L) {
         res.transient_jam = res.jam, res.transient_reason = res.reason, res.transient_where_step = res.where_step;
         res.status = "ok", res.jam.clear(), res.reason.clear(), res.where_step = 0, res.where_x_mm = 0;
       }
@@ -1488,7 +1552,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     res.steady_residual_mm = sst.residual_mm;
     res.steady_from_step = sst.from_step;
   }
-  if (res.orbit.analysed) {
+  if (res.orbit.analysed && res.orbit.decides) {
     res.steady = res.status == "ok" && res.orbit.found;
     res.drift_mm = std::fabs(res.orbit.drift_mm);
     if (res.steady) res.steady_from_step = res.orbit.steps_to_settle;
@@ -1520,7 +1584,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
 std::string no_steady_state_reason(const ClimbResult& c) {
   if (c.status != "ok" || c.steady) return "";
   const ClimbOrbit& o = c.orbit;
-  if (!o.analysed)
+  if (!o.analysed || !o.decides)
     return "no periodic cycle within " + std::to_string(c.stair.steps) + " steps; drift " + fmt(c.drift_mm) +
            " mm per step at the end";
   const std::string drift = "the step-to-step map drifts " + fmt(std::fabs(o.drift_mm)) + " mm per step " +

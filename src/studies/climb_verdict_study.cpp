@@ -52,7 +52,7 @@ Decision climb_decision(const ClimbResult& c) {
            " (hub x " + io::format_number(c.where_x_mm, 5) + " mm, jam " + c.jam + "): " + c.reason;
   else if (!c.steady)
     note = "no steady state: " + no_steady_state_reason(c);
-  else if (c.orbit.analysed)
+  else if (c.orbit.analysed && c.orbit.decides)
     note = "periodic orbit " + io::format_number(c.orbit.fixed_point_mm, 4) + " mm from the nosing, multiplier " +
            io::format_number(c.orbit.multiplier, 4) + ", within " + io::format_number(kSteadyTolerance_mm) +
            " mm of it from step " + std::to_string(c.orbit.steps_to_settle);

@@ -108,6 +108,7 @@ nlohmann::json periodic_orbit_json(const ClimbResult& c) {
                       {"multiplier", o.has_fixed_point ? nlohmann::json(o.multiplier) : null},
                       {"steps_to_settle", o.found ? nlohmann::json(o.steps_to_settle) : null},
                       {"method", o.method},
+                      {"decides", o.decides},
                       {"fate", o.fate},
                       {"fast_drift", o.fast_drift},
                       {"drift_per_step_mm", o.drift_mm},
@@ -115,6 +116,7 @@ nlohmann::json periodic_orbit_json(const ClimbResult& c) {
                       {"section", {{"wheel_angle_deg", rad_to_deg(o.theta_section_rad)},
                                    {"step", o.section_step},
                                    {"approach_state_mm", o.start_state_mm}}}};
+  if (!o.decides) j["not_deciding"] = o.not_deciding;
   if (o.has_fixed_point) {
     nlohmann::json f = {{"state_mm", o.fixed_point_mm}};
     if (!o.cycle.empty()) {

@@ -119,6 +119,13 @@ struct ClimbOrbit {
   double theta_section_rad = 0;  ///< section angle (body-to-world rotation, mod the spoke pitch)
   double phi_section_rad = 0;    ///< wheel rotation of the approach's handover crossing
   int section_step = 0;          ///< step whose nosing the handover state is measured from
+  /// The map describes this climb and decides its verdict: the restart from rest continues the
+  /// simulated climb one pitch past the section, and the orbit crosses the section in a sticking
+  /// single contact. When false the simulation decides (`not_deciding` says why).
+  bool decides = true;
+  std::string not_deciding;
+  bool fixed_point_sticks = false;  ///< found: the orbit's crossing one pitch on is a pivot or a roll
+  bool fixed_point_on_corner = false;  ///< found: the orbit's contact at the section is at a tread's or riser's end
   bool fast_drift = false;       ///< no orbit and a drift >= L / 16 per step: the climb is followed
                                  ///< over the L / |drift| + 1 steps it takes to cross a tread
   double start_state_mm = 0;     ///< the approach's state at the handover
