@@ -8,9 +8,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <cstdio>
 #include <cstdlib>
 
@@ -714,8 +716,16 @@ struct Climber {
     double x_stop = kInf;
     bool steady = false;
     double x_steady_min = 0;      ///< steady stops only once the hub is past this
+    /// Contact changes allowed, in steps of the per-step allowance: the stair's steps + 2 when
+    /// < 0; a restart of the return map runs a few pitches and gets that many + 2.
+    int guard_steps = -1;
     bool stopped_at_phi = false;  ///< out: the run reached phi_stop
   };
+  /// Contact changes in a row at one pose (the wheel neither turns nor drops) after which a
+  /// restart of the return map (guard_steps >= 0) is a loop: the few contacts touching there hand over to each other for ever (the
+  /// transitions from one pose are a function of the contact in force). The same
+  /// "too many contact changes" stop as the run's guard, reached without its 400 per step.
+  static constexpr int kStillChangesLoop = 64;
 
   void run(RunStop& stop_at) { run_from(approach_start(), stop_at); }
 
@@ -746,8 +756,10 @@ struct Climber {
     const double phi_cap = 2 * kPi * (st.steps + 3) + 2 * kPi * path_mm / rmax;
     double next_steady_check = 2 * pitch;
     auto hub_now = [&](double phi) { return res.hub_at(phi); };
+    const int guard_max = (friction ? 400 : 200) * (stop_at.guard_steps >= 0 ? stop_at.guard_steps : st.steps + 2);
+    int still = 0;  // contact changes in a row without any motion
     for (int guard = 0;; ++guard) {
-      if (guard > (friction ? 400 : 200) * (st.steps + 2)) {
+      if (guard > guard_max || (stop_at.guard_steps >= 0 && still > kStillChangesLoop)) {
         stop("no_progress", "no progress: too many contact changes", ph.hub_start, ph.contact.step);
         break;
       }
@@ -811,6 +823,7 @@ struct Climber {
         ph.phi_end_rad = ph.phi_start_rad + end.d;
       }
       res.phases.push_back(ph);
+      still = end.d == 0 ? still + 1 : 0;
       const PhasePose pe = pose_at(ph, end.d);
       if (pe.hub.x >= x_finish) break;
       if (pe.hub.x >= stop_at.x_stop) {
@@ -1055,17 +1068,26 @@ struct Climber {
 
 }  // namespace
 
+namespace {
+// The features' geometry at a pose into `w` (its arcs and links resized; owners untouched).
+void place_features(const WheelFeatures& f, Vec2 hub, double theta, WorldWheel& w) {
+  const double c = std::cos(theta), sn = std::sin(theta);
+  w.arcs.resize(f.arcs.size());
+  w.links.resize(f.links.size());
+  for (std::size_t i = 0; i < f.arcs.size(); ++i) {
+    planar::Arc& a = w.arcs[i];
+    a = f.arcs[i];
+    a.centre = hub + planar::rotate_cs(f.arcs[i].centre, c, sn);
+    a.start_rad = f.arcs[i].start_rad + theta;
+  }
+  for (std::size_t i = 0; i < f.links.size(); ++i)
+    w.links[i] = {hub + planar::rotate_cs(f.links[i].a, c, sn), hub + planar::rotate_cs(f.links[i].b, c, sn)};
+}
+}  // namespace
+
 WorldWheel wheel_in_world(const WheelFeatures& f, Vec2 hub, double theta) {
   WorldWheel w;
-  w.arcs.reserve(f.arcs.size());
-  w.links.reserve(f.links.size());
-  for (const auto& arc : f.arcs) {
-    planar::Arc a = arc;
-    a.centre = hub + planar::rotate(arc.centre, theta);
-    a.start_rad = arc.start_rad + theta;
-    w.arcs.push_back(a);
-  }
-  for (const auto& l : f.links) w.links.push_back({hub + planar::rotate(l.a, theta), hub + planar::rotate(l.b, theta)});
+  place_features(f, hub, theta, w);
   w.arc_owner = f.arc_owner;
   w.link_owner = f.link_owner;
   return w;
@@ -1131,9 +1153,12 @@ RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const st
   RiserClearance c;
   const double L = st.tread_mm;
   std::size_t pi_c = 0;
+  WorldWheel ww;
+  ww.arc_owner = scene.wheel.arc_owner;
+  ww.link_owner = scene.wheel.link_owner;
   for (const auto& s : samples) {
     while (pi_c + 1 < phases.size() && phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
-    const WorldWheel ww = wheel_in_world(scene.wheel, s.hub, s.theta_rad);
+    place_features(scene.wheel, s.hub, s.theta_rad, ww);
     // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
     const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
     const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
@@ -1153,9 +1178,23 @@ RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const st
           }
         return false;
       };
+      // A feature whose bounding box misses the band, or lies farther from the riser than the
+      // best gap so far (1e-9 mm of round-off margin), cannot change the result: skipped.
+      auto can_matter = [&](double x_max, double y_lo, double y_hi) {
+        return y_hi >= y0 - 1e-9 && y_lo <= y1 + 1e-9 && !(xr - x_max >= c.best_mm + 1e-9);
+      };
+      auto bounds_match = [&](const auto& feature) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(feature)>, planar::Arc>)
+          return can_matter(feature.centre.x + feature.radius_mm, feature.centre.y - feature.radius_mm,
+                            feature.centre.y + feature.radius_mm);
+        else
+          return can_matter(std::max(feature.a.x, feature.b.x), std::min(feature.a.y, feature.b.y),
+                            std::max(feature.a.y, feature.b.y));
+      };
       auto take = [&](const auto& feature, const FeatureOwner& owner) {
         double mx = 0;
-        if (!resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 && xr - mx < c.best_mm) {
+        if (bounds_match(feature) && !resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 &&
+            xr - mx < c.best_mm) {
           c.best_mm = xr - mx;
           c.step = q.step;
         }
@@ -1232,16 +1271,34 @@ struct ReturnMap {
   const Section& sec;
   double pitch;
 
+  // Every one-pitch run, by state: a run from rest is a function of s, so the orbit search,
+  // the validity check and the reports share them (the same runs, computed once).
+  struct Run {
+    ClimbResult result;
+    std::optional<Vec2> hub;
+  };
+  mutable std::map<double, Run> runs;
+
   // Runs `periods` spoke pitches from rest at s into `run`; the hub at the end, or nullopt.
   std::optional<Vec2> run(double s, ClimbResult& run, double periods = 1) const {
+    if (periods == 1) {
+      if (const auto it = runs.find(s); it != runs.end()) {
+        run = it->second.result;
+        return it->second.hub;
+      }
+    }
     Climber c(wheel, opt, st, scene, run);
     ClimbPhase ph;
-    if (!c.start_at_rest(s + (sec.step - 1) * st.tread_mm, sec.theta, ph)) return std::nullopt;
-    Climber::RunStop stop;
-    stop.phi_stop = periods * pitch;
-    c.run_from(ph, stop);
-    if (run.status != "ok" || !stop.stopped_at_phi) return std::nullopt;
-    return run.hub_at(stop.phi_stop);
+    std::optional<Vec2> hub;
+    if (c.start_at_rest(s + (sec.step - 1) * st.tread_mm, sec.theta, ph)) {
+      Climber::RunStop stop;
+      stop.phi_stop = periods * pitch;
+      stop.guard_steps = static_cast<int>(std::ceil(periods)) + 2;
+      c.run_from(ph, stop);
+      if (run.status == "ok" && stop.stopped_at_phi) hub = run.hub_at(stop.phi_stop);
+    }
+    if (periods == 1) runs.emplace(s, Run{run, hub});
+    return hub;
   }
   orbit::MapValue operator()(double s) const {
     ClimbResult r;
@@ -1307,10 +1364,10 @@ OrbitFixedPoint fixed_point_of(const orbit::FixedPoint& f) {
 
 // The orbit decides (ClimbOptions::until_steady): the section, the map's fixed points and the
 // fate of the approach's state; the orbit's cycle; a jam the drift leads to (res.status).
-void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions& opt, const StairProfile& st,
-                   const Scene& scene, double x_handover, bool scan) {
-  const double pitch = wheel.spoke_pitch_rad(), L = st.tread_mm;
-  const Section sec = choose_section(res, pitch, x_handover);
+void analyse_orbit(ClimbResult& res, const ReturnMap& P, bool scan) {
+  const ClimbOptions& opt = P.opt;
+  const Section& sec = P.sec;
+  const double pitch = P.pitch, L = P.st.tread_mm;
   if (!sec.ok) return;
   ClimbOrbit& o = res.orbit;
   o.analysed = true;
@@ -1318,7 +1375,6 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
   o.phi_section_rad = sec.phi;
   o.section_step = sec.step;
   o.start_state_mm = sec.state;
-  const ReturnMap P{wheel, opt, st, scene, sec, pitch};
   orbit::OrbitOptions oo;
   oo.period = L;
   oo.settle_tol = opt.steady_tol_mm;
@@ -1351,21 +1407,11 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
       // the orbit rests on a corner (a tip at a tread's end), decided at round-off by the rest pose.
       const ClimbPhase& c0 = one.phases.front();
       const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
-      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * st.riser_mm;
+      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * P.st.riser_mm;
       const double along = c0.contact.stair_part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
-      const double extent = c0.contact.stair_part == StairPart::Riser ? st.riser_mm : L;
+      const double extent = c0.contact.stair_part == StairPart::Riser ? P.st.riser_mm : L;
       if (c0.contact.stair_part == StairPart::Tread || c0.contact.stair_part == StairPart::Riser)
         o.fixed_point_on_corner = !(along > 1e-6 && along < extent - 1e-6);
-    }
-    ClimbResult cyc;
-    if (!opt.verdict_only && P.run(r.orbit.state, cyc, 2)) {
-      o.cycle = cyc.phases;
-      o.contact = cyc.phases.front().contact;
-      const ClimbPhase& c0 = cyc.phases.front();
-      const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
-      const StairPart part = c0.contact.stair_part;
-      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * st.riser_mm;
-      o.contact_from_nosing_mm = part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
     }
   }
   // Where the next spoke touches down along itself, in the step from the approach's state and in
@@ -1374,9 +1420,9 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
   if (!opt.verdict_only && !r.found) {
     ClimbResult r0, r1;
     if (P.run(sec.state, r0) && !r0.phases.empty()) {
-      o.contact_along_spoke_mm = touchdown_along_spoke(scene, r0.phases);
+      o.contact_along_spoke_mm = touchdown_along_spoke(P.scene, r0.phases);
       if (P.run(sec.state + r.drift, r1) && !r1.phases.empty())
-        o.contact_along_spoke_next_mm = touchdown_along_spoke(scene, r1.phases);
+        o.contact_along_spoke_next_mm = touchdown_along_spoke(P.scene, r1.phases);
     }
   }
   if (r.fate == orbit::Fate::Jams && res.status == "ok") {
@@ -1392,6 +1438,21 @@ void analyse_orbit(ClimbResult& res, const Pro3Wheel& wheel, const ClimbOptions&
                                   (r.drift > 0 ? "forward" : "back") + " along the treads into a jam " +
                                   (r.steps_exact ? "" : "about ") + std::to_string(ahead) + " steps later: " + jam.reason;
   }
+}
+
+// The orbit's cycle (two spoke pitches from the fixed point, on the section's step) and its
+// contact at the section, once the orbit decides.
+void orbit_cycle(ClimbResult& res, const ReturnMap& P) {
+  ClimbOrbit& o = res.orbit;
+  ClimbResult cyc;
+  if (!P.run(o.fixed_point_mm, cyc, 2)) return;
+  o.cycle = cyc.phases;
+  o.contact = cyc.phases.front().contact;
+  const ClimbPhase& c0 = cyc.phases.front();
+  const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
+  const StairPart part = c0.contact.stair_part;
+  const double nosing_x = (c0.contact.step - 1) * P.st.tread_mm, nosing_y = c0.contact.step * P.st.riser_mm;
+  o.contact_from_nosing_mm = part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
 }
 
 // The map restarts the wheel at rest on the section: it describes the climb only where that
@@ -1433,7 +1494,7 @@ void check_map_continues_climb(ClimbResult& res, Climber& climber, const ClimbOp
     if (k == kMapCheckPitches) break;
     const auto next = map(map_k);
     if (!next) break;
-    map_k = *next;
+    map_k += *next - map_k;  // s + g(s), as the orbit search iterates: the same (cached) restarts
   }
   if (o.found && !o.fixed_point_sticks) {
     o.decides = false;
@@ -1489,17 +1550,18 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   // The periodic orbit decides the verdict (until_steady, docs/paper-notes.md §18).
   if (by_orbit) {
     const bool sim_ok = res.status == "ok";
-    analyse_orbit(res, wheel, opt, st, scene, x_handover, !opt.verdict_only && opt.simulate_transient);
+    const Section sec = choose_section(res, pitch, x_handover);
+    const ReturnMap P{wheel, opt, st, scene, sec, pitch, {}};
+    analyse_orbit(res, P, !opt.verdict_only && opt.simulate_transient);
     ClimbOrbit& o = res.orbit;
     if (o.analysed) {
-      const Section sec = choose_section(res, pitch, x_handover);
-      const ReturnMap P{wheel, opt, st, scene, sec, pitch};
       check_map_continues_climb(res, climber, opt, pitch, sim_ok, [&](double s) -> std::optional<double> {
         const orbit::MapValue v = P(s);
         return v.defined ? std::optional<double>(v.next) : std::nullopt;
       });
     }
-    if (o.analysed && !o.decides) o.cycle.clear();  // not the climb's steady cycle
+    // The steady cycle is the orbit's only where the orbit decides.
+    if (o.analysed && o.decides && o.found && !opt.verdict_only) orbit_cycle(res, P);
     if (o.analysed && !o.decides && !opt.simulate_transient && res.status == "ok") {
       // The map does not describe this climb: the simulation decides, run on until it repeats.
       Climber::RunStop more;
