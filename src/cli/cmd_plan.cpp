@@ -41,8 +41,10 @@ void run_plan(const PlanOptions& o) {
                       {"wheelbase_for_pitch_mm", robot.specs.hip_to_hip_mm}};
   j["extensions"] = nlohmann::json::array();
   std::optional<double> t_aim_x;
+  ExtensionClimbMemo memo;  // the clearance and pitch multistarts share their climbs
   for (RodObjective ob : {RodObjective::TAim, RodObjective::Clearance, RodObjective::Pitch}) {
-    const ExtensionChoice ch = choose_extension(robot, o.tread_mm, o.riser_mm, ob, model, o.friction);
+    const ExtensionChoice ch =
+        choose_extension(robot, o.tread_mm, o.riser_mm, ob, model, o.friction, 0, ClimbDetail::Full, &memo);
     if (ob == RodObjective::TAim) t_aim_x = ch.extension_mm;
     j["extensions"].push_back(extension_choice_json(ch));
   }

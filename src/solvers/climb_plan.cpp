@@ -102,17 +102,43 @@ struct Objective {
   RodObjective objective;
   ContactModel model;
   std::optional<double> mu;
+  ExtensionClimbMemo* memo;
   int evaluations = 0;
+  ExtensionClimbMemo::Values climb_values(double x) const {
+    if (memo)
+      if (const auto it = memo->by_extension_mm.find(x); it != memo->by_extension_mm.end()) return it->second;
+    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::Steady);
+    ExtensionClimbMemo::Values v;
+    v.ok = c.verdict() == "ok";
+    v.clearance_mm = c.riser_clearance_mm;
+    // The pitch only where it is wanted, or for a memo's other objective (one pitch evaluation).
+    if (v.ok && (memo || objective == RodObjective::Pitch)) {
+      const PitchMetrics p = pitch_metrics(c, W);
+      v.pitch_available = p.available;
+      v.pitch_rmse_deg = p.pitch_rmse_deg;
+    }
+    if (memo) memo->by_extension_mm.emplace(x, v);
+    return v;
+  }
   // Minimised: -clearance or pitch RMSE; a stair that does not climb scores kPenalty.
   double value(double x) {
     ++evaluations;
-    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::Steady);
-    if (c.verdict() != "ok") return kPenalty;
-    if (objective == RodObjective::Clearance) return -c.riser_clearance_mm;
-    const PitchMetrics p = pitch_metrics(c, W);
-    return p.available ? p.pitch_rmse_deg : kPenalty;
+    const ExtensionClimbMemo::Values v = climb_values(x);
+    if (!v.ok) return kPenalty;
+    if (objective == RodObjective::Clearance) return -v.clearance_mm;
+    return v.pitch_available ? v.pitch_rmse_deg : kPenalty;
   }
 };
+void bind_memo(ExtensionClimbMemo& m, const Robot& robot, double tread, double riser, double W, ContactModel model,
+               std::optional<double> mu) {
+  if (m.robot == nullptr) {
+    m.robot = &robot, m.tread_mm = tread, m.riser_mm = riser, m.wheelbase_mm = W, m.model = model, m.mu = mu;
+    return;
+  }
+  if (m.robot != &robot || m.tread_mm != tread || m.riser_mm != riser || m.wheelbase_mm != W || m.model != model ||
+      m.mu != mu)
+    throw std::invalid_argument("choose_extension: the climb memo belongs to another robot, stair, model or wheelbase");
+}
 double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
   return static_cast<Objective*>(data)->value(x[0]);
 }
@@ -121,7 +147,8 @@ double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void*
 // Section "Wheel Module Control": x with T(x) = T_Aim is the paper's optimal length; the
 // clearance and pitch objectives go beyond the paper (docs/paper-notes.md §15).
 ExtensionChoice choose_extension(const Robot& robot, double tread, double riser, RodObjective objective,
-                                 ContactModel model, std::optional<double> mu, double wheelbase_mm, ClimbDetail detail) {
+                                 ContactModel model, std::optional<double> mu, double wheelbase_mm, ClimbDetail detail,
+                                 ExtensionClimbMemo* memo) {
   if (!(tread > 0) || !(riser > 0) || !std::isfinite(tread) || !std::isfinite(riser))
     throw std::invalid_argument("choose_extension: stair sizes must be finite and positive");
   const double W = wheelbase_mm > 0 ? wheelbase_mm : robot.specs.hip_to_hip_mm;
@@ -136,7 +163,8 @@ ExtensionChoice choose_extension(const Robot& robot, double tread, double riser,
     ch.objective_value = r.residual_mm;
     ch.solver = {r.solver.algorithm, r.solver.iterations, r.solver.termination, r.solver.converged};
   } else {
-    Objective obj{&robot, tread, riser, W, objective, model, mu};
+    if (memo) bind_memo(*memo, robot, tread, riser, W, model, mu);
+    Objective obj{&robot, tread, riser, W, objective, model, mu, memo};
     const double lo = stroke.lo_mm, hi = stroke.hi_mm, width = hi - lo;
     double best_f = std::numeric_limits<double>::infinity(), best_x = hi;
     int best_code = 0;

@@ -14,6 +14,7 @@
 /// from kPlanStarts evenly spaced seeds (multistart); an extension that does not climb scores
 /// a penalty. Every solve reports algorithm, evaluations and status. Lengths mm, angles deg
 /// only in *_deg fields.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -90,12 +91,32 @@ struct ExtensionChoice {
   SolverReport solver;
 };
 
+/// The objective values of the climbs of one stair by extension (ClimbDetail::Steady), shared by
+/// the clearance and pitch objectives of one plan: their multistarts evaluate the same seeds and
+/// initial steps, and a climb is a function of the extension, so each is computed once. Valid
+/// for one robot, stair, contact model, friction and wheelbase: choose_extension throws
+/// std::invalid_argument when a memo filled for other ones is passed.
+struct ExtensionClimbMemo {
+  struct Values {
+    bool ok = false;               ///< verdict "ok"
+    double clearance_mm = 0;
+    bool pitch_available = false;
+    double pitch_rmse_deg = 0;
+  };
+  std::map<double, Values> by_extension_mm;
+  const Robot* robot = nullptr;
+  double tread_mm = 0, riser_mm = 0, wheelbase_mm = 0;
+  ContactModel model = ContactModel::Friction;
+  std::optional<double> mu;
+};
+
 /// Chooses the extension for `objective` and climbs there. `wheelbase_mm` <= 0 uses the
 /// robot's hip_to_hip_mm.
-/// The clearance and pitch objectives climb at ClimbDetail::Steady; the climb reported at the
-/// chosen extension at `detail`.
+/// The clearance and pitch objectives climb at ClimbDetail::Steady (through `memo` when given);
+/// the climb reported at the chosen extension at `detail`.
 ExtensionChoice choose_extension(const Robot& robot, double tread_mm, double riser_mm, RodObjective objective,
                                  ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
-                                 double wheelbase_mm = 0, ClimbDetail detail = ClimbDetail::Full);
+                                 double wheelbase_mm = 0, ClimbDetail detail = ClimbDetail::Full,
+                                 ExtensionClimbMemo* memo = nullptr);
 
 }  // namespace wheelleg
