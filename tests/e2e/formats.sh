@@ -53,7 +53,7 @@ check_json "max-load --json" $W max-load --json
 check_json "drive --json" $W drive --v 0.3 --omega 0.5 --json
 check_json "rod-length --json" $W rod-length --tread 300 --riser 160 --json
 check_json "rod-length --objective clearance --json" $W rod-length --tread 300 --riser 160 --objective clearance --json
-check_json "plan --json" $W plan --tread 300 --riser 120 --json  # (300 x 120: 1.7 s of CPU; 300 x 160 takes about 100 s since issue 21)
+check_json "plan --json" $W plan --tread 300 --riser 120 --json  # (300 x 120: 0.6 s of CPU; 300 x 160 2.5 s)
 check_json "wheelbase --json" $W wheelbase --tread 300 --riser 160 --json --csv sweep.csv
 check_csv "wheelbase --csv" sweep.csv
 check_json "climb --json" $W climb --tread 300 --riser 160 --wheelbase 510 --csv climb.csv --json
