@@ -510,6 +510,21 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   EXPECT_NE(clear.solver.algorithm.find("BOBYQA"), std::string::npos);
   // A stair no extension climbs says so.
   EXPECT_EQ(choose_extension(robot(), 340, 165, RodObjective::Clearance).status, "no_climbing_extension");
+  // plan's shared climbs (ExtensionClimbMemo) give both objectives exactly the choices made
+  // without them, and the memo serves its own stair only.
+  ExtensionClimbMemo memo;
+  for (const ExtensionChoice* alone : {&clear, &pitch}) {
+    const ExtensionChoice shared = choose_extension(robot(), 300, 120, alone->objective, ContactModel::Friction,
+                                                    std::nullopt, 0, ClimbDetail::Full, &memo);
+    EXPECT_EQ(shared.extension_mm, alone->extension_mm);
+    EXPECT_EQ(shared.objective_value, alone->objective_value);
+    EXPECT_EQ(shared.solver.evaluations, alone->solver.evaluations);
+    EXPECT_EQ(shared.climb.status, alone->climb.status);
+  }
+  EXPECT_FALSE(memo.by_extension_mm.empty());
+  EXPECT_THROW(choose_extension(robot(), 300, 121, RodObjective::Pitch, ContactModel::Friction, std::nullopt, 0,
+                                ClimbDetail::Full, &memo),
+               std::invalid_argument);
 }
 
 // Regression (sanitizer build, badinput `climb --tread=1e-320`): a tread so small that every
