@@ -8,12 +8,17 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "wheelleg/models/climb/events.hpp"
 #include "wheelleg/models/climb/steady.hpp"
+#include "wheelleg/models/periodic_orbit.hpp"
 #include "wheelleg/units.hpp"
 
 namespace wheelleg {
@@ -25,6 +30,7 @@ std::string to_string(ContactModel m) { return m == ContactModel::Rigid ? "rigid
 
 std::string ClimbResult::verdict() const {
   if (status != "ok") return "cannot_climb";
+  if (orbit.analysed && orbit.decides) return orbit.found ? "ok" : "no_steady_state";
   return steady ? "ok" : "no_steady_state";
 }
 
@@ -102,20 +108,109 @@ std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, con
   return out;
 }
 
+// Lowest point of a world arc (or link) over the face xa < X <= xb, +inf when none of it lies
+// there. The face's left end is the top of a riser: a point on that riser's face (X = xa within
+// the 1e-6 mm the contacts allow) touches the stair without entering it, so that edge counts
+// only where the feature goes on into the strip; the right end is the foot of the next riser,
+// where anything below the face is inside the stair. (`face_y`: points on the left edge at or
+// above it count too; the rest pose passes +inf, so a vertex balanced on a nosing corner is
+// let down the riser face: docs/paper-notes.md §19.)
+constexpr double kFaceTolMm = 1e-6;
+bool over_face(Vec2 q, double xa, double xb, double face_y) {
+  if (q.x > xb + 1e-12) return false;
+  return q.x > xa + kFaceTolMm || (q.x >= xa - kFaceTolMm && q.y >= face_y - kFaceTolMm);
+}
+double low_in_strip(const planar::Arc& a, double xa, double xb, double face_y) {
+  double low = kInf;
+  auto inside = [&](Vec2 q) { return over_face(q, xa, xb, face_y); };
+  auto consider = [&](double t) {
+    if (!a.contains_angle(t, 1e-12)) return;
+    const Vec2 q = a.point_at(t);
+    if (inside(q)) low = std::min(low, q.y);
+  };
+  consider(a.start_rad);
+  consider(a.start_rad + a.sweep_rad);
+  consider(-0.5 * kPi);
+  for (int edge = 0; edge < 2; ++edge) {
+    const double X = edge == 0 ? xa : xb;
+    const double c = (X - a.centre.x) / a.radius_mm;
+    if (std::fabs(c) > 1) continue;
+    for (const double t : {std::acos(c), -std::acos(c)}) {
+      if (!a.contains_angle(t, 1e-12)) continue;
+      const double y = a.centre.y + a.radius_mm * std::sin(t);
+      if (edge == 1) {
+        low = std::min(low, y);
+        continue;
+      }
+      // Into the strip from the left edge: X grows along the arc as -sin(t) per unit of angle.
+      const double d = 1e-7;
+      if ((a.contains_angle(t + d, 1e-12) && -std::sin(t) > 0) || (a.contains_angle(t - d, 1e-12) && std::sin(t) > 0))
+        low = std::min(low, y);
+    }
+  }
+  return low;
+}
+double low_in_strip(const planar::Segment& l, double xa, double xb, double face_y) {
+  double low = kInf;
+  for (const Vec2 q : {l.a, l.b})
+    if (over_face(q, xa, xb, face_y)) low = std::min(low, q.y);
+  const double dx = l.b.x - l.a.x;
+  if (dx != 0)
+    for (double X : {xa, xb}) {
+      const double t = (X - l.a.x) / dx;
+      if (t > 0 && t < 1) low = std::min(low, l.a.y + t * (l.b.y - l.a.y));
+    }
+  return low;
+}
+
+// The return map's rest pose: the lowest hub height at hub_x, angle theta, at which no part of
+// the wheel enters the stair. The stair's solid lies below its profile (downward closed), so
+// that height is the largest lift any horizontal face (approach, tread, landing) needs under
+// the wheel parts above it: max over faces of (face height - lowest wheel point over the face).
+double rest_height(const Scene& sc, double hub_x, double theta) {
+  const WheelFeatures& f = sc.wheel;
+  std::vector<planar::Arc> arcs;
+  std::vector<planar::Segment> links;
+  const WheelPose p{{hub_x, 0}, theta};
+  for (const auto& a : f.arcs) {
+    planar::Arc w = a;
+    w.centre = climb::to_world(p, a.centre);
+    w.start_rad = a.start_rad + theta;
+    arcs.push_back(w);
+  }
+  for (const auto& l : f.links) links.push_back({climb::to_world(p, l.a), climb::to_world(p, l.b)});
+  double y = -kInf;
+  for (const auto& q : sc.stair.segs) {
+    if (q.n.y < 0.5) continue;  // risers: lowering never enters them
+    const double xa = std::min(q.seg.a.x, q.seg.b.x), xb = std::max(q.seg.a.x, q.seg.b.x);
+    if (xb < hub_x - f.reach_mm - 1 || xa > hub_x + f.reach_mm + 1) continue;
+    const double face_y = q.seg.a.y;
+    double low = kInf;
+    for (const auto& a : arcs) low = std::min(low, low_in_strip(a, xa, xb, kInf));
+    for (const auto& l : links) low = std::min(low, low_in_strip(l, xa, xb, kInf));
+    for (const auto& v : f.vertices) {
+      const Vec2 w = climb::to_world(p, v.b);
+      if (over_face(w, xa, xb, kInf)) low = std::min(low, w.y);
+    }
+    if (low < kInf) y = std::max(y, face_y - low);
+  }
+  return y;
+}
+
 // The climb in progress.
 struct Climber {
   const Pro3Wheel& wheel;
   const ClimbOptions& opt;
   StairProfile st;
-  Scene scene;
+  const Scene& scene;
   EventSearch search;
   double pitch;  // wheel rotation per spoke: one step of a steady climb
   bool friction;
   ClimbResult& res;
   std::vector<ContactPair> current;  // pairs in force: 1 (pivot, roll, drop) or 2 (double slide)
 
-  Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, ClimbResult& r)
-      : wheel(w), opt(o), st(s), scene{wheel_features(w), build_stair(s)}, search(scene, o.closed_form_pivots),
+  Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, const Scene& sc, ClimbResult& r)
+      : wheel(w), opt(o), st(s), scene(sc), search(scene, o.closed_form_pivots),
         pitch(w.spoke_pitch_rad()), friction(o.contact == ContactModel::Friction), res(r) {}
 
   void stop(const std::string& jam, const std::string& why, Vec2 hub, int step) {
@@ -302,15 +397,36 @@ struct Climber {
   }
 
   // A double slide: sampled over d, every function that can end it is watched.
-  Ending slide_ending(ClimbPhase& ph) const {
+  // The pose of a double slide at d, and whether the two contact equations have a solution
+  // there (the same arithmetic as pose_at).
+  static bool slide_pose(const ClimbPhase& ph, double d, PhasePose& p) {
+    p.theta_rad = ph.theta_start_rad - d;
+    p.cos_theta = std::cos(p.theta_rad);
+    p.sin_theta = std::sin(p.theta_rad);
+    const bool solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, p.hub);
+    if (!solved) p.hub = ph.hub_start;
+    p.ic = p.hub;
+    return solved;
+  }
+
+  // A double slide: sampled every kSlideStepRad, every function that can end it is watched.
+  // The candidate new contacts are many and mostly far: a pair whose gap G > 0 cannot close
+  // before its material points have moved G, and they move at most |hub velocity| + reach per
+  // radian, so it is evaluated again only at the last sample before that can happen (with the
+  // largest hub speed seen so far, doubled, as the bound; a faster hub re-checks every pair).
+  // Every sample where a pair could have closed is evaluated, so the events are those of
+  // evaluating every pair at every sample.
+  Ending slide_ending(ClimbPhase& ph, double stop_d = kInf) const {
     Ending e;
     const ContactPair a = current[0], b = current[1];
-    const double limit = kPi;
+    const double limit = std::min(kPi, stop_d);
     const double sa0 = ph.slip_sign[0], sb0 = ph.slip_sign[1];
     // Candidate new contacts: every pair near the wheel, with its starting gap.
     struct Watch {
       ContactPair p;
       double shift;
+      double gap = 0;       // last evaluated gap + shift
+      double next_d = 0;    // next sample at which it must be evaluated
     };
     std::vector<Watch> watch;
     const PhasePose p0 = pose_at(ph, 0.0);
@@ -319,24 +435,24 @@ struct Climber {
       const double g = scene.gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
-    // One evaluation of everything at d: returns false where the hub has no solution.
+    const double reach = 2.0 * scene.wheel.reach_mm + 1.0;
+    double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
+    // The slide's own quantities at d: false where the hub has no solution.
     struct State {
       bool solved = false;
-      double sa = 0, sb = 0, force = 0, torque = 0;
+      double sa = 0, sb = 0, force = 0, torque = 0, speed = 0;
       bool va = true, vb = true;
-      std::vector<double> gaps;
     };
-    auto eval = [&](double d, bool record) {
+    auto eval = [&](double d, bool record, PhasePose& p) {
       State s;
-      const PhasePose p = pose_at(ph, d);
-      Vec2 h;
-      s.solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, h);
+      s.solved = slide_pose(ph, d, p);
       if (!s.solved) return s;
       Vec2 v;
       if (!slide_kinematics(p, a, b, v, s.sa, s.sb)) {
         s.solved = false;
         return s;
       }
+      s.speed = planar::norm(v);
       const ModeCheck m = slide_check(p, a, sa0, b, sb0);
       s.force = m.force_margin_n;
       s.torque = m.torque_margin_nmm;
@@ -347,17 +463,30 @@ struct Climber {
       }
       s.va = scene.valid(wp(p), a);
       s.vb = scene.valid(wp(p), b);
-      s.gaps.reserve(watch.size());
-      for (const auto& w : watch) s.gaps.push_back(scene.gap(wp(p), w.p) + w.shift);
       return s;
     };
-    State prev = eval(0.0, true);
+    auto schedule = [&](Watch& w, double d) {
+      const double rate = v_bound + reach;
+      w.next_d = w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
+    };
+    PhasePose pp;
+    State prev = eval(0.0, true, pp);
+    v_bound = 2 * prev.speed + 50;
+    for (auto& w : watch) {
+      w.gap = scene.gap(wp(pp), w.p) + w.shift;
+      schedule(w, 0.0);
+    }
     double dprev = 0;
     for (double d = kSlideStepRad;; d += kSlideStepRad) {
       d = std::min(d, limit);
-      const State cur = eval(d, true);
+      PhasePose pc;
+      const State cur = eval(d, true, pc);
+      if (cur.solved && cur.speed > v_bound) {  // faster than scheduled: every pair now
+        v_bound = 2 * cur.speed + 50;
+        for (auto& w : watch) w.next_d = 0;
+      }
       // Which watched quantity ends the phase first in (dprev, d]?
-      auto bisect = [&](const std::function<double(double)>& f) {
+      auto bisect = [&](const auto& f) {
         double lo = dprev, hi = d;
         while (hi - lo > kAngleTolRad) {
           const double m = 0.5 * (lo + hi);
@@ -365,40 +494,52 @@ struct Climber {
         }
         return hi;
       };
+      auto at = [&](double m) {
+        PhasePose q;
+        return eval(m, false, q);
+      };
       double best = kInf;
-      auto take = [&](Ending::Kind k, double at, int which, Event ev = {}) {
-        if (at < best) {
-          best = at;
+      auto take = [&](Ending::Kind k, double where, int which, Event ev = {}) {
+        if (where < best) {
+          best = where;
           e.kind = k;
-          e.d = at;
+          e.d = where;
           e.which = which;
           e.ev = ev;
         }
       };
       if (!cur.solved) {
-        take(Ending::Singular, bisect([&](double m) { return eval(m, false).solved ? 1.0 : -1.0; }), -1);
+        take(Ending::Singular, bisect([&](double m) { return at(m).solved ? 1.0 : -1.0; }), -1);
       } else {
-        if (cur.sa * sa0 <= 0)
-          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sa * sa0; }), 0);
-        if (cur.sb * sb0 <= 0)
-          take(Ending::SlipReverse, bisect([&](double m) { return eval(m, false).sb * sb0; }), 1);
-        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return eval(m, false).force; }), -1);
-        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return eval(m, false).torque; }), -1);
-        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).va ? 1.0 : -1.0; }), 0);
-        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return eval(m, false).vb ? 1.0 : -1.0; }), 1);
+        if (cur.sa * sa0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sa * sa0; }), 0);
+        if (cur.sb * sb0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sb * sb0; }), 1);
+        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return at(m).force; }), -1);
+        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return at(m).torque; }), -1);
+        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).va ? 1.0 : -1.0; }), 0);
+        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).vb ? 1.0 : -1.0; }), 1);
         for (std::size_t j = 0; j < watch.size(); ++j) {
-          if (prev.solved && j < prev.gaps.size() && prev.gaps[j] > 0 && cur.gaps[j] <= 0) {
-            const double at = bisect([&](double m) { return eval(m, false).gaps[j]; });
-            const PhasePose pr = pose_at(ph, at);
-            if (!scene.valid(wp(pr), watch[j].p)) continue;
-            Event ev;
-            ev.d = at;
-            ev.kind = kind_of(watch[j].p.kind);
-            ev.a = watch[j].p.wheel;
-            ev.b = watch[j].p.stair;
-            ev.side = watch[j].p.side;
-            take(Ending::Contact, at, -1, ev);
+          Watch& w = watch[j];
+          if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
+          const double g = scene.gap(wp(pc), w.p) + w.shift;
+          if (prev.solved && w.gap > 0 && g <= 0) {
+            const double where = bisect([&](double m) {
+              PhasePose q;
+              slide_pose(ph, m, q);
+              return scene.gap(wp(q), w.p) + w.shift;
+            });
+            const PhasePose pr = pose_at(ph, where);
+            if (scene.valid(wp(pr), w.p)) {
+              Event ev;
+              ev.d = where;
+              ev.kind = kind_of(w.p.kind);
+              ev.a = w.p.wheel;
+              ev.b = w.p.stair;
+              ev.side = w.p.side;
+              take(Ending::Contact, where, -1, ev);
+            }
           }
+          w.gap = g;
+          schedule(w, d);
         }
       }
       if (best < kInf) return e;
@@ -519,8 +660,8 @@ struct Climber {
 
   // ---------------------------------------------------------------- the run
 
-  void run() {
-    const double L = st.tread_mm;
+  // The first phase: hub above the approach, the wheel resting on its lowest point.
+  ClimbPhase approach_start() {
     const double rmax = wheel.max_radius_mm;
     ClimbPhase ph;
     ph.phi_start_rad = 0;
@@ -564,7 +705,49 @@ struct Climber {
       }
       current = {ph.pair};
     }
+    return ph;
+  }
 
+  // Where a run stops besides the landing and a jam: at wheel rotation phi_stop (the phase in
+  // force is cut there), once the hub has passed x_stop (after the phase that passes it), or
+  // when the climb repeats over two whole cycles (until_steady, simulate_transient).
+  struct RunStop {
+    double phi_stop = kInf;
+    double x_stop = kInf;
+    bool steady = false;
+    double x_steady_min = 0;      ///< steady stops only once the hub is past this
+    /// Contact changes allowed, in steps of the per-step allowance: the stair's steps + 2 when
+    /// < 0; a restart of the return map runs a few pitches and gets that many + 2.
+    int guard_steps = -1;
+    bool stopped_at_phi = false;  ///< out: the run reached phi_stop
+  };
+  /// Contact changes in a row at one pose (the wheel neither turns nor drops) after which a
+  /// restart of the return map (guard_steps >= 0) is a loop: the few contacts touching there hand over to each other for ever (the
+  /// transitions from one pose are a function of the contact in force). The same
+  /// "too many contact changes" stop as the run's guard, reached without its 400 per step.
+  static constexpr int kStillChangesLoop = 64;
+
+  void run(RunStop& stop_at) { run_from(approach_start(), stop_at); }
+
+  // A run stopped at x_stop can go on from where it stopped: the transition after the last
+  // phase is still to be made.
+  struct Pending {
+    bool ok = false;
+    ClimbPhase ph;
+    PhasePose pe;
+    Ending end;
+  } pending;
+  void resume(RunStop& stop_at) {
+    if (!pending.ok) return;
+    pending.ok = false;
+    ClimbPhase ph = pending.ph;
+    if (!(friction ? next_friction(ph, pending.pe, pending.end) : next_rigid(ph, pending.pe, pending.end))) return;
+    run_from(ph, stop_at);
+  }
+
+  void run_from(ClimbPhase ph, RunStop& stop_at) {
+    const double L = st.tread_mm;
+    const double rmax = wheel.max_radius_mm;
     const double x_finish = (st.steps - 1) * L + 2 * rmax;
     // "No progress" cap on the rotation. A revolution carries the hub roughly three tip chords
     // (about 5 rmax) forward, so one revolution per rmax of path is a wide margin that still
@@ -573,17 +756,20 @@ struct Climber {
     const double phi_cap = 2 * kPi * (st.steps + 3) + 2 * kPi * path_mm / rmax;
     double next_steady_check = 2 * pitch;
     auto hub_now = [&](double phi) { return res.hub_at(phi); };
+    const int guard_max = (friction ? 400 : 200) * (stop_at.guard_steps >= 0 ? stop_at.guard_steps : st.steps + 2);
+    int still = 0;  // contact changes in a row without any motion
     for (int guard = 0;; ++guard) {
-      if (guard > (friction ? 400 : 200) * (st.steps + 2)) {
+      if (guard > guard_max || (stop_at.guard_steps >= 0 && still > kStillChangesLoop)) {
         stop("no_progress", "no progress: too many contact changes", ph.hub_start, ph.contact.step);
         break;
       }
       // ---- how this phase ends
       Ending end;
       if (ph.motion == MotionKind::Pivot || ph.motion == MotionKind::Roll) {
-        const double d_limit = ph.motion == MotionKind::Roll ? 2 * kPi : kPi;
+        const double d_turn = ph.motion == MotionKind::Roll ? 2 * kPi : kPi;
+        const double d_limit = std::min(d_turn, stop_at.phi_stop - ph.phi_start_rad);
         const Event ev = search.next_event(ph, d_limit);
-        if (ev.d < kInf) {
+        if (ev.d <= d_limit) {  // (the closed forms may report an event past the limit)
           end.kind = Ending::Contact;
           end.d = ev.d;
           end.ev = ev;
@@ -591,6 +777,13 @@ struct Climber {
         if (friction) {
           const Ending fe = single_force_ending(ph, std::min(end.d, d_limit));
           if (fe.kind != Ending::None && fe.d < end.d) end = fe;
+        }
+        if (end.kind == Ending::None && d_limit < d_turn) {  // the run's stop angle comes first
+          ph.phi_end_rad = stop_at.phi_stop;
+          ph.ended_by = "limit";
+          res.phases.push_back(ph);
+          stop_at.stopped_at_phi = true;
+          break;
         }
         if (end.kind == Ending::None) {
           ph.phi_end_rad = ph.phi_start_rad + d_limit;
@@ -602,7 +795,14 @@ struct Climber {
           break;
         }
       } else if (ph.motion == MotionKind::DoubleSlide) {
-        end = slide_ending(ph);
+        end = slide_ending(ph, stop_at.phi_stop - ph.phi_start_rad);
+        if (end.kind == Ending::None && ph.phi_start_rad + end.d >= stop_at.phi_stop) {
+          ph.phi_end_rad = stop_at.phi_stop;
+          ph.ended_by = "limit";
+          res.phases.push_back(ph);
+          stop_at.stopped_at_phi = true;
+          break;
+        }
       } else {
         end = drop_ending(ph);
         if (end.kind == Ending::None) {
@@ -623,19 +823,24 @@ struct Climber {
         ph.phi_end_rad = ph.phi_start_rad + end.d;
       }
       res.phases.push_back(ph);
+      still = end.d == 0 ? still + 1 : 0;
       const PhasePose pe = pose_at(ph, end.d);
       if (pe.hub.x >= x_finish) break;
+      if (pe.hub.x >= stop_at.x_stop) {
+        pending = {true, ph, pe, end};
+        break;
+      }
       if (ph.phi_end_rad > phi_cap) {
         stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
                                 " deg without reaching the landing", pe.hub, ph.contact.step);
         break;
       }
       res.steps_simulated = std::max(res.steps_simulated, clamped_int(std::floor(pe.hub.x / L)) + 1);
-      if (opt.until_steady && ph.phi_end_rad >= next_steady_check) {
+      if (stop_at.steady && ph.phi_end_rad >= next_steady_check) {
         next_steady_check = ph.phi_end_rad + pitch / 2;
         if (repeats_over_two_cycles(hub_now, ph.phi_end_rad, opt.output_step_rad, L, st.riser_mm,
                                     opt.steady_tol_mm, pitch) &&
-            pe.hub.x > 2 * L)
+            pe.hub.x > std::max(2 * L, stop_at.x_steady_min))
           break;
       }
       // ---- what comes next
@@ -746,6 +951,47 @@ struct Climber {
     ph = nx;
   }
 
+  // ---------------------------------------------------------------- restarts (the return map)
+
+  // The wheel at rest at angle theta above hub_x (rest_height) and the motion the contact
+  // model starts there from the contacts touching: friction, the transitions' own choice
+  // (choose); rigid, the one touching pair the others come free of, a riser face jamming.
+  // False when no motion is admissible: the step from this state jams (res says why).
+  bool start_at_rest(double hub_x, double theta, ClimbPhase& ph) {
+    PhasePose pe;
+    pe.hub = {hub_x, rest_height(scene, hub_x, theta)};
+    pe.theta_rad = theta, pe.cos_theta = std::cos(theta), pe.sin_theta = std::sin(theta), pe.ic = pe.hub;
+    if (friction) {
+      std::string why;
+      const auto nx = choose(pe, pe, 0.0, {}, std::nullopt, [](const ClimbPhase&) { return false; }, why);
+      if (!nx) {
+        stop("wedged", "no admissible motion from rest: " + why, pe.hub, clamped_int(std::floor(hub_x / st.tread_mm)) + 1);
+        return false;
+      }
+      enter(ph, *nx);
+      return true;
+    }
+    const std::vector<ContactPair> T = touching(pe, pe);
+    for (const auto& q : T)
+      if (on_riser(scene, q)) {
+        res.riser_hit = true;
+        stop("riser_face", "the " + scene.kind(q) + " contact at rest jams (step " + std::to_string(scene.stair_step(q)) + ")",
+             pe.hub, scene.stair_step(q));
+        return false;
+      }
+    for (const auto& q : T) {
+      const ClimbPhase nx = single_phase(pe, 0.0, q);
+      bool free = true;
+      for (const auto& o : T) free = free && (o == q || separates(nx, o));
+      if (free) {
+        enter(ph, nx);
+        return true;
+      }
+    }
+    stop("wedged", "the wheel at rest is wedged between its contacts", pe.hub, T.empty() ? 0 : scene.stair_step(T.front()));
+    return false;
+  }
+
   // The friction model's transitions.
   bool next_friction(ClimbPhase& ph, const PhasePose& pe, const Ending& end) {
     const double phi = ph.phi_end_rad;
@@ -822,17 +1068,26 @@ struct Climber {
 
 }  // namespace
 
+namespace {
+// The features' geometry at a pose into `w` (its arcs and links resized; owners untouched).
+void place_features(const WheelFeatures& f, Vec2 hub, double theta, WorldWheel& w) {
+  const double c = std::cos(theta), sn = std::sin(theta);
+  w.arcs.resize(f.arcs.size());
+  w.links.resize(f.links.size());
+  for (std::size_t i = 0; i < f.arcs.size(); ++i) {
+    planar::Arc& a = w.arcs[i];
+    a = f.arcs[i];
+    a.centre = hub + planar::rotate_cs(f.arcs[i].centre, c, sn);
+    a.start_rad = f.arcs[i].start_rad + theta;
+  }
+  for (std::size_t i = 0; i < f.links.size(); ++i)
+    w.links[i] = {hub + planar::rotate_cs(f.links[i].a, c, sn), hub + planar::rotate_cs(f.links[i].b, c, sn)};
+}
+}  // namespace
+
 WorldWheel wheel_in_world(const WheelFeatures& f, Vec2 hub, double theta) {
   WorldWheel w;
-  w.arcs.reserve(f.arcs.size());
-  w.links.reserve(f.links.size());
-  for (const auto& arc : f.arcs) {
-    planar::Arc a = arc;
-    a.centre = hub + planar::rotate(arc.centre, theta);
-    a.start_rad = arc.start_rad + theta;
-    w.arcs.push_back(a);
-  }
-  for (const auto& l : f.links) w.links.push_back({hub + planar::rotate(l.a, theta), hub + planar::rotate(l.b, theta)});
+  place_features(f, hub, theta, w);
   w.arc_owner = f.arc_owner;
   w.link_owner = f.link_owner;
   return w;
@@ -856,10 +1111,408 @@ double ClimbResult::theta_at(double phi) const {
   return phases.front().theta_start_rad - phi;
 }
 
+namespace {
+
+// Uniform output samples of a piecewise motion.
+std::vector<ClimbSample> sample_phases(const std::vector<ClimbPhase>& phases, const Scene& scene, double out_step) {
+  std::vector<ClimbSample> samples;
+  if (phases.empty()) return samples;
+  const double phi0 = phases.front().phi_start_rad, phi_end = phases.back().phi_end_rad;
+  const auto n_samples = static_cast<std::size_t>(std::floor((phi_end - phi0) / out_step + 1e-9)) + 1;
+  samples.reserve(n_samples);
+  std::size_t pi = 0;
+  for (std::size_t i = 0; i < n_samples; ++i) {
+    const double phi = phi0 + out_step * static_cast<double>(i);
+    while (pi + 1 < phases.size() && phases[pi + 1].phi_start_rad <= phi) ++pi;
+    const ClimbPhase& p = phases[pi];
+    const PhasePose ps = pose_at(p, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
+    ClimbSample s;
+    s.phi_rad = phi;
+    s.hub = ps.hub;
+    s.theta_rad = ps.theta_rad;
+    s.info = p.contact;
+    s.motion = p.motion;
+    if (p.motion == MotionKind::Pivot) s.contact = p.pivot;
+    else if (p.motion == MotionKind::Roll) s.contact = ps.ic;
+    else s.contact = scene.frame(wp(ps), p.pair).point;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+// Spoke-riser check (paper, section "Parameters of the Wheels": the geometric demands
+// "ensure that the spokes will not collide with the vertical surface of the stairs"): the
+// least horizontal gap between each riser face (its open height band, below the nosing) and
+// the wheel parts within that band, leaving out the part resting on that riser's nosing.
+struct RiserClearance {
+  double best_mm = kInf;
+  int step = 0;
+};
+RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const std::vector<ClimbPhase>& phases,
+                               const Scene& scene, const StairProfile& st, double rmax) {
+  RiserClearance c;
+  const double L = st.tread_mm;
+  std::size_t pi_c = 0;
+  WorldWheel ww;
+  ww.arc_owner = scene.wheel.arc_owner;
+  ww.link_owner = scene.wheel.link_owner;
+  for (const auto& s : samples) {
+    while (pi_c + 1 < phases.size() && phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
+    place_features(scene.wheel, s.hub, s.theta_rad, ww);
+    // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
+    const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
+    const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
+    for (int kr = k_lo; kr <= k_hi; ++kr) {
+      const StairSeg& q = scene.stair.segs[ix(2 * kr - 1)];
+      const double xr = q.seg.a.x;
+      if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
+      const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
+      // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
+      auto resting = [&](const FeatureOwner& owner) {
+        for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < phases.size(); ++pj)
+          for (const ContactInfo* ci : {&phases[pj].contact, &phases[pj].contact2}) {
+            if (ci == &phases[pj].contact2 && phases[pj].motion != MotionKind::DoubleSlide) continue;
+            if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == owner.spoke &&
+                ci->wheel_part == owner.part)
+              return true;
+          }
+        return false;
+      };
+      // A feature whose bounding box misses the band, or lies farther from the riser than the
+      // best gap so far (1e-9 mm of round-off margin), cannot change the result: skipped.
+      auto can_matter = [&](double x_max, double y_lo, double y_hi) {
+        return y_hi >= y0 - 1e-9 && y_lo <= y1 + 1e-9 && !(xr - x_max >= c.best_mm + 1e-9);
+      };
+      auto bounds_match = [&](const auto& feature) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(feature)>, planar::Arc>)
+          return can_matter(feature.centre.x + feature.radius_mm, feature.centre.y - feature.radius_mm,
+                            feature.centre.y + feature.radius_mm);
+        else
+          return can_matter(std::max(feature.a.x, feature.b.x), std::min(feature.a.y, feature.b.y),
+                            std::max(feature.a.y, feature.b.y));
+      };
+      auto take = [&](const auto& feature, const FeatureOwner& owner) {
+        double mx = 0;
+        if (bounds_match(feature) && !resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 &&
+            xr - mx < c.best_mm) {
+          c.best_mm = xr - mx;
+          c.step = q.step;
+        }
+      };
+      // Arc k, then link k.
+      for (std::size_t k = 0; k < std::max(ww.arcs.size(), ww.links.size()); ++k) {
+        if (k < ww.arcs.size()) take(ww.arcs[k], ww.arc_owner[k]);
+        if (k < ww.links.size()) take(ww.links[k], ww.link_owner[k]);
+      }
+    }
+  }
+  return c;
+}
+
+// ------------------------------------------------------------------ the return map (§19)
+
+// Where the return map takes over from the simulated approach: the first phase end with the
+// hub past x_handover; the section angle in the middle of the longest sticking single-contact
+// phase (pivot or roll) of the spoke pitch before it.
+struct Section {
+  bool ok = false;
+  double phi = 0, theta = 0;
+  int step = 0;         // the state is measured from the nosing of this step, at (step - 1) L
+  double state = 0;
+  std::vector<double> history;  // the approach's earlier crossing and this one, when both stick
+};
+
+bool sticking_single(const ClimbPhase& p) { return p.motion == MotionKind::Pivot || p.motion == MotionKind::Roll; }
+
+Section choose_section(const ClimbResult& res, double pitch, double x_handover) {
+  Section sec;
+  const auto& ph = res.phases;
+  std::size_t h = ph.size();
+  for (std::size_t i = 0; i < ph.size(); ++i)
+    if (pose_at(ph[i], ph[i].motion == MotionKind::Drop ? ph[i].drop_mm : ph[i].phi_end_rad - ph[i].phi_start_rad).hub.x >=
+        x_handover) {
+      h = i;
+      break;
+    }
+  if (h == ph.size()) return sec;
+  const double w1 = ph[h].phi_end_rad, w0 = w1 - pitch;
+  double best = -1, mid = 0;
+  for (std::size_t i = 0; i <= h; ++i) {
+    if (!sticking_single(ph[i])) continue;
+    const double a = std::max(ph[i].phi_start_rad, w0), b = std::min(ph[i].phi_end_rad, w1);
+    if (b - a > best) best = b - a, mid = 0.5 * (a + b);
+  }
+  if (best <= 0) return sec;
+  const double L = res.stair.tread_mm;
+  sec.ok = true;
+  sec.phi = mid;
+  sec.theta = res.theta_at(mid);
+  const Vec2 hub = res.hub_at(mid);
+  sec.step = clamped_int(std::floor(hub.x / L)) + 1;
+  sec.state = hub.x - (sec.step - 1) * L;
+  // The crossing one pitch earlier is an iterate of the map when that step, too, crossed the
+  // section in a sticking single contact (a restart from rest continues it exactly).
+  if (mid - pitch >= 0) {
+    auto it = std::upper_bound(ph.begin(), ph.end(), mid - pitch,
+                               [](double v, const ClimbPhase& p) { return v < p.phi_start_rad; });
+    const ClimbPhase& prev = it == ph.begin() ? ph.front() : *(it - 1);
+    const double x_prev = res.hub_at(mid - pitch).x;
+    if (sticking_single(prev) && x_prev > 2 * res.wheel.max_radius_mm) sec.history = {x_prev - (sec.step - 2) * L, sec.state};
+  }
+  return sec;
+}
+
+// P: the state one spoke pitch after rest at state s on the section's step, one step higher.
+struct ReturnMap {
+  const Pro3Wheel& wheel;
+  const ClimbOptions& opt;
+  const StairProfile& st;
+  const Scene& scene;
+  const Section& sec;
+  double pitch;
+
+  // Every one-pitch run, by state: a run from rest is a function of s, so the orbit search,
+  // the validity check and the reports share them (the same runs, computed once).
+  struct Run {
+    ClimbResult result;
+    std::optional<Vec2> hub;
+  };
+  mutable std::map<double, Run> runs;
+
+  // Runs `periods` spoke pitches from rest at s into `run`; the hub at the end, or nullopt.
+  std::optional<Vec2> run(double s, ClimbResult& run, double periods = 1) const {
+    if (periods == 1) {
+      if (const auto it = runs.find(s); it != runs.end()) {
+        run = it->second.result;
+        return it->second.hub;
+      }
+    }
+    Climber c(wheel, opt, st, scene, run);
+    ClimbPhase ph;
+    std::optional<Vec2> hub;
+    if (c.start_at_rest(s + (sec.step - 1) * st.tread_mm, sec.theta, ph)) {
+      Climber::RunStop stop;
+      stop.phi_stop = periods * pitch;
+      stop.guard_steps = static_cast<int>(std::ceil(periods)) + 2;
+      c.run_from(ph, stop);
+      if (run.status == "ok" && stop.stopped_at_phi) hub = run.hub_at(stop.phi_stop);
+    }
+    if (periods == 1) runs.emplace(s, Run{run, hub});
+    return hub;
+  }
+  orbit::MapValue operator()(double s) const {
+    ClimbResult r;
+    const auto hub = run(s, r);
+    if (!hub) return {false, 0};
+    return {true, hub->x - sec.step * st.tread_mm};
+  }
+};
+
+// Where along its spoke the contact of a phase's first instant lies: the arc length from the
+// spoke's root to the contact on the spoke's arc, mm (the tip is L_Arc from the root); NaN for
+// a contact that is not on a spoke's arc or its ends (a link, the hub).
+double contact_along_spoke(const Scene& sc, const ClimbPhase& ph) {
+  const WheelFeatures& f = sc.wheel;
+  const ContactPair& q = ph.pair;
+  const PhasePose p = pose_at(ph, 0.0);
+  auto along = [&](int arc, double angle) {
+    const auto& a = f.arcs[ix(arc)];
+    if (f.arc_owner[ix(arc)].part != WheelPart::Arc) return std::numeric_limits<double>::quiet_NaN();
+    double root_offset = 0;
+    for (const auto& v : f.vertices)
+      if (v.arc == arc && v.part == WheelPart::Root) {
+        const Vec2 d = v.b - a.centre;
+        root_offset = a.offset_of(std::atan2(d.y, d.x));
+        if (root_offset > a.sweep_rad) root_offset = 0;
+      }
+    double off = a.offset_of(angle);
+    if (off > a.sweep_rad) off = off > a.sweep_rad + 0.5 * (2 * kPi - a.sweep_rad) ? 0 : a.sweep_rad;
+    return a.radius_mm * std::fabs(off - root_offset);
+  };
+  switch (q.kind) {
+    case PairKind::VertexLine: {
+      const WheelVertex& v = f.vertices[ix(q.wheel)];
+      if (v.arc < 0) return std::numeric_limits<double>::quiet_NaN();
+      const Vec2 d = v.b - f.arcs[ix(v.arc)].centre;
+      return along(v.arc, std::atan2(d.y, d.x));
+    }
+    case PairKind::CircleLine: {
+      const Vec2 d = planar::rotate_cs(-1.0 * sc.stair.segs[ix(q.stair)].n, p.cos_theta, -p.sin_theta);
+      return along(q.wheel, std::atan2(d.y, d.x));
+    }
+    case PairKind::CornerCircle: {
+      const Vec2 d = climb::to_body(wp(p), sc.stair.corners[ix(q.stair)].p) - f.arcs[ix(q.wheel)].centre;
+      return along(q.wheel, std::atan2(d.y, d.x));
+    }
+    case PairKind::CornerLine: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Where the next spoke touches down in a step: along that spoke, at the first phase of the step
+// whose contact is on another spoke than the one carrying the wheel at the section.
+double touchdown_along_spoke(const Scene& sc, const std::vector<ClimbPhase>& phases) {
+  for (std::size_t i = 1; i < phases.size(); ++i)
+    if (phases[i].contact.spoke >= 0 && phases[i].contact.spoke != phases.front().contact.spoke)
+      return contact_along_spoke(sc, phases[i]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+OrbitFixedPoint fixed_point_of(const orbit::FixedPoint& f) {
+  return {f.state, f.multiplier, f.slope_left, f.slope_right, f.stable, f.marginal};
+}
+
+// The orbit decides (ClimbOptions::until_steady): the section, the map's fixed points and the
+// fate of the approach's state; the orbit's cycle; a jam the drift leads to (res.status).
+void analyse_orbit(ClimbResult& res, const ReturnMap& P, bool scan) {
+  const ClimbOptions& opt = P.opt;
+  const Section& sec = P.sec;
+  const double pitch = P.pitch, L = P.st.tread_mm;
+  if (!sec.ok) return;
+  ClimbOrbit& o = res.orbit;
+  o.analysed = true;
+  o.theta_section_rad = std::remainder(sec.theta, pitch);
+  o.phi_section_rad = sec.phi;
+  o.section_step = sec.step;
+  o.start_state_mm = sec.state;
+  orbit::OrbitOptions oo;
+  oo.period = L;
+  oo.settle_tol = opt.steady_tol_mm;
+  oo.marginal_band = kMarginalMultiplierBand;
+  oo.scan = scan;
+  oo.reuse_evaluations = opt.verdict_only;
+  const orbit::OrbitSearch r = orbit::find_periodic_orbit(P, sec.state, oo, sec.history);
+  o.found = r.found;
+  o.fate = orbit::to_string(r.fate);
+  o.method = "section: wheel angle " + fmt(rad_to_deg(o.theta_section_rad)) + " deg (mod " + fmt(rad_to_deg(pitch)) +
+             " deg), state: hub position along the tread from the nosing, wheel at rest; " + r.method;
+  o.drift_mm = r.drift;
+  o.fast_drift = r.fast_drift;
+  o.evaluations = r.evaluations;
+  o.scanned = r.scanned;
+  for (const auto& f : r.fixed_points) o.fixed_points.push_back(fixed_point_of(f));
+  if (r.has_orbit) {
+    o.has_fixed_point = true;
+    o.fixed_point_mm = r.orbit.state;
+    o.multiplier = r.orbit.multiplier;
+    o.stable = r.orbit.stable;
+    o.marginal = r.orbit.marginal;
+  }
+  if (r.found) {
+    o.steps_to_settle = sec.step + r.steps;
+    ClimbResult one;
+    o.fixed_point_sticks = P.run(r.orbit.state, one) && !one.phases.empty() && sticking_single(one.phases.back());
+    if (o.fixed_point_sticks) {
+      // Where the orbit's contact lies on its stair part at the section: strictly inside it, or
+      // the orbit rests on a corner (a tip at a tread's end), decided at round-off by the rest pose.
+      const ClimbPhase& c0 = one.phases.front();
+      const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
+      const double nosing_x = (c0.contact.step - 1) * L, nosing_y = c0.contact.step * P.st.riser_mm;
+      const double along = c0.contact.stair_part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
+      const double extent = c0.contact.stair_part == StairPart::Riser ? P.st.riser_mm : L;
+      if (c0.contact.stair_part == StairPart::Tread || c0.contact.stair_part == StairPart::Riser)
+        o.fixed_point_on_corner = !(along > 1e-6 && along < extent - 1e-6);
+    }
+  }
+  // Where the next spoke touches down along itself, in the step from the approach's state and in
+  // the step after: the drift the map gives, read on the wheel (the paper's B1: "closer and
+  // closer to the spoke's end").
+  if (!opt.verdict_only && !r.found) {
+    ClimbResult r0, r1;
+    if (P.run(sec.state, r0) && !r0.phases.empty()) {
+      o.contact_along_spoke_mm = touchdown_along_spoke(P.scene, r0.phases);
+      if (P.run(sec.state + r.drift, r1) && !r1.phases.empty())
+        o.contact_along_spoke_next_mm = touchdown_along_spoke(P.scene, r1.phases);
+    }
+  }
+  if (r.fate == orbit::Fate::Jams && res.status == "ok") {
+    ClimbResult jam;
+    P.run(r.jam_state, jam);
+    const int ahead = r.steps;
+    res.status = "cannot_climb";
+    res.jam = jam.jam.empty() ? "no_progress" : jam.jam;
+    res.where_step = jam.where_step + ahead;
+    res.where_x_mm = jam.where_x_mm + ahead * L;
+    res.reason = ahead == 0 ? jam.reason
+                            : "the step-to-step map drifts " + fmt(std::fabs(r.drift)) + " mm per step " +
+                                  (r.drift > 0 ? "forward" : "back") + " along the treads into a jam " +
+                                  (r.steps_exact ? "" : "about ") + std::to_string(ahead) + " steps later: " + jam.reason;
+  }
+}
+
+// The orbit's cycle (two spoke pitches from the fixed point, on the section's step) and its
+// contact at the section, once the orbit decides.
+void orbit_cycle(ClimbResult& res, const ReturnMap& P) {
+  ClimbOrbit& o = res.orbit;
+  ClimbResult cyc;
+  if (!P.run(o.fixed_point_mm, cyc, 2)) return;
+  o.cycle = cyc.phases;
+  o.contact = cyc.phases.front().contact;
+  const ClimbPhase& c0 = cyc.phases.front();
+  const Vec2 cp = c0.motion == MotionKind::Roll ? pose_at(c0, 0).ic : c0.pivot;
+  const StairPart part = c0.contact.stair_part;
+  const double nosing_x = (c0.contact.step - 1) * P.st.tread_mm, nosing_y = c0.contact.step * P.st.riser_mm;
+  o.contact_from_nosing_mm = part == StairPart::Riser ? nosing_y - cp.y : cp.x - nosing_x;
+}
+
+// The map restarts the wheel at rest on the section: it describes the climb only where that
+// restart continues the simulated climb. Checked where the climb crosses the section after the
+// approach: the climb simulated one pitch further must land where P(s0) = s0 + g(s0) says
+// (1e-6 mm), and the orbit's own crossing must again be a sticking single contact (else the next
+// restart from rest is not the climb's next step). Otherwise the simulation decides.
+constexpr int kMapCheckPitches = 3;
+void check_map_continues_climb(ClimbResult& res, Climber& climber, const ClimbOptions& opt, double pitch, bool sim_ok,
+                               const std::function<std::optional<double>(double)>& map) {
+  ClimbOrbit& o = res.orbit;
+  if (!o.decides || res.phases.empty()) return;
+  const double L = res.stair.tread_mm;
+  double map_k = o.start_state_mm + o.drift_mm;
+  for (int k = 1; k <= kMapCheckPitches; ++k) {
+    const double phi_k = o.phi_section_rad + k * pitch;
+    for (int i = 0; i < 8 && !opt.simulate_transient && res.status == "ok" && climber.pending.ok &&
+                    res.phases.back().phi_end_rad < phi_k;
+         ++i) {
+      Climber::RunStop more;
+      more.x_stop = res.phases.back().hub_start.x + L;
+      climber.resume(more);
+    }
+    if (res.phases.back().phi_end_rad < phi_k) {
+      if (sim_ok && res.status != "ok" && res.orbit.fate != "jams") {
+        o.decides = false;
+        o.not_deciding = "the simulated climb jams " + std::to_string(k) + " pitches after the section, where the map goes on";
+        return;
+      }
+      break;
+    }
+    const double sim_k = res.hub_at(phi_k).x - (o.section_step - 1 + k) * L;
+    if (!(std::fabs(sim_k - map_k) <= 1e-6)) {
+      o.decides = false;
+      o.not_deciding = "the restart from rest does not continue the simulated climb (" + std::to_string(k) +
+                       " pitches after the section: " + fmt(sim_k) + " mm simulated, " + fmt(map_k) + " mm from the map)";
+      return;
+    }
+    if (k == kMapCheckPitches) break;
+    const auto next = map(map_k);
+    if (!next) break;
+    map_k += *next - map_k;  // s + g(s), as the orbit search iterates: the same (cached) restarts
+  }
+  if (o.found && !o.fixed_point_sticks) {
+    o.decides = false;
+    o.not_deciding = "the orbit does not cross the section in a sticking single contact";
+  } else if (o.found && o.fixed_point_on_corner) {
+    o.decides = false;
+    o.not_deciding = "the orbit's contact at the section lies on a corner of the stair (a tip at a tread's end), "
+                     "where the rest pose and the continued motion part at round-off";
+  }
+}
+
+}  // namespace
+
 // Paper, section "Wheelbase Identification": "We assume there is no slippage between the
 // spokes and the stairs" (ContactModel::Rigid); ContactModel::Friction keeps that rule while
 // Coulomb friction can carry it (docs/paper-notes.md §15). The stair is the paper's parallel
-// stair of tread L_s and riser H_s (section "Work Scenario Definition").
+// stair of tread L_s and riser H_s (section "Work Scenario Definition"). With until_steady the
+// steady state is the periodic orbit of the step-to-step map (docs/paper-notes.md §19).
 ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in, const ClimbOptions& opt) {
   auto bad = [](double v) { return !std::isfinite(v) || v <= 0; };
   if (bad(stair_in.tread_mm) || bad(stair_in.riser_mm) || stair_in.steps < 1 ||
@@ -878,9 +1531,61 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * rmax;
   res.stair = st;
   const double L = st.tread_mm, H = st.riser_mm;
+  const double pitch = wheel.spoke_pitch_rad();
 
-  Climber climber(wheel, opt, st, res);
-  climber.run();
+  const Scene scene{wheel_features(wheel), build_stair(st)};
+  // The return map takes over once the hub is one tread beyond the wheel's reach from the
+  // approach, and at least two treads up: every restart then sees the repeating stair.
+  const double x_handover = std::max(2 * rmax + L, 2 * L);
+  Climber climber(wheel, opt, st, scene, res);
+  const bool by_orbit = opt.until_steady && opt.decide_by_orbit;
+  {
+    Climber::RunStop stop;
+    if (opt.until_steady && (opt.simulate_transient || !opt.decide_by_orbit)) stop.steady = true;
+    if (by_orbit && opt.simulate_transient) stop.x_steady_min = x_handover;
+    if (by_orbit && !opt.simulate_transient) stop.x_stop = x_handover;
+    climber.run(stop);
+  }
+
+  // The periodic orbit decides the verdict (until_steady, docs/paper-notes.md §19).
+  if (by_orbit) {
+    const bool sim_ok = res.status == "ok";
+    const Section sec = choose_section(res, pitch, x_handover);
+    const ReturnMap P{wheel, opt, st, scene, sec, pitch, {}};
+    analyse_orbit(res, P, !opt.verdict_only && opt.simulate_transient);
+    ClimbOrbit& o = res.orbit;
+    if (o.analysed) {
+      check_map_continues_climb(res, climber, opt, pitch, sim_ok, [&](double s) -> std::optional<double> {
+        const orbit::MapValue v = P(s);
+        return v.defined ? std::optional<double>(v.next) : std::nullopt;
+      });
+    }
+    // The steady cycle is the orbit's only where the orbit decides.
+    if (o.analysed && o.decides && o.found && !opt.verdict_only) orbit_cycle(res, P);
+    if (o.analysed && !o.decides && !opt.simulate_transient && res.status == "ok") {
+      // The map does not describe this climb: the simulation decides, run on until it repeats.
+      Climber::RunStop more;
+      more.steady = true;
+      more.x_steady_min = x_handover;
+      climber.resume(more);
+    }
+    if (o.analysed && o.decides) {
+      // No orbit the approach reaches: whether the drifting climb jams on the way up
+      // (cannot_climb) or reaches the landing drifting (no_steady_state) the climb itself says,
+      // simulated on to the landing (fast drifts; a slow one was followed over the map's scan).
+      if (o.fast_drift && !opt.simulate_transient && res.status == "ok") {
+        Climber::RunStop more;
+        climber.resume(more);
+      }
+      // A settling orbit decides; a jam the output simulation meets later (after the checked
+      // pitches) is the transient's and is reported as such.
+      if (o.found && res.status != "ok" && res.where_x_mm > res.hub_at(o.phi_section_rad).x + kMapCheckPitches * L) {
+        res.transient_jam = res.jam, res.transient_reason = res.reason, res.transient_where_step = res.where_step;
+        res.status = "ok", res.jam.clear(), res.reason.clear(), res.where_step = 0, res.where_x_mm = 0;
+      }
+      if (o.fast_drift && res.status != "ok") o.fate = "jams";
+    }
+  }
 
   // Contact statistics.
   for (const auto& p : res.phases) {
@@ -892,35 +1597,16 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
 
   // Uniform output samples.
   const double out_step = opt.verdict_only ? kPi / 180.0 : opt.output_step_rad;
-  const double phi_end = res.phases.back().phi_end_rad;
-  const auto n_samples = static_cast<std::size_t>(std::floor(phi_end / out_step)) + 1;
-  res.samples.reserve(n_samples);
-  std::size_t pi = 0;
-  for (std::size_t i = 0; i < n_samples; ++i) {
-    const double phi = out_step * static_cast<double>(i);
-    while (pi + 1 < res.phases.size() && res.phases[pi + 1].phi_start_rad <= phi) ++pi;
-    const ClimbPhase& p = res.phases[pi];
-    const PhasePose ps = pose_at(p, p.motion == MotionKind::Drop ? p.drop_mm : phi - p.phi_start_rad);
-    ClimbSample s;
-    s.phi_rad = phi;
-    s.hub = ps.hub;
-    s.theta_rad = ps.theta_rad;
-    s.info = p.contact;
-    s.motion = p.motion;
-    if (p.motion == MotionKind::Pivot) s.contact = p.pivot;
-    else if (p.motion == MotionKind::Roll) s.contact = ps.ic;
-    else s.contact = climber.scene.frame(wp(ps), p.pair).point;
-    res.samples.push_back(s);
-  }
+  res.samples = sample_phases(res.phases, scene, out_step);
 
-  // Steady state: hub(phi + 120 deg) - hub(phi) = (L, H), on the stair (not the landing).
+  // Steady state of the simulation: hub(phi + p) - hub(phi) = (L, H), on the stair (not the landing).
   {
     std::vector<SteadySample> ss;
     ss.reserve(res.samples.size());
     for (const auto& s : res.samples) ss.push_back({s.phi_rad, s.hub, s.contact, s.info.stair_part});
     const double x_last = (st.steps - 1) * L;  // top nosing
     const SteadyState sst = analyse_steady_state(ss, out_step, L, H, x_last, opt.steady_tol_mm,
-                                                 [&res](double phi) { return res.hub_at(phi); }, wheel.spoke_pitch_rad());
+                                                 [&res](double phi) { return res.hub_at(phi); }, pitch);
     res.drift_mm = sst.drift_mm;
     res.steady = sst.steady;
     res.steady_phi_start_rad = sst.phi_start_rad;
@@ -928,57 +1614,79 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
     res.steady_residual_mm = sst.residual_mm;
     res.steady_from_step = sst.from_step;
   }
+  if (res.orbit.analysed && res.orbit.decides) {
+    res.steady = res.status == "ok" && res.orbit.found;
+    res.drift_mm = std::fabs(res.orbit.drift_mm);
+    if (res.steady) res.steady_from_step = res.orbit.steps_to_settle;
+    for (const auto& p : res.orbit.cycle) {  // the steady state's own force needs
+      res.max_friction_ratio = std::max(res.max_friction_ratio, p.max_friction_ratio);
+      res.max_torque_nm = std::max(res.max_torque_nm, p.max_torque_nmm / 1000.0);
+      res.max_push_n = std::max(res.max_push_n, p.max_push_n);
+    }
+  }
 
-  // Spoke-riser check (paper, section "Parameters of the Wheels": the geometric demands
-  // "ensure that the spokes will not collide with the vertical surface of the stairs"): the
-  // least horizontal gap between each riser face (its open height band, below the nosing) and
-  // the wheel parts within that band, leaving out the part resting on that riser's nosing.
   if (!opt.verdict_only) {
-    double best = kInf;
-    int best_step = 0;
-    std::size_t pi_c = 0;
-    for (const auto& s : res.samples) {
-      while (pi_c + 1 < res.phases.size() && res.phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
-      const WorldWheel ww = wheel_in_world(climber.scene.wheel, s.hub, s.theta_rad);
-      // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
-      const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
-      const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
-      for (int kr = k_lo; kr <= k_hi; ++kr) {
-        const StairSeg& q = climber.scene.stair.segs[ix(2 * kr - 1)];
-        const double xr = q.seg.a.x;
-        if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
-        const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
-        // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
-        auto resting = [&](const FeatureOwner& owner) {
-          for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < res.phases.size(); ++pj)
-            for (const ContactInfo* ci : {&res.phases[pj].contact, &res.phases[pj].contact2}) {
-              if (ci == &res.phases[pj].contact2 && res.phases[pj].motion != MotionKind::DoubleSlide) continue;
-              if (ci->stair_part == StairPart::Nosing && ci->step == q.step && ci->spoke == owner.spoke &&
-                  ci->wheel_part == owner.part)
-                return true;
-            }
-          return false;
-        };
-        auto take = [&](const auto& feature, const FeatureOwner& owner) {
-          double mx = 0;
-          if (!resting(owner) && planar::max_x_in_band(feature, y0, y1, mx) && mx <= xr + 1e-6 && xr - mx < best) {
-            best = xr - mx;
-            best_step = q.step;
-          }
-        };
-        // Arc k, then link k.
-        for (std::size_t k = 0; k < std::max(ww.arcs.size(), ww.links.size()); ++k) {
-          if (k < ww.arcs.size()) take(ww.arcs[k], ww.arc_owner[k]);
-          if (k < ww.links.size()) take(ww.links[k], ww.link_owner[k]);
-        }
-      }
+    RiserClearance c = riser_clearance(res.samples, res.phases, scene, st, rmax);
+    if (!res.orbit.cycle.empty()) {  // the steady state's own clearance: the orbit's cycle
+      const RiserClearance oc = riser_clearance(sample_phases(res.orbit.cycle, scene, out_step), res.orbit.cycle, scene, st, rmax);
+      if (oc.best_mm < c.best_mm) c = oc;
+      for (const auto& p : res.orbit.cycle)
+        if ((p.contact.stair_part == StairPart::Riser) ||
+            (p.motion == MotionKind::DoubleSlide && p.contact2.stair_part == StairPart::Riser))
+          res.riser_hit = true;
     }
     const bool touched = res.riser_hit || res.riser_contacts > 0;
-    res.riser_hit = touched || best <= 1e-9;
-    res.riser_clearance_mm = res.riser_hit ? 0.0 : (best < kInf ? best : 0.0);
-    if (res.riser_clearance_step == 0) res.riser_clearance_step = best_step;
+    res.riser_hit = touched || c.best_mm <= 1e-9;
+    res.riser_clearance_mm = res.riser_hit ? 0.0 : (c.best_mm < kInf ? c.best_mm : 0.0);
+    if (res.riser_clearance_step == 0) res.riser_clearance_step = c.step;
   }
   return res;
+}
+
+std::string no_steady_state_reason(const ClimbResult& c) {
+  if (c.status != "ok" || c.steady) return "";
+  const ClimbOrbit& o = c.orbit;
+  if (!o.analysed || !o.decides)
+    return "no periodic cycle within " + std::to_string(c.stair.steps) + " steps; drift " + fmt(c.drift_mm) +
+           " mm per step at the end";
+  const std::string drift = "the step-to-step map drifts " + fmt(std::fabs(o.drift_mm)) + " mm per step " +
+                            (o.drift_mm >= 0 ? "forward" : "back") + " along the treads";
+  if (!o.has_fixed_point) return "no periodic orbit: " + drift + " and never settles";
+  const std::string at = "the periodic orbit at " + fmt(o.fixed_point_mm) + " mm from the nosing (multiplier " +
+                         fmt(o.multiplier) + ")";
+  if (o.marginal) return at + " is marginal (within " + fmt(kMarginalMultiplierBand) + " of 1); " + drift;
+  if (!o.stable) return at + " repels; " + drift;
+  return at + " is stable but the approach does not reach it; " + drift;
+}
+
+double climb_rest_height(const Pro3Wheel& wheel, const StairProfile& stair, double hub_x, double theta) {
+  StairProfile st = stair;
+  if (st.approach_mm == 0) st.approach_mm = 2 * wheel.max_radius_mm + 50;
+  if (st.landing_mm == 0) st.landing_mm = 2 * st.tread_mm + 3 * wheel.max_radius_mm;
+  const Scene scene{wheel_features(wheel), build_stair(st)};
+  return rest_height(scene, hub_x, theta);
+}
+
+Vec2 ClimbResult::steady_hub(double phi) const {
+  const double p = wheel.spoke_pitch_rad();
+  const double base = steady_cycle_start_rad();
+  const double q = std::floor((phi - base) / p);
+  const double m = phi - base - q * p;
+  const Vec2 step{stair.tread_mm, stair.riser_mm};
+  if (orbit.analysed && !orbit.cycle.empty()) {
+    auto it = std::upper_bound(orbit.cycle.begin(), orbit.cycle.end(), base + m,
+                               [](double v, const ClimbPhase& ph) { return v < ph.phi_start_rad; });
+    const ClimbPhase& ph = it == orbit.cycle.begin() ? orbit.cycle.front() : *(it - 1);
+    const Vec2 h = ph.motion == MotionKind::Drop ? pose_at(ph, ph.drop_mm).hub : pose_at(ph, base + m - ph.phi_start_rad).hub;
+    return h + q * step;
+  }
+  return hub_at(base + m) + q * step;
+}
+
+double ClimbResult::steady_cycle_start_rad() const {
+  if (orbit.analysed && !orbit.cycle.empty()) return 0;
+  // The latest whole cycle that is verified periodic together with the next one.
+  return std::max(steady_phi_start_rad, steady_phi_end_rad - 2.0 * wheel.spoke_pitch_rad());
 }
 
 }  // namespace wheelleg
