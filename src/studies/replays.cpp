@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "wheelleg/errors.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/outline_writer.hpp"
 #include "wheelleg/models/outline.hpp"
 #include "wheelleg/models/pro_rim.hpp"
