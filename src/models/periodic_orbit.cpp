@@ -42,7 +42,7 @@ std::string num(double v) {
   return b;
 }
 
-int clamp_steps(double n) { return n >= kMaxSteps ? kMaxSteps : static_cast<int>(std::ceil(n)); }
+int clamp_steps(double n) { return !(n < kMaxSteps) ? kMaxSteps : static_cast<int>(std::ceil(std::max(n, -1e9))); }  // NaN: the cap
 
 struct Searcher {
   const StepMap& P;
@@ -254,7 +254,8 @@ struct Searcher {
   // superstable reset, e.g. a tip stopped by a riser face), or jams; false when it passes the
   // edge and the drift goes on (the caller then calls it a drift).
   bool edge_fate(double t, double gt, double p, int dir, double est) {
-    const int max_steps = std::min(200, static_cast<int>(std::ceil(std::fabs(p - t) / std::fabs(gt))) + 8);
+    // In double first: a drift gt near zero makes the ratio far beyond int (UB to convert).
+    const int max_steps = static_cast<int>(std::min(200.0, std::ceil(std::fabs(p - t) / std::fabs(gt)) + 8));
     double s = t, gs = gt;
     for (int n = 0; n < max_steps; ++n) {
       if (std::fabs(gs) <= o.xtol) {
