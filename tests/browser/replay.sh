@@ -26,6 +26,17 @@ BIG_LIMIT_BYTES=1000000
 failed=0
 bad() { echo "FAIL: $*"; failed=1; }
 
+# shot NAME URL FRAME TAG: a screenshot of FRAME into $tmp/NAME-TAG.png; the page logs nothing
+# while it draws.
+shot() {
+  local name=$1 url=$2 frame=$3 tag=$4 errors
+  # The virtual time budget lets the page finish its layout and drawing before the capture.
+  browse "$name-$tag" --virtual-time-budget=5000 --screenshot="$tmp/$name-$tag.png" --window-size=1000,900 \
+    "$url#frame=$frame" >/dev/null 2>"$tmp/$name-$tag.log" || bad "$name: screenshot failed"
+  errors="$(console_errors "$tmp/$name-$tag.log")"
+  [[ -z "$errors" ]] || bad "$name: console messages while drawing: $errors"
+}
+
 # page NAME KIND FRAME_A FRAME_B SHOTS ARGS...: load, requests, console, readout at FRAME_A; with
 # SHOTS 3 the pictures at FRAME_A, FRAME_B and FRAME_A again (moved, and the same twice), with 2
 # the first two, with 0 none.
@@ -44,17 +55,25 @@ page() {
   ((shots > 0)) || return 0
   local f list=("$fa:a" "$fb:b")
   ((shots > 2)) && list+=("$fa:c")
-  for f in "${list[@]}"; do
-    # The virtual time budget lets the page finish its layout and drawing before the capture.
-    browse "$name-${f#*:}" --virtual-time-budget=5000 --screenshot="$tmp/$name-${f#*:}.png" --window-size=1000,900 \
-      "$url#frame=${f%%:*}" >/dev/null 2>"$tmp/$name-${f#*:}.log" || bad "$name: screenshot failed"
-    errors="$(console_errors "$tmp/$name-${f#*:}.log")"
-    [[ -z "$errors" ]] || bad "$name: console messages while drawing: $errors"
-  done
+  for f in "${list[@]}"; do shot "$name" "$url" "${f%%:*}" "${f#*:}"; done
   local moved same="(not taken)" ink
   read -r _ _ ink < <(python3 "$here/png_ink.py" "$tmp/$name-a.png")
   moved="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-b.png")"
-  ((shots > 2)) && same="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-c.png")"
+  if ((shots > 2)); then
+    same="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-c.png")"
+    # On a loaded machine headless Chromium now and then captures before it has rastered every
+    # tile (seen in CI: the lower half of the pitch plot blank in one of two captures of frame
+    # 600). A third capture of the same frame decides: a page whose picture depends on anything
+    # but the frame gives three different pictures, an unpainted tile only one odd one out.
+    if python3 -c "import sys; sys.exit(0 if float('$same') > 0.0005 else 1)"; then
+      shot "$name" "$url" "$fa" d
+      local ad cd
+      ad="$(python3 "$here/png_diff.py" "$tmp/$name-a.png" "$tmp/$name-d.png")"
+      cd="$(python3 "$here/png_diff.py" "$tmp/$name-c.png" "$tmp/$name-d.png")"
+      echo "$name: frame $fa captured twice differed in $same of the pixels; a third capture differs from them in $ad and $cd"
+      same="$(python3 -c "print(min(float('$ad'), float('$cd')))")"
+    fi
+  fi
   echo "$name: frames $fa and $fb differ in $moved of the pixels, frame $fa twice in $same; ink $ink"
   python3 -c "import sys; sys.exit(0 if float('$ink') > 0.01 else 1)" || bad "$name: the picture is blank"
   python3 -c "import sys; sys.exit(0 if float('$moved') > 0.003 else 1)" || bad "$name: frames $fa and $fb look the same"
