@@ -29,11 +29,22 @@ const Robot& robot() {
   static const Robot r = io::load_robot("swhegpro3");
   return r;
 }
+// The chain-triangle reading (centre_line) several cases below were worked out with
+// (docs/paper-notes.md §15); the pivoted reading (§17) is the default robot().
+const Robot& chain_robot() {
+  static const Robot r = [] {
+    Robot c = io::load_robot("swhegpro3");
+    select_spoke_reading(*c.pro3, "centre_line");
+    return c;
+  }();
+  return r;
+}
 climb::Scene::Frame frame(Vec2 point, Vec2 normal) {
   return {point, normal, {normal.y, -normal.x}};
 }
-ClimbResult friction_climb(double L, double H, double x, std::optional<double> mu = std::nullopt) {
-  return climb_at(robot(), L, H, x, ContactModel::Friction, mu);
+ClimbResult friction_climb(double L, double H, double x, std::optional<double> mu = std::nullopt,
+                           const Robot& r = chain_robot()) {
+  return climb_at(r, L, H, x, ContactModel::Friction, mu);
 }
 double deg(double d) { return deg_to_rad(d); }
 }  // namespace
@@ -127,7 +138,7 @@ TEST(ClimbContact, LoadsFromTheRobotFileByHand) {
 
 TEST(ClimbContact, DoubleSlideVelocityMatchesTheClosedFormHubByFiniteDifferences) {
   // A tip on a riser face and an arc on a tread, solved in closed form at each angle.
-  const Pro3Wheel w = make_pro3_wheel(*robot().pro3, 45.0);
+  const Pro3Wheel w = make_pro3_wheel(*chain_robot().pro3, 45.0);
   StairProfile st;
   st.tread_mm = 300, st.riser_mm = 120, st.steps = 3, st.approach_mm = 500, st.landing_mm = 800;
   const climb::Scene scene{climb::wheel_features(w), build_stair(st)};
@@ -203,7 +214,7 @@ TEST(ClimbContact, RiserSlipIntoTheFootOnC1) {
   // The same stair under the rigid rule jams on that riser face.
   StairProfile st;
   st.tread_mm = 300, st.riser_mm = 120, st.steps = 12;
-  const ClimbResult r = simulate_climb(make_pro3_wheel(*robot().pro3, 41.73), st);
+  const ClimbResult r = simulate_climb(make_pro3_wheel(*chain_robot().pro3, 41.73), st);
   EXPECT_EQ(r.status, "cannot_climb");
   EXPECT_EQ(r.jam, "riser_face");
 }
@@ -307,7 +318,8 @@ TEST(ClimbContact, StickAndSlipAgreeWithADirectForceCheck) {
 
 TEST(ClimbContact, RigidModelReproducesTheReferenceTrajectoriesExactly) {
   // SHA-256 of `wheelleg climb --csv` (48 steps, the no-slip rule) before the friction model
-  // was added, for stairs across the map and four extensions on C1.
+  // was added, for stairs across the map and four extensions on C1, under the chain reading
+  // those climbs were made with (unchanged by issue 18's general climb features).
   struct Ref {
     double L, H, x;
     const char* sha;
@@ -334,7 +346,7 @@ TEST(ClimbContact, RigidModelReproducesTheReferenceTrajectoriesExactly) {
     st.tread_mm = r.L, st.riser_mm = r.H, st.steps = 48;
     ClimbOptions o;
     o.contact = ContactModel::Rigid;
-    const ClimbResult c = simulate_climb(make_pro3_wheel(*robot().pro3, r.x), st, o);
+    const ClimbResult c = simulate_climb(make_pro3_wheel(*chain_robot().pro3, r.x), st, o);
     EXPECT_EQ(io::sha256_hex(climb_csv(c, std::nullopt)), r.sha) << r.L << " x " << r.H << " at " << r.x;
   }
 }
@@ -348,8 +360,8 @@ TEST(ClimbContact, SteadyStateIsJudgedPhysicallyAndSimulatedUntilReached) {
     for (ContactModel m : {ContactModel::Rigid, ContactModel::Friction}) {
       StairProfile st;
       st.tread_mm = L, st.riser_mm = H, st.steps = kClimbStepCap;
-      const ClimbResult c = simulate_climb(make_pro3_wheel(*robot().pro3, 50), st,
-                                           pro3_climb_options(robot(), L, H, m));
+      const ClimbResult c = simulate_climb(make_pro3_wheel(*chain_robot().pro3, 50), st,
+                                           pro3_climb_options(chain_robot(), L, H, m));
       EXPECT_EQ(c.verdict(), "ok") << L << "x" << H << " " << to_string(m) << " drift " << c.drift_mm;
       EXPECT_LE(c.steady_residual_mm, kSteadyTolerance_mm);
       EXPECT_LT(c.steps_simulated, kClimbStepCap);
@@ -365,9 +377,11 @@ TEST(ClimbContact, SteadyStateIsJudgedPhysicallyAndSimulatedUntilReached) {
 }
 
 TEST(ClimbContact, NoPenetrationAtEveryOutputStepWithFriction) {
+  for (const Robot* r : {&chain_robot(), &robot()})
   for (auto [L, H, x] : {std::tuple{300.0, 120.0, 41.73}, std::tuple{300.0, 160.0, 50.0}, std::tuple{300.0, 80.0, 50.0},
-                         std::tuple{260.0, 165.0, 45.0}}) {
-    const ClimbResult c = friction_climb(L, H, x);
+                         std::tuple{260.0, 165.0, 45.0}, std::tuple{300.0, 80.0, 31.876}, std::tuple{300.0, 120.0, 0.0}}) {
+    if (r == &chain_robot() && x < 1) continue;  // the chain reading has no wheel at x = 0
+    const ClimbResult c = friction_climb(L, H, x, std::nullopt, *r);
     double worst = -1e300, worst_phi = 0;
     for (const auto& s : c.samples) {
       const WorldWheel ww = wheel_in_world(c.wheel, s.hub, s.theta_rad);
@@ -380,13 +394,15 @@ TEST(ClimbContact, NoPenetrationAtEveryOutputStepWithFriction) {
       for (const auto& l : ww.links)
         for (int i = 0; i <= 50; ++i) check(l.a + (i / 50.0) * (l.b - l.a));
     }
-    EXPECT_LE(worst, 1e-6) << L << " x " << H << " at " << x << ", wheel angle " << rad_to_deg(worst_phi);
+    EXPECT_LE(worst, 1e-6) << L << " x " << H << " at " << x << ", wheel angle " << rad_to_deg(worst_phi) << " "
+                           << r->pro3->reading.name;
   }
 }
 
 TEST(ClimbContact, PeriodicAdvanceOnceSteadyWithFriction) {
+  for (const Robot* r : {&chain_robot(), &robot()})
   for (auto [L, H, x] : {std::tuple{300.0, 120.0, 41.73}, std::tuple{300.0, 160.0, 50.0}}) {
-    const ClimbResult c = friction_climb(L, H, x);
+    const ClimbResult c = friction_climb(L, H, x, std::nullopt, *r);
     ASSERT_TRUE(c.steady) << c.reason;
     const double third = 2 * kPi / 3;
     for (double phi = c.steady_phi_start_rad; phi + third <= c.steady_phi_end_rad; phi += 0.01) {
@@ -394,6 +410,63 @@ TEST(ClimbContact, PeriodicAdvanceOnceSteadyWithFriction) {
       EXPECT_NEAR(d.x, L, kSteadyTolerance_mm);
       EXPECT_NEAR(d.y, H, kSteadyTolerance_mm);
     }
+  }
+}
+
+// ---------------------------------------------------------------- the pivoted reading (§17)
+
+TEST(ClimbContact, PivotedWheelOnThePaperStairs) {
+  // docs/paper-notes.md §17: under the pivoted spokes C2 climbs and settles at T_Aim (the chain
+  // reading wedged there), fully opened it never settles; B1 and C1 climb and settle fully
+  // opened; the hub plate is part of the outline the stair may touch.
+  const ClimbResult c2_aim = friction_climb(300, 80, 31.876, std::nullopt, robot());
+  EXPECT_EQ(c2_aim.verdict(), "ok") << c2_aim.reason;
+  const ClimbResult c2_open = friction_climb(300, 80, 50, std::nullopt, robot());
+  EXPECT_EQ(c2_open.verdict(), "no_steady_state") << c2_open.reason;
+  EXPECT_EQ(friction_climb(340, 165, 50, std::nullopt, robot()).verdict(), "ok");
+  EXPECT_EQ(friction_climb(300, 120, 50, std::nullopt, robot()).verdict(), "ok");
+  EXPECT_EQ(friction_climb(300, 80, 31.876, std::nullopt, chain_robot()).verdict(), "cannot_climb");
+  // The nearly closed wheel (x = 0, a 124 mm rim) on C1's 120 mm risers: it gets up every
+  // step by slipping and never settles.
+  const ClimbResult closed = friction_climb(300, 120, 0.0, std::nullopt, robot());
+  EXPECT_EQ(closed.verdict(), "no_steady_state") << closed.reason;
+  EXPECT_GT(closed.slip_mm, 1000.0);
+}
+
+TEST(ClimbContact, NoPenetrationOverTheStairMapUnderBothReadings) {
+  // Friction climbs over treads 240-450 mm, risers 80-165 mm and five extensions (20 steps
+  // each, 120 climbs per reading): no part of the wheel ever enters the stair by more than
+  // 1e-6 mm at an output step. Before issue 18's two fixes of the sampled searches (an arc
+  // dipping below a face next to its own end vertex resting on it, and an arc sliding on a
+  // nosing turning tangent to one of the nosing's faces) the same scan with treads every 30 mm
+  // and 20 steps found the pivoted wheel inside the stair in 102 of 240 climbs, by up to
+  // 100 mm, and the chain reading's in one of 192 (7.2 mm); after them in none.
+  for (const Robot* r : {&robot(), &chain_robot()}) {
+    int climbs = 0;
+    for (double L = 240; L <= 450; L += 70)
+      for (double H = 80; H <= 165; H += 17)
+        for (double x : {0.0, 10.0, 25.0, 40.0, 50.0}) {
+          if (r == &chain_robot() && x < 1) continue;
+          StairProfile st;
+          st.tread_mm = L, st.riser_mm = H, st.steps = 8;
+          const ClimbResult c = simulate_climb(make_pro3_wheel(*r->pro3, x), st,
+                                               pro3_climb_options(*r, L, H, ContactModel::Friction, std::nullopt, false));
+          double worst = -1e300;
+          for (const auto& s : c.samples) {
+            const WorldWheel ww = wheel_in_world(c.wheel, s.hub, s.theta_rad);
+            auto check = [&](Vec2 p) {
+              const double h = std::min(stair_height_mm(c.stair, p.x - 1e-7), stair_height_mm(c.stair, p.x + 1e-7));
+              if (p.x >= -c.stair.approach_mm) worst = std::max(worst, h - p.y);
+            };
+            for (const auto& a : ww.arcs)
+              for (int i = 0; i <= 100; ++i) check(a.point_at(a.start_rad + a.sweep_rad * i / 100.0));
+            for (const auto& l : ww.links)
+              for (int i = 0; i <= 20; ++i) check(l.a + (i / 20.0) * (l.b - l.a));
+          }
+          EXPECT_LE(worst, 1e-6) << L << " x " << H << " at " << x << " " << r->pro3->reading.name;
+          ++climbs;
+        }
+    EXPECT_GT(climbs, 70);
   }
 }
 
@@ -484,19 +557,22 @@ TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
 
 TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   // C1: every 1 mm of the climbable stroke, climbed; NLopt's multistart must do at least as
-  // well as the best scanned extension (to the scan's own resolution).
-  const ClimbableStroke s = climbable_stroke(robot());
+  // well as the best scanned extension (to the scan's own resolution). Under the chain reading
+  // (most of its partly opened climbs settle quickly; under the pivoted reading many run the
+  // whole 150 steps without settling, which makes the scan minutes long).
+  const Robot& robot = chain_robot();
+  const ClimbableStroke s = climbable_stroke(robot);
   double best_clear = -1, best_pitch = 1e9;
   for (double x = std::ceil(s.lo_mm); x <= s.hi_mm + 1e-9; x += 1.0) {
-    const ClimbResult c = climb_at(robot(), 300, 120, x);
+    const ClimbResult c = climb_at(robot, 300, 120, x);
     if (c.verdict() != "ok") continue;
     best_clear = std::max(best_clear, c.riser_clearance_mm);
-    const PitchMetrics p = pitch_metrics(c, robot().specs.hip_to_hip_mm);
+    const PitchMetrics p = pitch_metrics(c, robot.specs.hip_to_hip_mm);
     if (p.available) best_pitch = std::min(best_pitch, p.pitch_rmse_deg);
   }
   ASSERT_GE(best_clear, 0.0);
-  const ExtensionChoice clear = choose_extension(robot(), 300, 120, RodObjective::Clearance);
-  const ExtensionChoice pitch = choose_extension(robot(), 300, 120, RodObjective::Pitch);
+  const ExtensionChoice clear = choose_extension(robot, 300, 120, RodObjective::Clearance);
+  const ExtensionChoice pitch = choose_extension(robot, 300, 120, RodObjective::Pitch);
   ASSERT_EQ(clear.status, "ok");
   ASSERT_EQ(pitch.status, "ok");
   EXPECT_EQ(clear.climb.status, "ok");
@@ -507,7 +583,7 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   EXPECT_GT(clear.solver.evaluations, 0);
   EXPECT_NE(clear.solver.algorithm.find("BOBYQA"), std::string::npos);
   // A stair no extension climbs says so.
-  EXPECT_EQ(choose_extension(robot(), 340, 165, RodObjective::Clearance).status, "no_climbing_extension");
+  EXPECT_EQ(choose_extension(robot, 340, 165, RodObjective::Clearance).status, "no_climbing_extension");
 }
 
 // Regression (sanitizer build, badinput `climb --tread=1e-320`): a tread so small that every

@@ -149,9 +149,11 @@ TEST(DesignProblem, VariablesArePointersWithUnitsAndValidation) {
   // A labelled assumption: its "value" is patched.
   const auto lp = load("swhegpro3", small_pro3());
   EXPECT_EQ(lp.problem.variables[1].paper_value, 50);
-  const Robot r = design::apply_candidate(lp.problem, {500, 55});
+  const Robot r = design::apply_candidate(lp.problem, {500, 50.5});
   EXPECT_EQ(r.specs.hip_to_hip_mm, 500);
-  EXPECT_EQ(r.pro3->stroke_max_mm, 55);
+  EXPECT_EQ(r.pro3->stroke_max_mm, 50.5);
+  // Past 50.51 mm the pivoted spokes would open beyond their stop theta0: no such wheel.
+  EXPECT_NE(error_of([&] { design::apply_candidate(lp.problem, {500, 55}); }).find("opening stop theta0"), std::string::npos);
   // The robot file's own validation runs on every candidate and names the pointer.
   auto q = small_pro3();
   q["variables"][1]["lower"] = -10;

@@ -14,10 +14,32 @@ bool climbs(const Pro3Wheel& w, double riser_mm) {
   st.steps = 1;
   return simulate_climb(w, st).status == "ok";
 }
+
+// The chain-triangle reading these findings were made with (docs/paper-notes.md §12).
+Robot chain_robot() {
+  Robot r = io::load_robot("swhegpro3");
+  select_spoke_reading(*r.pro3, "centre_line");
+  return r;
+}
 }  // namespace
 
-TEST(MaxStep, BracketIsTightAndCorrect) {
-  const Robot r = io::load_robot("swhegpro3");
+TEST(MaxStep, BracketIsTightAndCorrectUnderBothReadings) {
+  for (const Robot& r : {io::load_robot("swhegpro3"), chain_robot()}) {
+    const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
+    MaxStepOptions o;
+    o.resolution_mm = 0.5;
+    const MaxStepResult m = max_single_step(w, o);
+    ASSERT_EQ(m.status, "ok");
+    EXPECT_LE(m.first_failing_riser_mm - m.max_riser_mm, 0.5 + 1e-12);
+    EXPECT_TRUE(climbs(w, m.max_riser_mm));
+    EXPECT_FALSE(climbs(w, m.first_failing_riser_mm));
+    EXPECT_FALSE(m.limiting_reason.empty());
+    for (double h = 12.5; h < m.max_riser_mm; h += 25) EXPECT_TRUE(climbs(w, h)) << h << " " << w.reading;
+  }
+}
+
+TEST(MaxStep, ChainReadingBracketIsTightAndCorrect) {
+  const Robot r = chain_robot();
   const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
   MaxStepOptions o;
   o.resolution_mm = 0.5;
@@ -35,7 +57,7 @@ TEST(MaxStep, BracketIsTightAndCorrect) {
 }
 
 TEST(MaxStep, EveryExtensionReachesThePaperStepAndOptionsAreChecked) {
-  const Robot r = io::load_robot("swhegpro3");
+  const Robot r = chain_robot();
   MaxStepOptions o;
   o.resolution_mm = 1.0;
   for (double x : {10.0, 30.0, 50.0}) {

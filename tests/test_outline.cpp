@@ -31,6 +31,8 @@ struct ReadBack : DL_CreationAdapter {
     arcs.push_back(a);
   }
   void addLine(const DL_LineData&) override { ++lines; }
+  std::vector<planar::Arc> circles;
+  void addCircle(const DL_CircleData& d) override { circles.push_back(planar::Arc{{d.cx, d.cy}, d.radius, 0, 2 * kPi}); }
 };
 
 ReadBack read_dxf(const std::string& text) {
@@ -49,6 +51,10 @@ TEST(Outline, Pro3DxfReadsBackWithTheModelsArcsAndRadius) {
     const ReadBack rb = read_dxf(io::outline_dxf(o));
     ASSERT_EQ(rb.arcs.size(), w.spokes.size()) << x;
     EXPECT_EQ(rb.lines, 3);
+    // The pivoted reading's hub plate is a CIRCLE of radius r1 about the hub.
+    ASSERT_EQ(rb.circles.size(), 1u) << x;
+    EXPECT_NEAR(rb.circles[0].radius_mm, robot.pro3->r1_mm, 1e-12);
+    EXPECT_NEAR(planar::norm(rb.circles[0].centre), 0.0, 1e-12);
     double largest = 0;
     for (const auto& a : rb.arcs) {
       EXPECT_NEAR(a.radius_mm, w.r2_mm, 1e-9);
@@ -108,9 +114,9 @@ TEST(Outline, SvgAndCsvKeepArcsAsArcs) {
   const std::string svg = io::outline_svg(o);
   std::size_t arcs = 0;
   for (auto p = svg.find(" A "); p != std::string::npos; p = svg.find(" A ", p + 1)) ++arcs;
-  EXPECT_EQ(arcs, 3u);
+  EXPECT_EQ(arcs, 5u);  // three spoke arcs and the hub plate, drawn as two half circles
   const std::string csv = io::outline_csv(o);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 8);  // header, 3 links, 3 arcs, the plate
   EXPECT_EQ(render_outline(o, "svg"), svg);
   EXPECT_THROW(render_outline(o, "pdf"), InputError);
 }

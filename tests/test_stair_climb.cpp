@@ -13,7 +13,18 @@
 using namespace wheelleg;
 
 namespace {
+// The chain-triangle reading (centre_line) the rigid-model findings of docs/paper-notes.md
+// §10 were made with; the general properties (no penetration, exact contacts, closed forms
+// against the root search) are checked under the pivoted reading (§17) too.
 const Pro3Linkage& linkage() {
+  static const Pro3Linkage k = [] {
+    Pro3Linkage c = *io::load_robot("swhegpro3").pro3;
+    select_spoke_reading(c, "centre_line");
+    return c;
+  }();
+  return k;
+}
+const Pro3Linkage& pivoted() {
   static const Robot r = io::load_robot("swhegpro3");
   return *r.pro3;
 }
@@ -23,8 +34,8 @@ ClimbOptions rigid_options() {
   o.steady_tol_mm = 1e-6;
   return o;
 }
-ClimbResult climb_rigid(double L, double H, int steps = 48, double ext = -1) {
-  const Pro3Wheel w = make_pro3_wheel(linkage(), ext < 0 ? linkage().stroke_max_mm : ext);
+ClimbResult climb_rigid(double L, double H, int steps = 48, double ext = -1, const Pro3Linkage& k = linkage()) {
+  const Pro3Wheel w = make_pro3_wheel(k, ext < 0 ? k.stroke_max_mm : ext);
   StairProfile st;
   st.tread_mm = L;
   st.riser_mm = H;
@@ -60,10 +71,13 @@ TEST(StairClimb, TypicalStairIsClimbedAndSettles) {
 }
 
 TEST(StairClimb, NoPenetrationAtEveryOutputStep) {
-  struct Case { double L, H, ext; };
-  for (const Case& k : {Case{300, 160, -1}, Case{260, 165, -1}, Case{340, 165, -1},
-                        Case{300, 120, -1}, Case{200, 200, 30}, Case{1000, 50, 10}}) {
-    const ClimbResult c = climb_rigid(k.L, k.H, 12, k.ext);
+  struct Case { double L, H, ext; const Pro3Linkage* k; };
+  for (const Case& k : {Case{300, 160, -1, &linkage()}, Case{260, 165, -1, &linkage()}, Case{340, 165, -1, &linkage()},
+                        Case{300, 120, -1, &linkage()}, Case{200, 200, 30, &linkage()}, Case{1000, 50, 10, &linkage()},
+                        Case{300, 160, -1, &pivoted()}, Case{260, 165, -1, &pivoted()}, Case{340, 165, -1, &pivoted()},
+                        Case{300, 120, 41.73, &pivoted()}, Case{200, 200, 30, &pivoted()}, Case{1000, 50, 10, &pivoted()},
+                        Case{300, 80, 0, &pivoted()}}) {
+    const ClimbResult c = climb_rigid(k.L, k.H, 12, k.ext, *k.k);
     ASSERT_FALSE(c.samples.empty());
     double worst = -1e300, off_wheel = 0, off_stair = 0;
     for (const auto& s : c.samples) {
@@ -73,7 +87,7 @@ TEST(StairClimb, NoPenetrationAtEveryOutputStep) {
       double d = 1e300;
       for (const auto& a : ww.arcs) d = std::min(d, planar::distance(s.contact, a));
       for (const auto& l : ww.links) d = std::min(d, planar::distance(s.contact, l));
-      if (planar::norm(s.contact - s.hub) < 1e-9) d = 0;  // the hub itself
+      if (planar::norm(s.contact - s.hub) < 1e-9) d = 0;  // the hub itself (chain reading: a vertex)
       off_wheel = std::max(off_wheel, d);
       const double h = s.info.step * c.stair.riser_mm;  // tread, landing or nosing height
       off_stair = std::max(off_stair, std::fabs(s.contact.y - h));
@@ -85,13 +99,15 @@ TEST(StairClimb, NoPenetrationAtEveryOutputStep) {
 }
 
 TEST(StairClimb, ContactsLieExactlyOnTheStair) {
-  const ClimbResult c = climb_rigid(300, 160, 16);
+  for (const Pro3Linkage* k : {&linkage(), &pivoted()}) {
+  const ClimbResult c = climb_rigid(300, 160, 16, -1, *k);
   for (const auto& p : c.phases) {
     if (p.contact.rolling) {
-      // The rolling arc's centre is r2 above its tread.
-      // The rolling arc's centre is r2 above its tread (step s is at height s H).
+      // The rolling arc's centre is its radius above its tread (step s is at height s H):
+      // r2 for a spoke arc, r1 for the hub plate.
       const double h = p.contact.step * c.stair.riser_mm;
-      EXPECT_NEAR(p.roll_centre_start.y - h, c.wheel.r2_mm, 1e-6);
+      EXPECT_NEAR(p.roll_centre_start.y - h, p.roll_radius_mm, 1e-6);
+      EXPECT_EQ(p.roll_radius_mm, p.contact.wheel_part == WheelPart::Hub ? k->r1_mm : c.wheel.r2_mm);
       EXPECT_GE(p.roll_centre_start.x, (p.contact.step - 1) * c.stair.tread_mm - 1e-6);
     } else if (p.contact.stair_part == StairPart::Nosing) {
       EXPECT_NEAR(std::remainder(p.pivot.x, c.stair.tread_mm), 0.0, 1e-9);
@@ -99,6 +115,7 @@ TEST(StairClimb, ContactsLieExactlyOnTheStair) {
     } else {
       EXPECT_NEAR(p.pivot.y, p.contact.step * c.stair.riser_mm, 1e-6);
     }
+  }
   }
 }
 
@@ -157,8 +174,9 @@ TEST(StairClimb, RejectsBadStairs) {
 }
 
 TEST(StairClimb, ClosedFormPivotEventsMatchTheRootSearch) {
-  const Pro3Wheel w = make_pro3_wheel(linkage(), linkage().stroke_max_mm);
+  for (const Pro3Linkage* k : {&linkage(), &pivoted()})
   for (auto [L, H] : {std::pair{300.0, 160.0}, std::pair{340.0, 165.0}, std::pair{300.0, 120.0}}) {
+    const Pro3Wheel w = make_pro3_wheel(*k, k->stroke_max_mm);
     StairProfile st;
     st.tread_mm = L;
     st.riser_mm = H;

@@ -81,6 +81,32 @@ struct DynamicsParams {
   double landing_length_mm = 0;                     ///< scene: top landing length
 };
 
+/// How the spoke geometry is read from the printed linkage constants.
+enum class SpokeReadingKind {
+  /// Each spoke is a rigid body turning about a pivot P on the hub (r1 from the hub centre) by
+  /// alpha2 (Eqs. alpha1, alpha2); its arc of radius r2 is centred at F, L3 from P, F on the hub
+  /// centre when closed (docs/paper-notes.md §17). The default.
+  PivotedArc,
+  /// The chain's triangle L0 / alpha5 / alpha6 places the arc (centre L0 from the hub, root at
+  /// L5), the link runs from the hub centre; the closed rim is a separate assumption
+  /// (docs/paper-notes.md §10, §15).
+  ChainTriangle,
+};
+/// "pivoted_arc" / "chain_triangle".
+std::string to_string(SpokeReadingKind k);
+
+/// One named spoke reading (robot file: an entry of wheel_linkage/spoke_readings).
+struct SpokeReading {
+  std::string name = "pivoted_arc";
+  SpokeReadingKind kind = SpokeReadingKind::PivotedArc;
+  /// ChainTriangle: the working surface is the chain's arc offset outwards by this much (0:
+  /// the arc itself).
+  double spoke_offset_mm = 0;
+  /// PivotedArc: in the closed wheel, the angle at the hub centre from the pivot P to the arc's
+  /// root, on the side F moves to (assumption; the reading ties it to theta3).
+  double arc_root_from_pivot_rad = 0;
+};
+
 /// SWhegPro3 wheel-module linkage constants (paper, "Wheel Module Control").
 struct Pro3Linkage {
   double theta0_rad = 0, theta1_rad = 0, theta2_rad = 0, theta3_rad = 0, theta4_rad = 0;
@@ -91,13 +117,18 @@ struct Pro3Linkage {
   double stroke_min_mm = 0;        ///< push-rod extension range (assumption, see robot file)
   double stroke_max_mm = 0;
   int spoke_count = 0;             ///< spokes per wheel (three-impeller: 3)
-  /// Reading of the spoke geometry in use (robot file: wheel_linkage/spoke_reading, one of
-  /// wheel_linkage/spoke_readings): the working surface is the chain's arc offset outwards by
-  /// this much (0: the arc itself). docs/paper-notes.md §15.
-  std::string spoke_reading = "centre_line";
-  double spoke_offset_mm = 0;
-  /// Every reading the robot file names, with its offset.
-  std::vector<std::pair<std::string, double>> spoke_readings;
+  /// The spoke reading in use (robot file: wheel_linkage/spoke_reading, the name of one of
+  /// wheel_linkage/spoke_readings). Without readings in the file: pivoted_arc with the arc's
+  /// root at theta3 from the pivot (docs/paper-notes.md §17).
+  SpokeReading reading;
+  /// Every reading the robot file names, in the file's order.
+  std::vector<SpokeReading> spoke_readings;
+  /// The reading named `name`, or nullptr.
+  const SpokeReading* find_reading(const std::string& name) const {
+    for (const auto& r : spoke_readings)
+      if (r.name == name) return &r;
+    return nullptr;
+  }
 };
 
 /// SWhegPro half-rim transformation triangle (paper, "Transformation Control").

@@ -14,6 +14,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct ExportMjcfOptions {
+  std::string spoke_reading;
   std::string robot;
   std::optional<double> extension_mm, wheelbase_mm;
   std::string stair;
@@ -44,7 +45,8 @@ sim::StairScene parse_stair(const std::string& text) {
 }
 
 void run_export_mjcf(const ExportMjcfOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   sim::MjcfRequest req;
   req.extension_mm = o.extension_mm;
   req.wheelbase_mm = o.wheelbase_mm;
@@ -69,6 +71,7 @@ void setup_export(CLI::App& app) {
   auto opt = std::make_shared<ExportMjcfOptions>();
   auto* sub = ex->add_subcommand("mjcf", "One self-contained MuJoCo MJCF file of the robot, optionally with a staircase");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "Front-rear hub distance, mm (default: the robot's hip_to_hip_mm)")
       ->check(kWheelbaseMm);

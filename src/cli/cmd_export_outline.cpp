@@ -12,6 +12,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct ExportOutlineOptions {
+  std::string spoke_reading;
   std::string robot;
   std::optional<double> extension_mm, rod_mm;
   std::string format;
@@ -20,16 +21,18 @@ struct ExportOutlineOptions {
 };
 
 void run_export_outline(const ExportOutlineOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const Outline outline = robot_outline(robot, o.extension_mm, o.rod_mm);
   io::write_file_atomic(o.output, render_outline(outline, o.format));
-  const nlohmann::json j = {{"file", o.output},
+  nlohmann::json j = {{"file", o.output},
                             {"format", o.format},
                             {"robot", robot.name},
                             {"configuration", outline.configuration},
                             {"arcs", outline.arcs.size()},
                             {"segments", outline.segments.size()},
                             {"max_radius_mm", outline.max_radius_mm()}};
+  if (robot.pro3) j["spoke_reading"] = robot.pro3->reading.name;
   if (o.json) {
     print_json(j);
     return;
@@ -45,6 +48,7 @@ void setup_export_outline(CLI::App& export_app) {
   auto* sub = export_app.add_subcommand(
       "outline", "The exact wheel outline for CAD (arcs as arcs, mm, hub at the origin): SVG, DXF or CSV");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--rod", opt->rod_mm, "SWhegPro push-rod length of both half-rims, mm (default: closed)")
       ->check(kLengthMm);

@@ -16,6 +16,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct RodLengthOptions {
+  std::string spoke_reading;
   double tread_mm = 0;
   double riser_mm = 0;
   std::string robot;
@@ -28,7 +29,8 @@ struct RodLengthOptions {
 void run_rod_length(const RodLengthOptions& o) {
   const RodObjective objective = parse_rod_objective("--objective", o.objective);
   const ContactModel model = parse_contact_model("--contact", o.contact);
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const Pro3Interval iv = robot_pro3_interval(robot, "--robot");
   const RodLengthResult r = solve_rod_length(*robot.pro3, iv, o.tread_mm, o.riser_mm);
   const ExtensionChoice ch = choose_extension(robot, o.tread_mm, o.riser_mm, objective, model, o.friction);
@@ -81,6 +83,7 @@ void setup_rod_length(CLI::App& app) {
   add_contact_option(*sub, opt->contact, "Contact model of the climb check");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_rod_length(*opt); });
 }

@@ -26,6 +26,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct RodTableOptions {
+  std::string spoke_reading;
   std::string tread;
   std::string riser;
   std::string format = "csv";
@@ -60,7 +61,8 @@ void run_rod_table(const RodTableOptions& o) {
                      " cells; this grid has " + std::to_string(spec.tread.count * spec.riser.count) +
                      "; use --no-climb for larger tables");
   const io::TableFormat format = io::parse_table_format("--format", o.format);
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const SpanInverse inv(*robot.pro3, robot_pro3_interval(robot, "--robot"));
 
   const ContactModel model = parse_contact_model("--contact", o.contact);
@@ -101,6 +103,7 @@ void setup_rod_table(CLI::App& app) {
               " cells with --no-climb, 20000 with the climb verdicts (docs/formats.md, \"Limits\").");
   add_table_format_option(*sub, opt->format);
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   sub->add_option("-o,--output", opt->output, "Output file (written atomically); stdout when absent");
   sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 20000 cells)");
   add_contact_option(*sub, opt->contact, "Contact model of the climb verdicts");

@@ -15,6 +15,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct SimulateOptions {
+  std::string spoke_reading;
   std::string robot;
   double tread_mm = 0, riser_mm = 0;
   int steps = 6;
@@ -24,7 +25,8 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   sim::SimRequest req;
   req.stair = {o.tread_mm, o.riser_mm, o.steps};
   req.extension_mm = o.extension_mm;
@@ -53,6 +55,7 @@ void setup_simulate(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Dynamic stair climb in MuJoCo at a constant commanded wheel speed");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   sub->add_option("--tread", opt->tread_mm, "Tread (the paper's L), mm")->required()->check(number_in("a stair tread", 0, 10000, "mm"));
   sub->add_option("--riser", opt->riser_mm, "Riser (the paper's H), mm")->required()->check(kStairRiserMm);
   sub->add_option("--steps", opt->steps, "Stair steps (risers), 1 to 20")->check(whole_number_in(1, sim::kMaxStairSteps))->capture_default_str();

@@ -17,6 +17,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct WheelbaseOptions {
+  std::string spoke_reading;
   std::string robot;
   double tread_mm = 0, riser_mm = 0;
   std::optional<double> extension_mm, min_mm, max_mm;
@@ -31,7 +32,8 @@ struct WheelbaseOptions {
 constexpr std::size_t kMinSweepPoints = 50;
 
 void run_wheelbase(const WheelbaseOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const Pro3Wheel wheel = pro3_wheel_for(robot, o.extension_mm);
   if (o.min_mm && o.max_mm && !(*o.max_mm > *o.min_mm))
     throw InputError("--max: " + text_mm(*o.max_mm) + " mm must be above --min " + text_mm(*o.min_mm) + " mm");
@@ -108,6 +110,7 @@ void setup_wheelbase(CLI::App& app) {
   add_contact_option(*sub, opt->contact, "Contact model");
   sub->add_option("--friction", opt->friction, "Friction coefficient mu (default: the robot file's)")->check(kFrictionCoefficient);
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_json_flag(*sub, opt->json);
   sub->add_option("--csv", opt->csv, "Write the sweep as CSV to FILE (atomically)");
   sub->callback([opt]() { run_wheelbase(*opt); });

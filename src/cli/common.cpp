@@ -8,6 +8,7 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/robot_io.hpp"
+#include "wheelleg/models/pro3_wheel.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/units.hpp"
 
@@ -226,21 +227,17 @@ GridRange parse_grid_range(const std::string& flag, const std::string& text, std
 void apply_spoke_reading(Robot& robot, const std::string& reading) {
   if (reading.empty()) return;
   if (!robot.pro3) throw InputError("--spoke-reading: robot \"" + robot.name + "\" has no SWhegPro3 wheel");
-  std::string known;
-  for (const auto& [name, off] : robot.pro3->spoke_readings) {
-    if (name == reading) {
-      robot.pro3->spoke_reading = name;
-      robot.pro3->spoke_offset_mm = off;
-      return;
-    }
-    known += (known.empty() ? "" : ", ") + name;
+  try {
+    select_spoke_reading(*robot.pro3, reading);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--spoke-reading: robot \"" + robot.name + "\": " + e.what());
   }
-  throw InputError("--spoke-reading: \"" + reading + "\" is not a reading of robot \"" + robot.name + "\" (" + known + ")");
 }
 
 CLI::Option* add_spoke_reading_option(CLI::App& sub, std::string& target) {
   return sub.add_option("--spoke-reading", target,
-                        "Spoke reading from the robot file's wheel_linkage/spoke_readings (default: the file's spoke_reading)");
+                        "Spoke reading from the robot file's wheel_linkage/spoke_readings, e.g. pivoted_arc, centre_line "
+                        "(default: the file's spoke_reading)");
 }
 
 }  // namespace wheelleg::cli

@@ -143,6 +143,11 @@ std::string outline_dxf(const Outline& o) {
     dw->sectionEntities();
     const DL_Attributes attr("OUTLINE", 256, -1, "BYLAYER", 1.0);
     for (const auto& a : o.arcs) {
+      // A whole circle (the hub plate) is a CIRCLE: an ARC from 0 to 360 deg is ambiguous.
+      if (a.arc.sweep_rad >= 2 * kPi - 1e-12) {
+        dxf.writeCircle(*dw, DL_CircleData(a.arc.centre.x, a.arc.centre.y, 0.0, a.arc.radius_mm), attr);
+        continue;
+      }
       const double a1 = a.arc.start_rad * 180.0 / kPi;
       dxf.writeArc(*dw, DL_ArcData(a.arc.centre.x, a.arc.centre.y, 0.0, a.arc.radius_mm, a1,
                                    a1 + a.arc.sweep_rad * 180.0 / kPi),

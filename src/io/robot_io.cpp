@@ -147,6 +147,26 @@ DynamicsParams parse_dynamics(const JsonNode& n) {
   return d;
 }
 
+// One entry of wheel_linkage/spoke_readings: its kind decides its keys.
+SpokeReading parse_spoke_reading(const JsonNode& r, const std::string& name) {
+  SpokeReading out;
+  out.name = name;
+  if (!valid_robot_name(name))
+    r.fail("a reading's name must be 1 to 64 letters, digits, '_' or '-' starting with a letter");
+  const std::string kind = r.at("kind").string_of({"pivoted_arc", "chain_triangle"});
+  if (kind == "pivoted_arc") {
+    r.only_keys({"kind", "arc_root_from_pivot_deg", "description"});
+    out.kind = SpokeReadingKind::PivotedArc;
+    out.arc_root_from_pivot_rad = deg_to_rad(r.at("arc_root_from_pivot_deg").number_in(0.0, 90.0));
+  } else {
+    r.only_keys({"kind", "spoke_offset_mm", "description"});
+    out.kind = SpokeReadingKind::ChainTriangle;
+    out.spoke_offset_mm = r.at("spoke_offset_mm").number_in(0.0, 100.0);
+  }
+  if (r.has("description")) r.at("description").string();
+  return out;
+}
+
 Pro3Linkage parse_pro3(const JsonNode& n) {
   n.only_keys({"theta0_deg", "theta1_deg", "theta2_deg", "theta3_deg", "theta4_deg", "r1_mm",
                "r2_mm", "l_mm", "L1_mm", "L2_mm", "L3_mm", "L_arc_mm", "rod_base_length_mm",
@@ -173,19 +193,19 @@ Pro3Linkage parse_pro3(const JsonNode& n) {
   if (n.has("spoke_readings")) {
     const JsonNode rs = n.at("spoke_readings");
     rs.require_object();
-    for (const auto& name : rs.keys()) {
-      const JsonNode r = rs.at(name);
-      r.only_keys({"spoke_offset_mm", "description"});
-      if (r.has("description")) r.at("description").string();
-      k.spoke_readings.emplace_back(name, r.at("spoke_offset_mm").number_in(0.0, 100.0));
-    }
+    if (rs.keys().size() > 16) rs.fail_expected("at most 16 spoke readings");
+    for (const auto& name : rs.keys()) k.spoke_readings.push_back(parse_spoke_reading(rs.at(name), name));
   }
   if (n.has("spoke_reading")) {
-    k.spoke_reading = n.at("spoke_reading").string();
-    bool found = false;
-    for (const auto& [name, off] : k.spoke_readings)
-      if (name == k.spoke_reading) found = true, k.spoke_offset_mm = off;
-    if (!found) n.at("spoke_reading").fail_expected("a reading named in spoke_readings");
+    const std::string name = n.at("spoke_reading").string();
+    const SpokeReading* r = k.find_reading(name);
+    if (!r) n.at("spoke_reading").fail_expected("a reading named in spoke_readings");
+    k.reading = *r;
+  } else if (!k.spoke_readings.empty()) {
+    n.at("spoke_readings").fail_expected("a spoke_reading key naming which of them is in use");
+  } else {
+    // No readings in the file: the pivoted spokes with the arc's root at theta3 (§17).
+    k.reading.arc_root_from_pivot_rad = k.theta3_rad;
   }
   // Geometry the model cannot assemble is a fault of the file, not of the model: say which
   // section. The stroke must hold an assembled chain, and the fully opened wheel (every
@@ -347,7 +367,19 @@ nlohmann::json robot_to_json(const Robot& r) {
                           {"rod_base_length_mm", k.rod_base_length_mm},
                           {"stroke_min_mm", k.stroke_min_mm},
                           {"stroke_max_mm", k.stroke_max_mm},
-                          {"spoke_count", k.spoke_count}};
+                          {"spoke_count", k.spoke_count},
+                          {"spoke_reading", k.reading.name}};
+    nlohmann::json rs = nlohmann::json::object();
+    // The reading in use first among the others, each as in the file (so the output loads back).
+    std::vector<SpokeReading> all = k.spoke_readings;
+    if (!k.find_reading(k.reading.name)) all.insert(all.begin(), k.reading);
+    for (const auto& sr : all) {
+      if (sr.kind == SpokeReadingKind::PivotedArc)
+        rs[sr.name] = {{"kind", to_string(sr.kind)}, {"arc_root_from_pivot_deg", rad_to_deg(sr.arc_root_from_pivot_rad)}};
+      else
+        rs[sr.name] = {{"kind", to_string(sr.kind)}, {"spoke_offset_mm", sr.spoke_offset_mm}};
+    }
+    j["wheel_linkage"]["spoke_readings"] = rs;
   }
   if (r.pro) {
     j["rim_transform"] = {{"centre_rod_mm", r.pro->centre_rod_mm},

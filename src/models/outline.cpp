@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wheelleg/units.hpp"
+
 namespace wheelleg {
 
 double max_radius_from_origin(const planar::Arc& a) {
@@ -28,11 +30,15 @@ Outline pro3_outline(const Pro3Wheel& wheel, const std::string& robot_name) {
   Outline o;
   o.robot = robot_name;
   o.configuration = wheel.closed ? "closed" : "";  // the caller names the extension
+  // The chain reading's closed rim is an assumption without links; the pivoted spokes keep
+  // theirs closed too.
+  const bool links = !(wheel.closed && wheel.kind == SpokeReadingKind::ChainTriangle);
   for (std::size_t i = 0; i < wheel.spokes.size(); ++i) {
     const std::string k = std::to_string(i);
     o.arcs.push_back({"spoke" + k + "_arc", wheel.spokes[i].arc});
-    if (!wheel.closed) o.segments.push_back({"spoke" + k + "_link", wheel.spokes[i].link});
+    if (links) o.segments.push_back({"spoke" + k + "_link", wheel.spokes[i].link});
   }
+  if (wheel.hub_radius_mm > 0) o.arcs.push_back({"hub_plate", planar::Arc{{0, 0}, wheel.hub_radius_mm, 0, 2 * kPi}});
   return o;
 }
 

@@ -184,10 +184,27 @@ struct Climber {
     return check_slide(p.hub, scene.frame(wp(p), a), sa, scene.frame(wp(p), b), sb, opt.loads);
   }
 
+  // side * (m . n): m the unit direction from nosing `corner` to the centre of the arc of
+  // circle-line pair `q`, n the normal of the nosing's other face (0: the arc is tangent to
+  // q's face at the nosing).
+  double corner_tangent_margin(const WheelPose& p, const ContactPair& q, int corner, int side) const {
+    const auto& c = scene.stair.corners[ix(corner)];
+    const Vec2 m = climb::to_world(p, scene.wheel.arcs[ix(q.wheel)].centre) - c.p;
+    const int other = q.stair == c.tread ? c.riser : c.tread;
+    return side * planar::dot(m, scene.stair.segs[ix(other)].n) / planar::norm(m);
+  }
+
   // A pair not part of the new motion must come free: its gap a little later must not close.
+  // Checked at 1e-6 rad of turn (or mm of drop), and again at 1e-4 where the pair's closest
+  // points lie on both features: a pair that only grazes at first order (an arc tangent to a
+  // face at the point the wheel now pivots about, as the nearly closed pivoted wheel meets a
+  // nosing) penetrates at second order, by ~1e-6 mm at 1e-4 but only ~1e-10 mm at 1e-6. (An
+  // arc's circle beyond the arc's end, e.g. while the wheel pivots on the tip, is no feature.)
   bool separates(const ClimbPhase& nx, const ContactPair& o) const {
-    const PhasePose p = pose_at(nx, 1e-6);  // 1e-6 rad of turn, or 1e-6 mm of drop
-    return search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9;
+    const PhasePose p = pose_at(nx, 1e-6);
+    if (!(search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9)) return false;
+    const PhasePose q = pose_at(nx, 1e-4);
+    return search.pair_gap(q, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9 || !scene.valid(wp(q), o);
   }
 
   std::optional<ClimbPhase> double_phase(const PhasePose& pe, double phi, const ContactPair& a,
@@ -311,13 +328,30 @@ struct Climber {
     struct Watch {
       ContactPair p;
       double shift;
+      int corner = -1;  // >= 0: an arc sliding on this corner turning tangent to p's face there
+      int side = 1;
     };
     std::vector<Watch> watch;
     const PhasePose p0 = pose_at(ph, 0.0);
     for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
       if (p == a || p == b) continue;
-      const double g = scene.gap(wp(p0), p);
+      const double g = scene.watch_gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
+    }
+    // An arc sliding on a nosing stays out of the step while the direction m from the nosing
+    // to the arc's centre keeps side * (m . n) >= 0 for the tread's and the riser's normal n;
+    // where m . n_tread = 0 the arc is tangent to the riser at the nosing and enters it, where
+    // m . n_riser = 0 to the tread (the pivot phases' closed-form Tangent event; here watched).
+    // The pair each leads to is the arc on that face.
+    for (const ContactPair* cur : {&a, &b}) {
+      if (cur->kind != PairKind::CornerCircle) continue;
+      const auto& corner = scene.stair.corners[ix(cur->stair)];
+      for (int seg : {corner.tread, corner.riser}) {
+        Watch w{{PairKind::CircleLine, cur->wheel, seg, 1}, 0, cur->stair, cur->side};
+        const double g = corner_tangent_margin(wp(p0), w.p, w.corner, w.side);
+        w.shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
+        watch.push_back(w);
+      }
     }
     // One evaluation of everything at d: returns false where the hub has no solution.
     struct State {
@@ -348,7 +382,9 @@ struct Climber {
       s.va = scene.valid(wp(p), a);
       s.vb = scene.valid(wp(p), b);
       s.gaps.reserve(watch.size());
-      for (const auto& w : watch) s.gaps.push_back(scene.gap(wp(p), w.p) + w.shift);
+      for (const auto& w : watch)
+        s.gaps.push_back((w.corner < 0 ? scene.watch_gap(wp(p), w.p) : corner_tangent_margin(wp(p), w.p, w.corner, w.side)) +
+                         w.shift);
       return s;
     };
     State prev = eval(0.0, true);
@@ -426,12 +462,12 @@ struct Climber {
     std::vector<Watch> watch;
     for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + st.riser_mm + 1.0, wp(p0))) {
       if (p == q) continue;
-      const double g = scene.gap(wp(p0), p);
+      const double g = scene.watch_gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
     double best = kInf;
     for (const auto& w : watch) {
-      auto f = [&](double s) { return scene.gap(wp(pose_at(ph, s)), w.p) + w.shift; };
+      auto f = [&](double s) { return scene.watch_gap(wp(pose_at(ph, s)), w.p) + w.shift; };
       const double at = first_crossing(f, 0.0, std::min(best, limit), kDropStepMm, kDropTolMm);
       if (at < best && scene.valid(wp(pose_at(ph, at)), w.p)) {
         best = at;

@@ -75,11 +75,16 @@ PitchMetrics pitch_metrics(const ClimbResult& c, double W) {
 
 ClimbableStroke climbable_stroke(const Robot& robot) {
   const Pro3Linkage& k = require_pro3(robot);
-  // make_pro3_wheel needs L5 >= 1 mm; L5 grows with x on the assembled branch.
+  // Where make_pro3_wheel builds the wheel: the chain reading needs L5 >= 1 mm (L5 grows with
+  // x on the assembled branch), the pivoted reading 0 <= alpha2 <= theta0 (the whole stroke).
   double lo = k.stroke_min_mm, hi = k.stroke_max_mm;
   auto buildable = [&](double x) {
-    const auto s = pro3_chain(k, x);
-    return pro3_chain_valid(s) && s.L5_mm >= 1.0;
+    try {
+      (void)make_pro3_wheel(k, x);
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
   };
   if (!buildable(hi)) throw InputError("--robot: the SWhegPro3 wheel cannot be built at full extension");
   if (!buildable(lo)) {

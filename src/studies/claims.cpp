@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "wheelleg/io/builtin_data.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/json_reader.hpp"
 
 namespace wheelleg {
@@ -32,7 +33,6 @@ std::string num4(double v) {
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
-nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 }  // namespace
 
 bool Decision::holds() const {
@@ -69,7 +69,7 @@ std::string Decision::text() const {
 }
 
 nlohmann::json Decision::to_json() const {
-  nlohmann::json j = {{"quantity", quantity}, {"value", num_or_null(value)}, {"comparator", to_string(comparator)},
+  nlohmann::json j = {{"quantity", quantity}, {"value", io::number_or_null(value)}, {"comparator", to_string(comparator)},
                       {"bound", bound},       {"unit", unit},                {"holds", holds()},
                       {"text", text()}};
   if (comparator == Comparator::Within) j["tolerance"] = bound_hi;
@@ -94,7 +94,7 @@ Claim numeric_claim(std::string id, std::string description, double paper, doubl
   c.id = std::move(id);
   c.description = std::move(description);
   c.paper_value = paper;
-  c.computed_value = num_or_null(computed);
+  c.computed_value = io::number_or_null(computed);
   c.unit = unit;
   c.comparator = Comparator::Within;
   c.tolerance = tolerance;
@@ -112,7 +112,7 @@ Claim bound_claim(std::string id, std::string description, std::string paper_sta
   c.id = std::move(id);
   c.description = std::move(description);
   c.paper_value = std::move(paper_statement);
-  c.computed_value = num_or_null(d.value);
+  c.computed_value = io::number_or_null(d.value);
   c.unit = d.unit;
   c.comparator = d.comparator;
   c.tolerance = d.comparator == Comparator::Within ? d.bound_hi : 0.0;

@@ -3,19 +3,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "paper_sources.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/models/stair.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
-#include "wheelleg/parallel.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/studies/rod_length_study.hpp"
+#include "wheelleg/units.hpp"
 
 namespace wheelleg {
 
@@ -55,80 +56,155 @@ Decision climb_decision(const ClimbResult& c) {
            io::format_number(c.steady_residual_mm, 3) + " mm <= " + io::format_number(kSteadyTolerance_mm) + " mm";
   return flag_decision("climbs_and_settles", c.verdict() == "ok", note);
 }
-}  // namespace
 
-// Sections "Moving Smoothness" and "Verification of Transformation Controlling Method": which
-// stairs the robot climbs, fully opened or at T_Aim, and how smoothly (Delta-J of the body).
-StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx) {
-  p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "shrink", "shrink_ratio_min", "climbable_fraction_min",
-               "ranges", "reading_step_mm"});
-  // Every bound first: the climbs below take minutes, a bad value must fail before them.
-  (void)p.at("climbable_fraction_min").number_in(0.0, 1.0);
-  (void)p.at("reading_step_mm").number_in(0.5, 50);
-  for (const auto& name : p.at("ranges").keys()) (void)parse_range(p.at("ranges").at(name));
-  const Robot robot = study_robot(ctx, "swhegpro3");
-  const ClimbableStroke stroke = climbable_stroke(robot);
-  const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");
-  const SpanInverse inv(*robot.pro3, iv);
-  const double W = robot.specs.hip_to_hip_mm;
-  auto t_aim_x = [&](double L, double H) {
+/// One robot (one spoke reading) with what its climbs need: the climbable stroke and T_Aim's x*.
+struct Setup {
+  Robot robot;
+  ClimbableStroke stroke;
+  SpanInverse inv;
+  Setup(const Robot& r, const Pro3Interval& iv) : robot(r), stroke(climbable_stroke(r)), inv(*r.pro3, iv) {}
+  double t_aim_x(double L, double H) const {
     RodStatus st;
     return std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
-  };
-
-  StudyOutput out;
-  out.result["robot"] = robot.name;
-  out.result["contact_model"] = "friction";
-  out.result["friction_coefficient"] = robot.contact.friction_coefficient;
-  out.result["wheelbase_for_pitch_mm"] = W;
-  out.result["climbable_stroke_mm"] = {stroke.lo_mm, stroke.hi_mm};
-  // The paper's stairs, fully opened and at T_Aim.
-  std::map<std::string, std::pair<double, double>> stair_of;
-  auto stairs = p.at("stairs");
-  nlohmann::json rows = nlohmann::json::array();
-  struct StairRun {
-    ClimbResult open, aim;
-    double x_aim = 0;
-  };
-  std::vector<std::string> ids;
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    auto s = stairs.at(i);
-    s.only_keys({"id", "tread_mm", "riser_mm"});
-    const std::string id = s.at("id").string();
-    stair_of[id] = {s.at("tread_mm").positive(), s.at("riser_mm").positive()};
-    ids.push_back(id);
   }
-  const auto runs = parallel_map<StairRun>(ids.size(), [&](std::size_t i) {
-    const auto [L, H] = stair_of.at(ids[i]);
+  bool climbs(double L, double H, double x) const {
+    return climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, true).verdict() == "ok";
+  }
+};
+
+/// A paper stair climbed fully opened and at T_Aim.
+struct StairRun {
+  ClimbResult open, aim;
+  double x_aim = 0;
+};
+
+/// The shrink ratio Delta-J fully opened over Delta-J at T_Aim (NaN unless both settle).
+struct Shrink {
+  PitchMetrics open, aim;
+  double ratio = NAN;
+};
+Shrink shrink_of(const StairRun& r, double W) {
+  Shrink s{pitch_metrics(r.open, W), pitch_metrics(r.aim, W)};
+  if (s.open.available && s.aim.available && s.aim.delta_J_deg > 0) s.ratio = s.open.delta_J_deg / s.aim.delta_J_deg;
+  return s;
+}
+
+
+/// Climbable fractions of one range, fully opened and at T_Aim: every stair climbed (verdict
+/// only) on both cores; where x* is the full stroke the fully opened verdict serves both.
+struct RangeMaps {
+  std::vector<char> open, aim;
+  double open_fraction = 0, aim_fraction = 0;
+};
+RangeMaps range_maps(const Setup& s, const Range& g) {
+  const auto st = g.stairs();
+  std::vector<double> x_aim(st.size());
+  for (std::size_t i = 0; i < st.size(); ++i) x_aim[i] = s.t_aim_x(st[i].first, st[i].second);
+  const double x_open = s.stroke.hi_mm;
+  // Tasks: every stair fully opened, then each stair whose x* is not the full stroke at x*.
+  std::vector<std::size_t> aim_tasks;
+  for (std::size_t i = 0; i < st.size(); ++i)
+    if (x_aim[i] != x_open) aim_tasks.push_back(i);
+  const auto v = parallel_map<char>(st.size() + aim_tasks.size(), [&](std::size_t t) {
+    const bool open = t < st.size();
+    const std::size_t i = open ? t : aim_tasks[t - st.size()];
+    return static_cast<char>(s.climbs(st[i].first, st[i].second, open ? x_open : x_aim[i]));
+  });
+  RangeMaps m;
+  m.open.assign(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(st.size()));
+  m.aim = m.open;
+  for (std::size_t j = 0; j < aim_tasks.size(); ++j) m.aim[aim_tasks[j]] = v[st.size() + j];
+  auto frac = [](const std::vector<char>& ok) {
+    std::size_t n = 0;
+    for (char c : ok) n += c ? 1 : 0;
+    return ok.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(ok.size());
+  };
+  m.open_fraction = frac(m.open);
+  m.aim_fraction = frac(m.aim);
+  return m;
+}
+std::size_t count(const std::vector<char>& v) { return static_cast<std::size_t>(std::count(v.begin(), v.end(), 1)); }
+
+/// The paper's stairs (id -> tread, riser), in the problem file's order.
+struct PaperStairs {
+  std::vector<std::string> ids;
+  std::map<std::string, std::pair<double, double>> at;
+};
+
+/// The paper stairs' outcomes and the range fractions under one spoke reading (the readings
+/// comparison and the arc-placement sensitivity): compact rows, no claims.
+nlohmann::json reading_row(const Setup& s, const PaperStairs& ps, const std::vector<std::string>& shrink_ids,
+                           const std::map<std::string, Range>& ranges, double W) {
+  const Pro3Linkage& k = *s.robot.pro3;
+  const Pro3Wheel open = make_pro3_wheel(k, s.stroke.hi_mm), closed = make_pro3_closed_wheel(k);
+  nlohmann::json j = {{"reading", k.reading.name},
+                      {"kind", to_string(k.reading.kind)},
+                      {"closed_max_radius_mm", closed.max_radius_mm},
+                      {"fully_opened_max_radius_mm", open.max_radius_mm},
+                      {"fully_opened_tip_radius_mm", open.tip_radius_mm}};
+  if (k.reading.kind == SpokeReadingKind::PivotedArc) j["arc_root_from_pivot_deg"] = rad_to_deg(k.reading.arc_root_from_pivot_rad);
+  else j["spoke_offset_mm"] = k.reading.spoke_offset_mm;
+  const auto runs = parallel_map<StairRun>(ps.ids.size(), [&](std::size_t i) {
+    const auto [L, H] = ps.at.at(ps.ids[i]);
     StairRun r;
-    r.x_aim = t_aim_x(L, H);
-    r.open = climb_at(robot, L, H, stroke.hi_mm);
-    r.aim = climb_at(robot, L, H, r.x_aim);
+    r.x_aim = s.t_aim_x(L, H);
+    r.open = climb_at(s.robot, L, H, s.stroke.hi_mm);
+    r.aim = climb_at(s.robot, L, H, r.x_aim);
     return r;
   });
-  std::map<std::string, const StairRun*> run_of;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    run_of[ids[i]] = &runs[i];
-    const auto [L, H] = stair_of.at(ids[i]);
-    const PitchMetrics po = pitch_metrics(runs[i].open, W), pa = pitch_metrics(runs[i].aim, W);
-    rows.push_back({{"id", ids[i]},
-                    {"tread_mm", L},
-                    {"riser_mm", H},
-                    {"type", to_string(classify_stair({L, H}))},
-                    {"fully_opened", {{"extension_mm", stroke.hi_mm},
-                                      {"climb", climb_verdict_json(verdict_of(runs[i].open))},
-                                      {"pitch", pitch_metrics_json(po)}}},
-                    {"t_aim", {{"extension_mm", runs[i].x_aim},
-                               {"climb", climb_verdict_json(verdict_of(runs[i].aim))},
-                               {"pitch", pitch_metrics_json(pa)}}}});
+  nlohmann::json st = nlohmann::json::object();
+  for (std::size_t i = 0; i < ps.ids.size(); ++i) {
+    const Shrink sh = shrink_of(runs[i], W);
+    st[ps.ids[i]] = {{"fully_opened", runs[i].open.verdict()},
+                     {"t_aim", runs[i].aim.verdict()},
+                     {"x_aim_mm", runs[i].x_aim},
+                     {"delta_J_fully_opened_deg", sh.open.available ? nlohmann::json(sh.open.delta_J_deg) : nlohmann::json(nullptr)},
+                     {"delta_J_t_aim_deg", sh.aim.available ? nlohmann::json(sh.aim.delta_J_deg) : nlohmann::json(nullptr)}};
   }
-  out.result["stairs"] = rows;
+  j["stairs"] = st;
+  nlohmann::json ratios = nlohmann::json::object();
+  for (const auto& id : shrink_ids)
+    for (std::size_t i = 0; i < ps.ids.size(); ++i)
+      if (ps.ids[i] == id) ratios[id] = io::number_or_null(shrink_of(runs[i], W).ratio);
+  j["shrink_ratio"] = ratios;
+  nlohmann::json fr = nlohmann::json::object();
+  for (const auto& [name, g] : ranges) {
+    const RangeMaps m = range_maps(s, g);
+    fr[name] = {{"step_mm", g.step}, {"stairs", m.open.size()}, {"fully_opened", m.open_fraction}, {"t_aim", m.aim_fraction}};
+  }
+  j["climbable_fraction"] = fr;
+  return j;
+}
+
+/// The wheel's radii against the specification table (claims wheel.spec.*).
+void wheel_radius_claims(const Robot& robot, double tol_mm, StudyOutput& out) {
+  const Pro3Linkage& k = *robot.pro3;
+  const Pro3Wheel closed = make_pro3_closed_wheel(k), open = make_pro3_wheel(k, k.stroke_max_mm);
+  out.result["wheel"] = {{"spoke_reading", k.reading.name},
+                         {"closed", pro3_wheel_json(closed)},
+                         {"fully_opened", pro3_wheel_json(open)},
+                         {"fully_opened_extension_mm", k.stroke_max_mm}};
+  const std::string why = "the table prints 0.12 m and 0.22 m (two significant digits): within half a unit of the last "
+                          "digit, " + io::format_number(tol_mm) + " mm (wheel_radius_tolerance_mm of the problem file)";
+  out.claims.push_back(numeric_claim("wheel.spec.rim_radius",
+                                     "largest radius of the closed wheel (wheel mode) under the spoke reading " + k.reading.name,
+                                     robot.specs.rim_radius_mm, closed.max_radius_mm, tol_mm, "mm", why, paper_source::kSpecTable));
+  out.claims.push_back(numeric_claim("wheel.spec.max_radius",
+                                     "largest radius of the fully opened wheel (x = " + io::format_number(k.stroke_max_mm) +
+                                         " mm, the assumed stroke's end) under the spoke reading " + k.reading.name,
+                                     robot.specs.max_radius_mm, open.max_radius_mm, tol_mm, "mm", why, paper_source::kSpecTable));
+}
+
+/// Claims on the paper stairs: climb.fully_opened.*, climb.t_aim.*, climb.unstable.*, climb.shrink.*.
+void paper_stair_claims(const io::JsonNode& p, const std::map<std::string, const StairRun*>& run_of, double W,
+                        StudyOutput& out) {
   auto need = [&](const std::string& id, const io::JsonNode& where) -> const StairRun& {
     if (!run_of.count(id)) where.fail_expected("an id listed in /stairs");
     return *run_of.at(id);
   };
   auto list = [&](const char* key) {
     std::vector<std::pair<std::string, io::JsonNode>> v;
+    if (!p.has(key)) return v;
     const auto n = p.at(key);
     for (std::size_t i = 0; i < n.size(); ++i) v.emplace_back(n.at(i).string(), n.at(i));
     return v;
@@ -157,112 +233,229 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
                                        climb_decision(r.open), verdict_reason, paper_source::kSmoothness,
                                        {{"drift_mm", r.open.drift_mm}}));
   }
+  for (const auto& [id, node] : list("unstable_low")) {
+    const StairRun& r = need(id, node);
+    out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
+                                       "a fully opened wheel climbing a low stair such as " + id + " is unstable, the case the shrink is for",
+                                       false, climb_decision(r.open), verdict_reason,
+                                       "section 'Wheel Module Control', Fig. 'Kinematic Mapping of Pro3'(a)",
+                                       {{"drift_mm", r.open.drift_mm}}));
+  }
   const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
   for (const auto& [id, node] : list("shrink")) {
     const StairRun& r = need(id, node);
-    const PitchMetrics po = pitch_metrics(r.open, W), pa = pitch_metrics(r.aim, W);
-    const bool both = po.available && pa.available && pa.delta_J_deg > 0;
-    const double ratio = both ? po.delta_J_deg / pa.delta_J_deg : std::nan("");
+    const Shrink sh = shrink_of(r, W);
+    const bool both = std::isfinite(sh.ratio);
     nlohmann::json details = {{"fully_opened", r.open.verdict()}, {"t_aim", r.aim.verdict()}};
     if (both) {
-      details["delta_J_fully_opened_deg"] = po.delta_J_deg;
-      details["delta_J_t_aim_deg"] = pa.delta_J_deg;
+      details["delta_J_fully_opened_deg"] = sh.open.delta_J_deg;
+      details["delta_J_t_aim_deg"] = sh.aim.delta_J_deg;
     }
     out.claims.push_back(bound_claim(
         "climb.shrink." + id,
         "Delta-J of the body pitch (kinematic, wheelbase " + std::to_string(static_cast<int>(W)) +
             " mm) fully opened over that at T_Aim, at least " + io::format_number(ratio_min),
         "the optimal shrink wheel improves smoothness by more than 300 %",
-        Decision{"delta_J_ratio_fully_opened_to_t_aim", ratio, Comparator::AtLeast, ratio_min, 0, "",
-                 both ? "Delta-J " + io::format_number(po.delta_J_deg, 4) + " deg fully opened, " +
-                            io::format_number(pa.delta_J_deg, 4) + " deg at T_Aim"
+        Decision{"delta_J_ratio_fully_opened_to_t_aim", sh.ratio, Comparator::AtLeast, ratio_min, 0, "",
+                 both ? "Delta-J " + io::format_number(sh.open.delta_J_deg, 4) + " deg fully opened, " +
+                            io::format_number(sh.aim.delta_J_deg, 4) + " deg at T_Aim"
                       : "needs both climbs (fully opened: " + r.open.verdict() + ", T_Aim: " + r.aim.verdict() + ")"},
         "shrink_ratio_min of the problem file: '>300 %' read as a ratio of 3 (the paper's own C1 numbers give 2.87)",
         paper_source::kVerification, details));
   }
-  // Fractions of the stair ranges that climb: the quadtree verdict map of climb_table.hpp
-  // (exact climbs on a lattice and wherever the verdict changes, checked on a sample).
+}
+
+/// The A, B, C fractions (default reading): maps, the claims climb.fraction.*, and the
+/// objectives' fraction (some seed extension climbs) on a coarser grid.
+void fraction_claims(const io::JsonNode& p, const Setup& s, StudyOutput& out) {
   auto ranges = p.at("ranges");
   ranges.only_keys({"A", "B", "C"});
+  const double seed_step = p.at("objectives_step_mm").number_in(0.5, 100);
   nlohmann::json fr = nlohmann::json::object();
-  // Every stair of the grid is climbed (verdict only), on both cores: climbs[i] says whether
-  // stair i of g.stairs() climbs; the fraction counts them.
-  auto climb_map = [&](const Range& g, const std::function<bool(std::size_t, double, double)>& climbs) {
-    const auto st = g.stairs();
-    return parallel_map<char>(st.size(), [&](std::size_t i) { return static_cast<char>(climbs(i, st[i].first, st[i].second)); });
-  };
-  auto fraction_of = [](const std::vector<char>& ok, nlohmann::json& info) {
-    std::size_t n = 0;
-    for (char c : ok) n += c ? 1 : 0;
-    info = {{"stairs", ok.size()}, {"climbing", n}};
-    return ok.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(ok.size());
-  };
-  auto map_fraction = [&](const Range& g, const std::function<bool(double, double)>& climbs, nlohmann::json& info) {
-    return fraction_of(climb_map(g, [&](std::size_t, double L, double H) { return climbs(L, H); }), info);
-  };
-  // clearance / pitch: a stair counts when one of the objective's seed extensions climbs
-  // (choose_extension returns "no_climbing_extension" otherwise).
-  auto some_seed_climbs = [&](double L, double H) {
-    for (int i = 0; i < kPlanStarts; ++i) {
-      const double x = stroke.lo_mm + (stroke.hi_mm - stroke.lo_mm) * (i + 0.5) / kPlanStarts;
-      if (climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, true).verdict() == "ok") return true;
-    }
-    return false;
-  };
-  auto open_climbs = [&](double L, double H) { return climb_at(robot, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
-  auto aim_climbs = [&](double L, double H) { return climb_at(robot, L, H, t_aim_x(L, H), ContactModel::Friction, std::nullopt, true).verdict() == "ok"; };
-  double a_fraction = 0;
+  std::map<std::string, RangeMaps> maps;
   for (const char* name : {"A", "B", "C"}) {
     if (!ranges.has(name)) continue;
     const Range g = parse_range(ranges.at(name));
+    const RangeMaps m = range_maps(s, g);
     nlohmann::json fj = {{"tread_mm", {g.t0, g.t1}}, {"riser_mm", {g.r0, g.r1}}, {"step_mm", g.step}};
-    nlohmann::json info;
-    const auto open = climb_map(g, [&](std::size_t, double L, double H) { return open_climbs(L, H); });
-    fj["fully_opened"] = fraction_of(open, info);
-    fj["fully_opened_map"] = info;
-    if (std::string(name) == "A") {
-      a_fraction = fj["fully_opened"].get<double>();
-    } else {
-      const auto aim = climb_map(g, [&](std::size_t, double L, double H) { return aim_climbs(L, H); });
-      fj["t_aim"] = fraction_of(aim, info);
-      fj["t_aim_map"] = info;
-      // The two maps above are reused: only stairs that neither climbs try the seeds.
-      const double any = fraction_of(
-          climb_map(g, [&](std::size_t i, double L, double H) { return open[i] || aim[i] || some_seed_climbs(L, H); }), info);
-      fj["clearance"] = any;
-      fj["pitch"] = any;
-      fj["clearance_pitch_map"] = info;
-      fj["note"] = "clearance and pitch: stairs on which some extension among the objective's seeds (or full, or T_Aim) climbs";
+    fj["fully_opened"] = m.open_fraction;
+    fj["fully_opened_map"] = {{"stairs", m.open.size()}, {"climbing", count(m.open)}};
+    fj["t_aim"] = m.aim_fraction;
+    fj["t_aim_map"] = {{"stairs", m.aim.size()}, {"climbing", count(m.aim)}};
+    if (std::string(name) != "A") {
+      // clearance / pitch: a stair counts when one of the objective's seed extensions climbs
+      // (choose_extension returns "no_climbing_extension" otherwise), on the coarser grid.
+      Range gs = g;
+      gs.step = seed_step;
+      const auto st = gs.stairs();
+      const auto any = parallel_map<char>(st.size(), [&](std::size_t i) {
+        const auto [L, H] = st[i];
+        if (s.climbs(L, H, s.stroke.hi_mm) || s.climbs(L, H, s.t_aim_x(L, H))) return char{1};
+        for (int j = 0; j < kPlanStarts; ++j)
+          if (s.climbs(L, H, s.stroke.lo_mm + (s.stroke.hi_mm - s.stroke.lo_mm) * (j + 0.5) / kPlanStarts)) return char{1};
+        return char{0};
+      });
+      const double f = st.empty() ? 0.0 : static_cast<double>(count(any)) / static_cast<double>(st.size());
+      fj["clearance"] = f;
+      fj["pitch"] = f;
+      fj["clearance_pitch_map"] = {{"stairs", st.size()}, {"climbing", count(any)}, {"step_mm", seed_step}};
+      fj["note"] = "clearance and pitch: stairs on which some extension among the objective's seeds (or full, or T_Aim) "
+                   "climbs, on the " + io::format_number(seed_step) + " mm grid";
     }
     fr[name] = fj;
+    maps[name] = m;
   }
   out.result["climbable_fraction"] = fr;
+  auto fraction_claim = [&](const std::string& range, const std::string& ext, Comparator cmp, double bound,
+                            const std::string& statement, const std::string& reason, const char* source) {
+    if (!maps.count(range)) p.at("ranges").fail_expected("a range " + range + " for the claim on it");
+    const RangeMaps& m = maps.at(range);
+    const bool open = ext == "fully_opened";
+    const double f = open ? m.open_fraction : m.aim_fraction;
+    out.claims.push_back(bound_claim(
+        "climb.fraction." + range + "." + ext,
+        std::string(open ? "the fully opened wheel" : "the wheel at each stair's T_Aim extension") + " climbs and settles on " +
+            (cmp == Comparator::AtLeast ? "at least " : "at most ") + io::format_number(100 * bound) + " % of the " + range +
+            " range (" + io::format_number(ranges.at(range).at("step_mm").number_in(0.1, 100)) + " mm grid)",
+        statement, Decision{"climbing_fraction_of_" + range + "_range", f, cmp, bound, 0, "", ""}, reason, source,
+        {{"stairs", m.open.size()}, {"climbing", count(open ? m.open : m.aim)}}));
+  };
   const double frac_min = p.at("climbable_fraction_min").number_in(0.0, 1.0);
-  out.claims.push_back(bound_claim(
-      "climb.fraction.A.fully_opened",
-      "the fully opened wheel climbs at least " + std::to_string(static_cast<int>(frac_min * 100)) +
-          " % of the A range (1 mm grid) and settles",
-      "A-type stairs, the most common, are climbed with outstanding performance",
-      Decision{"climbing_fraction_of_A_range", a_fraction, Comparator::AtLeast, frac_min, 0, "", ""},
-      "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", paper_source::kSmoothness));
-  // The A range under every spoke reading of the robot file.
+  fraction_claim("A", "fully_opened", Comparator::AtLeast, frac_min,
+                 "A-type stairs, the most common, are climbed with outstanding performance",
+                 "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", paper_source::kSmoothness);
+  const auto fc = p.at("fraction_claims");
+  if (fc.size() > 12) fc.fail_expected("at most 12 fraction claims");
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    const auto c = fc.at(i);
+    c.only_keys({"range", "extension", "at_least", "at_most"});
+    const std::string range = c.at("range").string_of({"A", "B", "C"});
+    const std::string ext = c.at("extension").string_of({"fully_opened", "t_aim"});
+    if (c.has("at_least") == c.has("at_most")) c.fail_expected("exactly one of at_least and at_most");
+    const bool least = c.has("at_least");
+    const double bound = c.at(least ? "at_least" : "at_most").number_in(0.0, 1.0);
+    const std::string reason = std::string(least ? "at_least" : "at_most") + " of the problem file's fraction_claims/" +
+                               std::to_string(i) + " (a labelled reading of the paper's statement)";
+    static const std::map<std::string, std::string> statement = {
+        {"A.t_aim", "on stairs of 135 mm or higher adjusting the wheel brings no prominent gain: A stairs climb at T_Aim too"},
+        {"B.fully_opened", "B stairs are rare, and on B1 the robot is unstable: the spokes are too short"},
+        {"B.t_aim", "B stairs are rare, and on B1 the robot is unstable: the spokes are too short"},
+        {"C.fully_opened", "a fully opened wheel climbing a low stair is unstable (the case the shrink is for)"},
+        {"C.t_aim", "SWhegPro3 adapts to all dimensions of parallel stairs by shrinking its wheel: C stairs climb at T_Aim"},
+        {"A.fully_opened", "A-type stairs, the most common, are climbed with outstanding performance"}};
+    const std::string key = range + "." + ext;
+    const char* source = range == "C" ? "section 'Wheel Module Control' and 'Verification of Transformation Controlling Method'"
+                                      : paper_source::kSmoothness;
+    fraction_claim(range, ext, least ? Comparator::AtLeast : Comparator::AtMost, bound,
+                   statement.count(key) ? statement.at(key) : key, reason, source);
+  }
+}
+
+}  // namespace
+
+// Sections "Moving Smoothness" and "Verification of Transformation Controlling Method": which
+// stairs the robot climbs, fully opened or at T_Aim, and how smoothly (Delta-J of the body);
+// table "ROBOT SPECIFICATIONS": the wheel's radii.
+StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx) {
+  p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "unstable_low", "shrink", "shrink_ratio_min",
+               "climbable_fraction_min", "fraction_claims", "ranges", "objectives_step_mm", "wheel_radius_tolerance_mm",
+               "reading_step_mm", "arc_root_sensitivity_deg"});
+  // Every bound first: the climbs below take minutes, a bad value must fail before them.
+  (void)p.at("climbable_fraction_min").number_in(0.0, 1.0);
+  (void)p.at("reading_step_mm").number_in(0.5, 50);
+  (void)p.at("objectives_step_mm").number_in(0.5, 100);
+  const double radius_tol = p.at("wheel_radius_tolerance_mm").number_in(0.0, 100.0);
+  for (const auto& name : p.at("ranges").keys()) (void)parse_range(p.at("ranges").at(name));
+  std::vector<double> arc_roots;
+  if (p.has("arc_root_sensitivity_deg")) {
+    const auto a = p.at("arc_root_sensitivity_deg");
+    if (a.size() > 12) a.fail_expected("at most 12 arc placements");
+    for (std::size_t i = 0; i < a.size(); ++i) arc_roots.push_back(a.at(i).number_in(0.0, 90.0));
+  }
+  const Robot robot = study_robot(ctx, "swhegpro3");
+  const Pro3Interval iv = robot_pro3_interval(robot, ctx.problem_file + ": /robot");
+  const Setup setup(robot, iv);
+  const double W = robot.specs.hip_to_hip_mm;
+
+  StudyOutput out;
+  out.result["robot"] = robot.name;
+  out.result["spoke_reading"] = robot.pro3->reading.name;
+  out.result["contact_model"] = "friction";
+  out.result["friction_coefficient"] = robot.contact.friction_coefficient;
+  out.result["wheelbase_for_pitch_mm"] = W;
+  out.result["climbable_stroke_mm"] = {setup.stroke.lo_mm, setup.stroke.hi_mm};
+  wheel_radius_claims(robot, radius_tol, out);
+  // The paper's stairs, fully opened and at T_Aim.
+  PaperStairs ps;
+  auto stairs = p.at("stairs");
+  for (std::size_t i = 0; i < stairs.size(); ++i) {
+    auto s = stairs.at(i);
+    s.only_keys({"id", "tread_mm", "riser_mm"});
+    const std::string id = s.at("id").string();
+    ps.at[id] = {s.at("tread_mm").positive(), s.at("riser_mm").positive()};
+    ps.ids.push_back(id);
+  }
+  const auto runs = parallel_map<StairRun>(ps.ids.size(), [&](std::size_t i) {
+    const auto [L, H] = ps.at.at(ps.ids[i]);
+    StairRun r;
+    r.x_aim = setup.t_aim_x(L, H);
+    r.open = climb_at(robot, L, H, setup.stroke.hi_mm);
+    r.aim = climb_at(robot, L, H, r.x_aim);
+    return r;
+  });
+  std::map<std::string, const StairRun*> run_of;
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < ps.ids.size(); ++i) {
+    run_of[ps.ids[i]] = &runs[i];
+    const auto [L, H] = ps.at.at(ps.ids[i]);
+    const PitchMetrics po = pitch_metrics(runs[i].open, W), pa = pitch_metrics(runs[i].aim, W);
+    rows.push_back({{"id", ps.ids[i]},
+                    {"tread_mm", L},
+                    {"riser_mm", H},
+                    {"type", to_string(classify_stair({L, H}))},
+                    {"fully_opened", {{"extension_mm", setup.stroke.hi_mm},
+                                      {"climb", climb_verdict_json(verdict_of(runs[i].open))},
+                                      {"pitch", pitch_metrics_json(po)}}},
+                    {"t_aim", {{"extension_mm", runs[i].x_aim},
+                               {"climb", climb_verdict_json(verdict_of(runs[i].aim))},
+                               {"pitch", pitch_metrics_json(pa)}}}});
+  }
+  out.result["stairs"] = rows;
+  paper_stair_claims(p, run_of, W, out);
+  fraction_claims(p, setup, out);
+
+  // Every spoke reading of the robot file side by side (coarser grid), and the paper stairs
+  // across the pivoted reading's arc placement (an assumption; not claims).
+  std::vector<std::string> shrink_ids;
+  for (std::size_t i = 0; p.has("shrink") && i < p.at("shrink").size(); ++i) shrink_ids.push_back(p.at("shrink").at(i).string());
+  std::map<std::string, Range> coarse;
   const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
-  if (ranges.has("A") && robot.pro3) {
-    Range g = parse_range(ranges.at("A"));
+  for (const auto& name : p.at("ranges").keys()) {
+    Range g = parse_range(p.at("ranges").at(name));
     g.step = rstep;
-    nlohmann::json rj = nlohmann::json::array();
-    for (const auto& [name, off] : robot.pro3->spoke_readings) {
+    coarse[name] = g;
+  }
+  nlohmann::json rj = nlohmann::json::array();
+  for (const auto& sr : robot.pro3->spoke_readings) {
+    Robot rr = robot;
+    select_spoke_reading(*rr.pro3, sr.name);
+    rj.push_back(reading_row(Setup(rr, iv), ps, shrink_ids, coarse, W));
+  }
+  out.result["spoke_readings"] = rj;
+  if (!arc_roots.empty() && robot.pro3->reading.kind == SpokeReadingKind::PivotedArc) {
+    nlohmann::json aj = nlohmann::json::array();
+    for (double deg : arc_roots) {
       Robot rr = robot;
-      rr.pro3->spoke_reading = name;
-      rr.pro3->spoke_offset_mm = off;
-      nlohmann::json info;
-      const double f = map_fraction(
-          g, [&](double L, double H) { return climb_at(rr, L, H, stroke.hi_mm, ContactModel::Friction, std::nullopt, true).verdict() == "ok"; }, info);
-      const Pro3Wheel w = make_pro3_wheel(*rr.pro3, stroke.hi_mm);
-      rj.push_back({{"reading", name}, {"spoke_offset_mm", off}, {"tip_radius_mm", w.tip_radius_mm},
-                    {"A_fully_opened_fraction", f}, {"step_mm", rstep}, {"map", info}});
+      rr.pro3->reading.arc_root_from_pivot_rad = deg_to_rad(deg);
+      nlohmann::json row = reading_row(Setup(rr, iv), ps, shrink_ids, {}, W);
+      row.erase("climbable_fraction");
+      aj.push_back(row);
     }
-    out.result["spoke_readings"] = rj;
+    out.result["arc_root_sensitivity"] = {
+        {"note", "The paper stairs' outcomes (friction model, fully opened and at T_Aim) for the pivoted reading with the arc's "
+                 "root at each angle from the pivot in the closed wheel. The robot file's value is fixed from theta3; these rows "
+                 "show how much the outcomes rest on it. Not claims."},
+        {"rows", aj}};
   }
   return out;
 }

@@ -13,7 +13,7 @@ Outline robot_outline(const Robot& robot, std::optional<double> extension_mm, st
     if (rod_mm) throw InputError("--rod: robot \"" + robot.name + "\" has a SWhegPro3 wheel; give --extension");
     const Pro3Wheel w = pro3_wheel_for(robot, extension_mm, "--extension");
     Outline o = pro3_outline(w, robot.name);
-    o.configuration = "extension " + io::format_number(w.extension_mm) + " mm";
+    o.configuration = "extension " + io::format_number(w.extension_mm) + " mm, spoke reading " + w.reading;
     return o;
   }
   if (robot.pro) {

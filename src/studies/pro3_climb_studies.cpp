@@ -49,17 +49,28 @@ std::string num(double v) {
 }
 }  // namespace
 
+nlohmann::json pro3_wheel_json(const Pro3Wheel& w) {
+  nlohmann::json j = {{"spoke_reading", w.reading},
+                      {"kind", to_string(w.kind)},
+                      {"max_radius_mm", w.max_radius_mm},
+                      {"tip_radius_mm", w.tip_radius_mm},
+                      {"L0_mm", w.L0_mm},
+                      {"L5_mm", w.L5_mm},
+                      {"alpha6_deg", rad_to_deg(w.alpha6_rad)}};
+  if (w.kind == SpokeReadingKind::PivotedArc) {
+    j["alpha2_deg"] = rad_to_deg(w.alpha2_rad);
+    j["hub_radius_mm"] = w.hub_radius_mm;
+  }
+  return j;
+}
+
 nlohmann::json climb_summary_json(const ClimbResult& c) {
   nlohmann::json j = {{"status", c.status},
                       {"tread_mm", c.stair.tread_mm},
                       {"riser_mm", c.stair.riser_mm},
                       {"steps", c.stair.steps},
                       {"extension_mm", c.wheel.extension_mm},
-                      {"wheel", {{"max_radius_mm", c.wheel.max_radius_mm},
-                                 {"tip_radius_mm", c.wheel.tip_radius_mm},
-                                 {"L0_mm", c.wheel.L0_mm},
-                                 {"L5_mm", c.wheel.L5_mm},
-                                 {"alpha6_deg", rad_to_deg(c.wheel.alpha6_rad)}}},
+                      {"wheel", pro3_wheel_json(c.wheel)},
                       {"phases", c.phases.size()},
                       {"output_steps", c.samples.size()},
                       {"steady", c.steady},
@@ -117,7 +128,8 @@ nlohmann::json wheelbase_report(const Robot& robot, const WheelbaseRequest& req,
     j["reason"] = climb.status != "ok"
                       ? climb.reason
                       : "no periodic climbing cycle within " + std::to_string(st.steps) +
-                            " steps: the hub's advance per 120 deg still differs from (L, H) by " +
+                            " steps: the hub's advance per spoke (" + num(rad_to_deg(wheel.spoke_pitch_rad())) +
+                            " deg) still differs from (L, H) by " +
                             num(climb.drift_mm) + " mm at the last step";
     if (climb.status != "ok") j["where_x_mm"] = climb.where_x_mm;
     if (climb_out) *climb_out = std::move(climb);

@@ -128,15 +128,14 @@ KinematicClimb kinematic_climb(const Robot& robot, double tread_mm, double riser
   return k;
 }
 
-nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 /// A compact row for the report: the full summaries stay in "runs".
 nlohmann::json row(const SimPoint& p) {
   return {{"status", p.status},
           {"steps_climbed", p.summary["steps_climbed"]},
           {"time_s", p.summary["time_s"]},
-          {"D_bar_deg", num_or_null(p.D_bar_deg)},
-          {"delta_J_bar_deg", num_or_null(p.delta_J_bar_deg)},
+          {"D_bar_deg", io::number_or_null(p.D_bar_deg)},
+          {"delta_J_bar_deg", io::number_or_null(p.delta_J_bar_deg)},
           {"J_mean_deg", p.summary["smoothness"].is_object() ? p.summary["smoothness"]["J"]["mean_deg"] : nlohmann::json(nullptr)},
           {"cycles", p.summary["smoothness"].is_object() ? p.summary["smoothness"]["cycles"]["count"] : nlohmann::json(0)}};
 }
@@ -339,7 +338,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
       "510 mm is the most stable wheelbase",
       Decision{"most_stable_wheelbase_mm", best_w, Comparator::Equals, paper_best, 0, "mm", ""},
       "one of the swept wheelbases, compared exactly", "section 'Wheelbase Identification'",
-      {{"delta_J_bar_deg", num_or_null(best_g)}}));
+      {{"delta_J_bar_deg", io::number_or_null(best_g)}}));
 
   // ---- stairs: fully opened D_bar and DeltaJ_bar against the paper's simulated values
   const auto& cases = paper_data("claims").at("deviation_and_gap_deg");
@@ -400,7 +399,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
                           " deg against at most " + io::format_number(worst_other) + " deg on " + names),
         "no margin: the paper gives none", "section 'Parameters of the Wheels'",
         {{"status", u.status}, {"steps_climbed", u.summary["steps_climbed"]},
-         {"delta_J_bar_deg", num_or_null(u.delta_J_bar_deg)}, {"largest_other_delta_J_bar_deg", num_or_null(worst_other)}}));
+         {"delta_J_bar_deg", io::number_or_null(u.delta_J_bar_deg)}, {"largest_other_delta_J_bar_deg", io::number_or_null(worst_other)}}));
   }
 
   // ---- the shrink: DeltaJ_bar fully opened over DeltaJ_bar at each objective's extension
@@ -424,7 +423,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
       r["extension_mm"] = nullptr;
       r["shrunk"] = nullptr;
     }
-    r["ratio"] = num_or_null(ratio);
+    r["ratio"] = io::number_or_null(ratio);
     shrows.push_back(r);
     std::string id_obj = obj;
     std::replace(id_obj.begin(), id_obj.end(), '-', '_');
@@ -439,8 +438,8 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
         {{"extension_mm", shrink_job[i] ? nlohmann::json(ch.extension_mm) : nlohmann::json(nullptr)},
          {"status_fully_opened", open.status},
          {"status_shrunk", shrink_job[i] ? nlohmann::json(batch.at(*shrink_job[i]).status) : nlohmann::json(ch.status)},
-         {"delta_J_bar_fully_opened_deg", num_or_null(open.delta_J_bar_deg)},
-         {"delta_J_bar_shrunk_deg", shrink_job[i] ? num_or_null(batch.at(*shrink_job[i]).delta_J_bar_deg) : nlohmann::json(nullptr)}}));
+         {"delta_J_bar_fully_opened_deg", io::number_or_null(open.delta_J_bar_deg)},
+         {"delta_J_bar_shrunk_deg", shrink_job[i] ? io::number_or_null(batch.at(*shrink_job[i]).delta_J_bar_deg) : nlohmann::json(nullptr)}}));
   }
   if (!shrink.empty()) out.result["shrink"] = {{"ratio_min", ratio_min}, {"runs", shrows}};
 
@@ -470,7 +469,7 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
         }
         wheels.push_back(wj);
       }
-      return {{"max_mm", num_or_null(worst)}, {"aligned_max_mm", num_or_null(worst_aligned)}, {"wheels", wheels}};
+      return {{"max_mm", io::number_or_null(worst)}, {"aligned_max_mm", io::number_or_null(worst_aligned)}, {"wheels", wheels}};
     });
     nlohmann::json rows = nlohmann::json::array();
     std::vector<std::string> disagree, paper_disagree;
@@ -514,9 +513,9 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
                      "aligned: the same after shifting the simulated path along the stair by the shift (within half a "
                      "tread) that minimises its mean distance, i.e. the shape difference without the footfall difference."},
         {"stairs", rows},
-        {"largest_hub_path_difference_mm", num_or_null(largest)},
+        {"largest_hub_path_difference_mm", io::number_or_null(largest)},
         {"largest_at", largest_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(largest_at)},
-        {"largest_aligned_hub_path_difference_mm", num_or_null(largest_aligned)},
+        {"largest_aligned_hub_path_difference_mm", io::number_or_null(largest_aligned)},
         {"verdict_disagreements", disagree}};
     std::string names;
     for (const auto& st : stairs) names += (names.empty() ? "" : ", ") + st.id;

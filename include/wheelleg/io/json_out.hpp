@@ -1,6 +1,7 @@
 #pragma once
 /// @file json_out.hpp
 /// Fixed, deterministic output formatting.
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -25,5 +26,8 @@ bool valid_utf8(std::string_view s);
 /// A number for people: up to `significant` significant digits, no exponent for
 /// ordinary magnitudes, "-0" folded to "0".
 std::string format_number(double v, int significant = 6);
+
+/// A number, or null where it is not finite (a quantity the computation gave no value for).
+inline nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace wheelleg::io

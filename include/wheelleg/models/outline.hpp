@@ -32,8 +32,10 @@ struct Outline {
   double max_radius_mm() const;
 };
 
-/// The SWhegPro3 wheel: three spoke arcs and three hub-to-root links (none when closed).
-/// `configuration` is "closed" or empty, for the caller to fill.
+/// The SWhegPro3 wheel: the spoke arcs ("spokeK_arc"), the links ("spokeK_link": pivot ->
+/// root, or hub -> root in the chain reading, where the closed rim has none) and the hub plate
+/// ("hub_plate", a whole circle of radius r1, pivoted reading). `configuration` is "closed" or
+/// empty, for the caller to fill.
 Outline pro3_outline(const Pro3Wheel& wheel, const std::string& robot_name);
 /// A SWhegPro module pose: both half-rim arcs and both push rods.
 Outline sleg_outline(const ModulePose& pose, const std::string& robot_name, const std::string& configuration);

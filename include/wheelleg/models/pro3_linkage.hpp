@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wheelleg/models/pro3_wheel.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/units.hpp"
 
@@ -41,13 +42,10 @@ Pro3ChainState<T> pro3_chain(const Pro3Linkage& k, const T& x_mm) {
 
   Pro3ChainState<T> s;
   s.rod_mm = T(k.rod_base_length_mm) + x_mm;
-  // Eq. (alpha1): alpha1 = acos((L1^2 + L2^2 - (105 + x)^2) / (2 L1 L2))
-  s.cos_alpha1_arg = (L1 * L1 + L2 * L2 - s.rod_mm * s.rod_mm) / (T(2) * L1 * L2);
-  s.alpha1_rad = acos(s.cos_alpha1_arg);
+  // Eqs. (alpha1), (alpha2) (models/pro3_wheel.hpp, pro3_alpha12).
+  pro3_alpha12(k, x_mm, s.alpha1_rad, s.alpha2_rad, s.cos_alpha1_arg);
   // Eq. (L4): L4 = sqrt(L2^2 + L3^2 - 2 L2 L3 cos(alpha1 + theta2))
   s.L4_mm = sqrt(L2 * L2 + L3 * L3 - T(2) * L2 * L3 * cos(s.alpha1_rad + th2));
-  // Eq. (alpha2): alpha2 = alpha1 + theta2 - (180 deg - theta4) / 2
-  s.alpha2_rad = s.alpha1_rad + th2 - (pi - th4) / T(2);
   // Eq. (L5): L5 = sqrt(r1^2 + L3^2 - 2 r1 L3 cos(alpha2))
   s.L5_mm = sqrt(r1 * r1 + L3 * L3 - T(2) * r1 * L3 * cos(s.alpha2_rad));
   // Eq. (alpha3): alpha3 = acos((L5^2 + r1^2 - L4^2) / (2 r1 L5))

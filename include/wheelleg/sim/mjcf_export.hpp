@@ -15,10 +15,14 @@
 ///
 /// Spokes (SWhegPro3): the exact outline of models/pro3_wheel.hpp at the requested extension
 /// (paper, "Parameters of the Wheels", "Wheel Module Control"; notes section 10), in the
-/// wheel's x-z plane. Each arc is split into equal chords whose sagitta is at most
-/// `outline_max_chord_deviation_mm`; the hub -> root link is one straight piece. Every chord
-/// and link is a capsule of radius `spoke_capsule_radius_mm`. The largest distance between the
-/// chain's centreline and the exact outline (both ways, sampled) is computed and stated.
+/// wheel's x-z plane, under the robot's spoke reading. Each arc is split into equal chords
+/// whose sagitta is at most `outline_max_chord_deviation_mm`; the link (pivot -> root, or hub
+/// -> root in the chain reading) is one straight piece. Every chord and link is a capsule of
+/// radius `spoke_capsule_radius_mm`. The pivoted reading's hub plate (radius r1) is a
+/// cylinder along the axle of radius r1 + spoke_capsule_radius_mm: the same 6 mm of pad
+/// thickness as every spoke piece, so the MuJoCo wheel is the exact outline swept by a disc.
+/// The largest distance between the chain's centreline and the exact outline (both ways,
+/// sampled) is computed and stated.
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +61,8 @@ struct SpokeChain {
   double hull_perimeter_mm = 0;         ///< perimeter of the convex hull of the capsules
   double max_radius_mm = 0;             ///< farthest capsule surface point from the hub
   double lowest_point_mm = 0;           ///< lowest capsule surface point below the hub at angle 0
+  double hub_radius_mm = 0;             ///< hub plate of the exact outline (0: none); the cylinder adds the capsule radius
+  std::string spoke_reading;            ///< the robot's spoke reading
 };
 
 /// Where things are in the exported model, SI-free (mm), for callers and tests.

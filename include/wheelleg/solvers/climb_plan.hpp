@@ -62,7 +62,8 @@ struct PitchMetrics {
 };
 PitchMetrics pitch_metrics(const ClimbResult& climb, double wheelbase_mm);
 
-/// The lowest extension at which the wheel can be built (L5 >= 1 mm), and the stroke top.
+/// The lowest extension at which the wheel can be built (make_pro3_wheel: chain reading L5 >= 1
+/// mm, pivoted reading the stroke's bottom), and the stroke top.
 struct ClimbableStroke {
   double lo_mm = 0, hi_mm = 0;
 };

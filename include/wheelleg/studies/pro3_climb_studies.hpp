@@ -45,6 +45,10 @@ std::string climb_csv(const ClimbResult& climb, std::optional<double> wheelbase_
 /// Sweep CSV: wheelbase_mm, rmse_mm, pitch_rmse_deg, cost_mean_deviation_deg, cost_gap_deg.
 std::string sweep_csv(const WheelbaseStudy& study);
 
+/// The wheel's reading and sizes as JSON: spoke_reading, kind, max_radius_mm, tip_radius_mm,
+/// L0_mm, L5_mm, alpha6_deg, and for the pivoted reading alpha2_deg and hub_radius_mm.
+nlohmann::json pro3_wheel_json(const Pro3Wheel& wheel);
+
 /// Summary of a climb as JSON (status, reason, steady state, spoke-riser check).
 nlohmann::json climb_summary_json(const ClimbResult& climb);
 

@@ -43,6 +43,7 @@ WheelFeatures wheel_features(const Pro3Wheel& w) {
     b.arcs.push_back(s.arc);
     b.arc_owner.push_back({WheelPart::Arc, k});
     b.links.push_back(s.link);
+    b.link_len.push_back(planar::norm(s.link.b - s.link.a));
     b.link_owner.push_back({WheelPart::Link, k});
   }
   if (plate) {
@@ -61,8 +62,6 @@ WheelFeatures wheel_features(const Pro3Wheel& w) {
 
 bool WheelFeatures::closed_arc(int k) const { return arcs[ix(k)].sweep_rad >= 2 * kPi - 1e-12; }
 
-Vec2 to_world(const WheelPose& p, Vec2 b) { return p.hub + planar::rotate_cs(b, p.cos_theta, p.sin_theta); }
-Vec2 to_body(const WheelPose& p, Vec2 w) { return planar::rotate_cs(w - p.hub, p.cos_theta, -p.sin_theta); }
 
 double Scene::gap(const WheelPose& p, const ContactPair& c) const {
   switch (c.kind) {
@@ -83,11 +82,20 @@ double Scene::gap(const WheelPose& p, const ContactPair& c) const {
     case PairKind::CornerLine: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);
       const planar::Segment& l = wheel.links[ix(c.wheel)];
-      const Vec2 e = l.b - l.a;
-      return c.side * (planar::cross(e, kb - l.a) / planar::norm(e));
+      return c.side * (planar::cross(l.b - l.a, kb - l.a) / wheel.link_len[ix(c.wheel)]);
     }
   }
   return kInf;
+}
+
+double Scene::watch_gap(const WheelPose& p, const ContactPair& c) const {
+  if (c.kind != PairKind::CircleLine) return gap(p, c);
+  const auto& q = stair.segs[ix(c.stair)];
+  const auto& arc = wheel.arcs[ix(c.wheel)];
+  const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);  // towards the line, body frame
+  if (arc.contains_angle(std::atan2(dir.y, dir.x))) return gap(p, c);
+  return std::min(planar::dot(q.n, to_world(p, arc.start_point()) - q.seg.a),
+                  planar::dot(q.n, to_world(p, arc.end_point()) - q.seg.a));
 }
 
 bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
@@ -112,9 +120,8 @@ bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
     case PairKind::CornerLine: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);
       const planar::Segment& link = wheel.links[ix(c.wheel)];
-      const Vec2 e = link.b - link.a;
-      const double l = planar::norm(e);
-      const double t = planar::dot(e, kb - link.a) / l;
+      const double l = wheel.link_len[ix(c.wheel)];
+      const double t = planar::dot(link.b - link.a, kb - link.a) / l;
       return t >= -kSegTol_mm && t <= l + kSegTol_mm;
     }
   }

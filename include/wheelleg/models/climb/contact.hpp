@@ -80,6 +80,7 @@ struct WheelFeatures {
   std::vector<planar::Arc> arcs;
   std::vector<FeatureOwner> arc_owner;   ///< one per arc
   std::vector<planar::Segment> links;
+  std::vector<double> link_len;          ///< |b - a| of each link
   std::vector<FeatureOwner> link_owner;  ///< one per link
   double r_max = 0;
   double reach_mm = 0;
@@ -99,8 +100,14 @@ struct WheelPose {
   /// With cosine and sine already known (they must be those of `theta`).
   WheelPose(planar::Vec2 h, double theta, double c, double s) : hub(h), theta_rad(theta), cos_theta(c), sin_theta(s) {}
 };
-planar::Vec2 to_world(const WheelPose& p, planar::Vec2 body);
-planar::Vec2 to_body(const WheelPose& p, planar::Vec2 world);
+/// A body-frame point in world coordinates, and back (inline: the hottest arithmetic of the
+/// climb's gap evaluations).
+inline planar::Vec2 to_world(const WheelPose& p, planar::Vec2 body) {
+  return p.hub + planar::rotate_cs(body, p.cos_theta, p.sin_theta);
+}
+inline planar::Vec2 to_body(const WheelPose& p, planar::Vec2 world) {
+  return planar::rotate_cs(world - p.hub, p.cos_theta, -p.sin_theta);
+}
 
 /// A contact pair: a wheel feature on a stair feature.
 ///   VertexLine   : vertex `wheel` on segment `stair`;
@@ -126,7 +133,14 @@ struct Scene {
   StairGeom stair;
 
   /// Signed gap of a pair at a pose, mm (positive = apart). Corner pairs are signed by side.
+  /// A circle-line pair's gap is the whole circle's.
   double gap(const WheelPose& p, const ContactPair& c) const;
+  /// As gap(), but a circle-line pair's is the arc's own least signed distance to the line:
+  /// the circle's where the circle's point nearest the line lies on the arc, else the nearer
+  /// end's. Continuous, and it closes when the arc dips below the line next to an end vertex
+  /// resting on it (which the circle's gap, already negative beyond that end, never does).
+  /// What the sampled searches of double slides and drops watch.
+  double watch_gap(const WheelPose& p, const ContactPair& c) const;
   /// True when the closest points of the pair lie on both features (segment extent, arc
   /// range, link extent), with the tolerances the event search uses.
   bool valid(const WheelPose& p, const ContactPair& c) const;

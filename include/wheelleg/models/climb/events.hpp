@@ -56,12 +56,10 @@ struct EventSearch {
   int cur_a = -1, cur_b = -1, cur_side = 1;
   bool closed_form_pivots = true;
 
-  std::vector<double> link_len;  ///< |b - a| of each link
+  const std::vector<double>& link_len;  ///< |b - a| of each link (WheelFeatures::link_len)
 
   EventSearch(const Scene& scene, bool closed_form)
-      : body(scene.wheel), geom(scene.stair), closed_form_pivots(closed_form) {
-    for (const auto& l : body.links) link_len.push_back(planar::norm(l.b - l.a));
-  }
+      : body(scene.wheel), geom(scene.stair), closed_form_pivots(closed_form), link_len(scene.wheel.link_len) {}
   void set_current(EvKind kind, int a, int b, int side) { cur_kind = kind, cur_a = a, cur_b = b, cur_side = side; }
 
   /// Earliest event of a Pivot or Roll phase in (0, d_limit]; d = inf if none.
