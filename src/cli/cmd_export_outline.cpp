@@ -26,12 +26,12 @@ void run_export_outline(const ExportOutlineOptions& o) {
   const Outline outline = robot_outline(robot, o.extension_mm, o.rod_mm);
   io::write_file_atomic(o.output, render_outline(outline, o.format));
   nlohmann::json j = {{"file", o.output},
-                            {"format", o.format},
-                            {"robot", robot.name},
-                            {"configuration", outline.configuration},
-                            {"arcs", outline.arcs.size()},
-                            {"segments", outline.segments.size()},
-                            {"max_radius_mm", outline.max_radius_mm()}};
+                      {"format", o.format},
+                      {"robot", robot.name},
+                      {"configuration", outline.configuration},
+                      {"arcs", outline.arcs.size()},
+                      {"segments", outline.segments.size()},
+                      {"max_radius_mm", outline.max_radius_mm()}};
   if (robot.pro3) j["spoke_reading"] = robot.pro3->reading.name;
   if (o.json) {
     print_json(j);
@@ -55,7 +55,7 @@ void setup_export_outline(CLI::App& export_app) {
   sub->add_option("--format", opt->format, "svg, dxf or csv")
       ->required()
       ->check(one_of({"svg", "dxf", "csv"}));
-  sub->add_option("-o,--output", opt->output, "File to write (atomically)")->required();
+  add_output_file_option(*sub, "-o,--output", opt->output, "File to write")->required();
   add_json_flag(*sub, opt->json);
   sub->callback([opt]() { run_export_outline(*opt); });
 }

@@ -112,7 +112,7 @@ void setup_wheelbase(CLI::App& app) {
   add_robot_option(*sub, opt->robot, "swhegpro3");
   add_spoke_reading_option(*sub, opt->spoke_reading);
   add_json_flag(*sub, opt->json);
-  sub->add_option("--csv", opt->csv, "Write the sweep as CSV to FILE (atomically)");
+  add_output_file_option(*sub, "--csv", opt->csv, "Write the sweep as CSV to FILE");
   sub->callback([opt]() { run_wheelbase(*opt); });
 }
 

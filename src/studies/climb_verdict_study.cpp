@@ -35,10 +35,12 @@ struct Range {
 
 Range parse_range(const io::JsonNode& n) {
   n.only_keys({"tread_mm", "riser_mm", "step_mm"});
-  const auto t = n.at("tread_mm").numbers(2), r = n.at("riser_mm").numbers(2);
-  Range g{t[0], t[1], r[0], r[1], n.at("step_mm").number_in(0.1, 100)};
-  if (!(g.t0 > 0 && g.t1 >= g.t0)) n.at("tread_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
-  if (!(g.r0 > 0 && g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with 0 < lo <= hi");
+  (void)n.at("tread_mm").numbers(2), (void)n.at("riser_mm").numbers(2);
+  Range g{problem_stair_tread(n.at("tread_mm").at(0)), problem_stair_tread(n.at("tread_mm").at(1)),
+          problem_stair_riser(n.at("riser_mm").at(0)), problem_stair_riser(n.at("riser_mm").at(1)),
+          n.at("step_mm").number_in(0.1, 100)};
+  if (!(g.t1 >= g.t0)) n.at("tread_mm").fail_expected("[lo, hi] with lo <= hi");
+  if (!(g.r1 >= g.r0)) n.at("riser_mm").fail_expected("[lo, hi] with lo <= hi");
   if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4) n.at("step_mm").fail_expected("a step giving at most 2e4 stairs");
   return g;
 }
@@ -265,9 +267,52 @@ void paper_stair_claims(const io::JsonNode& p, const std::map<std::string, const
   }
 }
 
+/// One entry of the problem file's fraction_claims, read before any climb.
+struct FractionClaimSpec {
+  std::string range, extension;
+  bool at_least = true;
+  double bound = 0;
+  std::size_t index = 0;
+};
+std::vector<FractionClaimSpec> parse_fraction_claims(const io::JsonNode& p) {
+  std::vector<FractionClaimSpec> v;
+  const auto fc = p.at("fraction_claims");
+  if (fc.size() > 12) fc.fail_expected("at most 12 fraction claims");
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    const auto c = fc.at(i);
+    c.only_keys({"range", "extension", "at_least", "at_most"});
+    FractionClaimSpec sp;
+    sp.index = i;
+    sp.range = c.at("range").string_of({"A", "B", "C"});
+    if (!p.at("ranges").has(sp.range)) c.at("range").fail_expected("a range of /ranges");
+    sp.extension = c.at("extension").string_of({"fully_opened", "t_aim"});
+    if (c.has("at_least") == c.has("at_most")) c.fail_expected("exactly one of at_least and at_most");
+    sp.at_least = c.has("at_least");
+    sp.bound = c.at(sp.at_least ? "at_least" : "at_most").number_in(0.0, 1.0);
+    v.push_back(sp);
+  }
+  return v;
+}
+
+/// The stair ids of the list `key` (absent: none), each one of /stairs; read before any climb.
+std::vector<std::string> stair_ids_of(const io::JsonNode& p, const char* key, const std::vector<ProblemStair>& stairs) {
+  std::vector<std::string> v;
+  if (!p.has(key)) return v;
+  const auto n = p.at(key);
+  if (n.size() > kMaxProblemListEntries) n.fail_expected("at most " + std::to_string(kMaxProblemListEntries) + " entries");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string id = n.at(i).string();
+    bool known = false;
+    for (const auto& st : stairs) known = known || st.id == id;
+    if (!known) n.at(i).fail_expected("an id listed in /stairs");
+    v.push_back(id);
+  }
+  return v;
+}
+
 /// The A, B, C fractions (default reading): maps, the claims climb.fraction.*, and the
 /// objectives' fraction (some seed extension climbs) on a coarser grid.
-void fraction_claims(const io::JsonNode& p, const Setup& s, StudyOutput& out) {
+void fraction_claims(const io::JsonNode& p, const std::vector<FractionClaimSpec>& specs, const Setup& s, StudyOutput& out) {
   auto ranges = p.at("ranges");
   ranges.only_keys({"A", "B", "C"});
   const double seed_step = p.at("objectives_step_mm").number_in(0.5, 100);
@@ -324,18 +369,13 @@ void fraction_claims(const io::JsonNode& p, const Setup& s, StudyOutput& out) {
   fraction_claim("A", "fully_opened", Comparator::AtLeast, frac_min,
                  "A-type stairs, the most common, are climbed with outstanding performance",
                  "climbable_fraction_min of the problem file: 'outstanding' read as nearly every A stair", paper_source::kSmoothness);
-  const auto fc = p.at("fraction_claims");
-  if (fc.size() > 12) fc.fail_expected("at most 12 fraction claims");
-  for (std::size_t i = 0; i < fc.size(); ++i) {
-    const auto c = fc.at(i);
-    c.only_keys({"range", "extension", "at_least", "at_most"});
-    const std::string range = c.at("range").string_of({"A", "B", "C"});
-    const std::string ext = c.at("extension").string_of({"fully_opened", "t_aim"});
-    if (c.has("at_least") == c.has("at_most")) c.fail_expected("exactly one of at_least and at_most");
-    const bool least = c.has("at_least");
-    const double bound = c.at(least ? "at_least" : "at_most").number_in(0.0, 1.0);
+  for (const FractionClaimSpec& c : specs) {
+    const std::string& range = c.range;
+    const std::string& ext = c.extension;
+    const bool least = c.at_least;
+    const double bound = c.bound;
     const std::string reason = std::string(least ? "at_least" : "at_most") + " of the problem file's fraction_claims/" +
-                               std::to_string(i) + " (a labelled reading of the paper's statement)";
+                               std::to_string(c.index) + " (a labelled reading of the paper's statement)";
     static const std::map<std::string, std::string> statement = {
         {"A.t_aim", "on stairs of 135 mm or higher adjusting the wheel brings no prominent gain: A stairs climb at T_Aim too"},
         {"B.fully_opened", "B stairs are rare, and on B1 the robot is unstable: the spokes are too short"},
@@ -360,12 +400,26 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   p.only_keys({"stairs", "fully_opened", "t_aim", "unstable", "unstable_low", "shrink", "shrink_ratio_min",
                "climbable_fraction_min", "fraction_claims", "ranges", "objectives_step_mm", "wheel_radius_tolerance_mm",
                "reading_step_mm", "arc_root_sensitivity_deg"});
-  // Every bound first: the climbs below take minutes, a bad value must fail before them.
+  // Every key first: the climbs below take minutes, a bad value must fail before them.
   (void)p.at("climbable_fraction_min").number_in(0.0, 1.0);
-  (void)p.at("reading_step_mm").number_in(0.5, 50);
+  const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
   (void)p.at("objectives_step_mm").number_in(0.5, 100);
+  (void)p.at("shrink_ratio_min").number_in(0.0, 100.0);
   const double radius_tol = p.at("wheel_radius_tolerance_mm").number_in(0.0, 100.0);
-  for (const auto& name : p.at("ranges").keys()) (void)parse_range(p.at("ranges").at(name));
+  const auto ranges = p.at("ranges");
+  ranges.only_keys({"A", "B", "C"});
+  std::map<std::string, Range> coarse;  // the ranges on the readings' coarser grid
+  for (const auto& name : ranges.keys()) {
+    Range g = parse_range(ranges.at(name));
+    g.step = rstep;
+    if ((g.t1 - g.t0) / g.step * (g.r1 - g.r0) / g.step > 2e4)
+      p.at("reading_step_mm").fail_expected("a step giving at most 2e4 stairs over the " + name + " range");
+    coarse[name] = g;
+  }
+  const std::vector<FractionClaimSpec> fraction_specs = parse_fraction_claims(p);
+  const std::vector<ProblemStair> stair_list = parse_problem_stairs(p.at("stairs"));
+  for (const char* key : {"fully_opened", "t_aim", "unstable", "unstable_low"}) (void)stair_ids_of(p, key, stair_list);
+  const std::vector<std::string> shrink_ids = stair_ids_of(p, "shrink", stair_list);
   std::vector<double> arc_roots;
   if (p.has("arc_root_sensitivity_deg")) {
     const auto a = p.at("arc_root_sensitivity_deg");
@@ -387,13 +441,9 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   wheel_radius_claims(robot, radius_tol, out);
   // The paper's stairs, fully opened and at T_Aim.
   PaperStairs ps;
-  auto stairs = p.at("stairs");
-  for (std::size_t i = 0; i < stairs.size(); ++i) {
-    auto s = stairs.at(i);
-    s.only_keys({"id", "tread_mm", "riser_mm"});
-    const std::string id = s.at("id").string();
-    ps.at[id] = {s.at("tread_mm").positive(), s.at("riser_mm").positive()};
-    ps.ids.push_back(id);
+  for (const ProblemStair& st : stair_list) {
+    ps.at[st.id] = {st.tread_mm, st.riser_mm};
+    ps.ids.push_back(st.id);
   }
   const auto runs = parallel_map<StairRun>(ps.ids.size(), [&](std::size_t i) {
     const auto [L, H] = ps.at.at(ps.ids[i]);
@@ -422,19 +472,10 @@ StudyOutput run_pro3_climb_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   out.result["stairs"] = rows;
   paper_stair_claims(p, run_of, W, out);
-  fraction_claims(p, setup, out);
+  fraction_claims(p, fraction_specs, setup, out);
 
   // Every spoke reading of the robot file side by side (coarser grid), and the paper stairs
   // across the pivoted reading's arc placement (an assumption; not claims).
-  std::vector<std::string> shrink_ids;
-  for (std::size_t i = 0; p.has("shrink") && i < p.at("shrink").size(); ++i) shrink_ids.push_back(p.at("shrink").at(i).string());
-  std::map<std::string, Range> coarse;
-  const double rstep = p.at("reading_step_mm").number_in(0.5, 50);
-  for (const auto& name : p.at("ranges").keys()) {
-    Range g = parse_range(p.at("ranges").at(name));
-    g.step = rstep;
-    coarse[name] = g;
-  }
   nlohmann::json rj = nlohmann::json::array();
   for (const auto& sr : robot.pro3->spoke_readings) {
     Robot rr = robot;
