@@ -34,7 +34,8 @@ add_executable(wheelleg_tests
 target_link_libraries(wheelleg_tests PRIVATE wheelleg::wheelleg mujoco::mujoco GTest::gtest wheelleg_warnings
   ${WHEELLEG_DXFLIB_LIBRARY})
 target_include_directories(wheelleg_tests SYSTEM PRIVATE ${WHEELLEG_DXFLIB_INCLUDE_DIR})
-# The one `wheelleg reproduce` run of a ctest invocation (about a minute): the report tests
+# The one `wheelleg reproduce` run of a ctest invocation (several minutes: issue 18 measured
+# about 16 CPU-minutes; the timeout allows for a loaded machine): the report tests
 # read its output instead of each computing it again.
 set(WHEELLEG_REPRODUCE_DIR ${CMAKE_BINARY_DIR}/reproduce-fixture)
 target_include_directories(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/src/cli)
@@ -47,7 +48,7 @@ target_compile_definitions(wheelleg_tests PRIVATE
 add_test(NAME reproduce_fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_fixture.sh $<TARGET_FILE:wheelleg_cli> ${WHEELLEG_REPRODUCE_DIR})
 set_tests_properties(reproduce_fixture PROPERTIES
-  FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 1200 LABELS reproduce)
+  FIXTURES_SETUP reproduce WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT 3600 LABELS reproduce)
 # Unit tests; the report tests (Report.*, Builtin/ProblemRun.*) need the fixture.
 if(WHEELLEG_PCH)
   target_precompile_headers(wheelleg_tests PRIVATE ${PROJECT_SOURCE_DIR}/cmake/pch/tests.hpp)

@@ -38,22 +38,17 @@ TEST(MaxStep, BracketIsTightAndCorrectUnderBothReadings) {
   }
 }
 
-TEST(MaxStep, ChainReadingBracketIsTightAndCorrect) {
-  const Robot r = chain_robot();
-  const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
-  MaxStepOptions o;
-  o.resolution_mm = 0.5;
-  const MaxStepResult m = max_single_step(w, o);
-  ASSERT_EQ(m.status, "ok");
-  EXPECT_LE(m.first_failing_riser_mm - m.max_riser_mm, 0.5 + 1e-12);
-  EXPECT_TRUE(climbs(w, m.max_riser_mm));
-  EXPECT_FALSE(climbs(w, m.first_failing_riser_mm));
-  EXPECT_FALSE(m.limiting_reason.empty());
-  // Every scanned height below the limit climbs (independent re-check at other heights).
-  for (double h = 12.5; h < m.max_riser_mm; h += 25) EXPECT_TRUE(climbs(w, h)) << h;
-  // A geometric limit above the wheel's radius but below its diameter.
-  EXPECT_GT(m.max_riser_mm, w.max_radius_mm);
-  EXPECT_LT(m.max_riser_mm, 2 * w.max_radius_mm);
+TEST(MaxStep, LimitLiesBetweenTheWheelsRadiusAndDiameterUnderBothReadings) {
+  // A geometric limit above the wheel's radius but below its diameter (the bracket itself is
+  // checked above).
+  for (const Robot& r : {io::load_robot("swhegpro3"), chain_robot()}) {
+    const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
+    MaxStepOptions o;
+    o.resolution_mm = 0.5;
+    const MaxStepResult m = max_single_step(w, o);
+    EXPECT_GT(m.max_riser_mm, w.max_radius_mm) << w.reading;
+    EXPECT_LT(m.max_riser_mm, 2 * w.max_radius_mm) << w.reading;
+  }
 }
 
 TEST(MaxStep, EveryExtensionReachesThePaperStepAndOptionsAreChecked) {

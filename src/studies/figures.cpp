@@ -126,35 +126,162 @@ Figure make_figure(std::string name, std::string title, std::string caption,
 
 Figure fig_pro3_outline(const Robot& robot) {
   const Pro3Linkage& k = *robot.pro3;
-  const double fractions[3] = {0.0, 0.5, 1.0};
+  const bool pivoted = k.reading.kind == SpokeReadingKind::PivotedArc;
+  // Five points of the stroke; the chain reading has no wheel at its bottom (L5 -> 0): its
+  // 0 % panel is its separately assumed closed rim.
+  const double fractions[5] = {0.0, 0.25, 0.5, 0.75, 1.0};
   std::vector<Pro3Wheel> wheels;
   for (double fr : fractions)
-    wheels.push_back(fr == 0.0 ? make_pro3_closed_wheel(k)
-                               : make_pro3_wheel(k, k.stroke_min_mm + fr * (k.stroke_max_mm - k.stroke_min_mm)));
+    wheels.push_back(fr == 0.0 && !pivoted ? make_pro3_closed_wheel(k)
+                                           : make_pro3_wheel(k, k.stroke_min_mm + fr * (k.stroke_max_mm - k.stroke_min_mm)));
   double r_max = 0;
   for (const auto& w : wheels) r_max = std::max(r_max, w.max_radius_mm);
-  Panels p(wheels.size(), r_max, 0.9, 15);
+  Panels p(wheels.size(), r_max, 0.75, 12);
   std::string csv;
   for (std::size_t i = 0; i < wheels.size(); ++i) {
     const Pro3Wheel& w = wheels[i];
     const io::SvgFrame f = p.frame(i);
     const Outline o = pro3_outline(w, robot.name);
-    p.canvas.body << path(io::svg_path_data(circle(w.tip_radius_mm), f), "#1f77b4", 1, "stroke-dasharray=\"5 4\"")
-                  << path(io::svg_path_data(o, f), "black", 2.5) << dot({0, 0}, f, 3, "black");
-    for (const auto& s : w.spokes) p.canvas.body << dot(s.tip, f, 3.5, "#d62728");
-    p.caption(i, f1(100 * fractions[i]) + " % of the stroke: x = " + f2(w.extension_mm) + " mm" + (w.closed ? " (closed wheel)" : ""),
-              "tip radius " + f2(w.tip_radius_mm) + " mm (dashed), largest radius " + f2(w.max_radius_mm) + " mm");
+    p.canvas.body << path(io::svg_path_data(circle(w.max_radius_mm), f), "#1f77b4", 1, "stroke-dasharray=\"5 4\"")
+                  << path(io::svg_path_data(circle(k.r2_mm), f), "#aaaaaa", 0.8, "stroke-dasharray=\"2 3\"")
+                  << path(io::svg_path_data(o, f), "black", 2.2) << dot({0, 0}, f, 3, "black");
+    for (const auto& s : w.spokes) {
+      if (pivoted) {
+        p.canvas.body << path(io::svg_path_data(planar::Segment{s.rod_base, s.rod_end}, f), "#ff7f0e", 1.5)
+                      << dot(s.pivot, f, 2.5, "#2ca02c") << dot(s.arc.centre, f, 2.2, "#9467bd");
+      }
+      p.canvas.body << dot(s.tip, f, 3, "#d62728");
+    }
+    p.caption(i, f1(100 * fractions[i]) + " %: x = " + f2(w.extension_mm) + " mm" +
+                     (pivoted ? ", alpha2 = " + f2(rad_to_deg(w.alpha2_rad)) + " deg" : (w.closed ? " (closed rim)" : "")),
+              "largest radius " + f2(w.max_radius_mm) + " mm, tip " + f2(w.tip_radius_mm) + " mm");
     csv += prefixed_rows(io::outline_csv(o), fixed(fractions[i], 2) + "," + f6(w.extension_mm) + "," +
+                                                 f6(rad_to_deg(w.alpha2_rad)) + "," + f6(w.max_radius_mm) + "," +
                                                  f6(w.tip_radius_mm) + ",",
-                         i == 0, "stroke_fraction,extension_mm,tip_radius_mm,");
+                         i == 0, "stroke_fraction,extension_mm,alpha2_deg,max_radius_mm,tip_radius_mm,");
   }
   p.finish();
-  Figure fig = make_figure("pro3_outline", "SWhegPro3 wheel at 0 %, 50 % and 100 % of the push-rod stroke",
-                           "Exact outline (three spoke arcs of radius r2 and the hub-to-root links), to scale; tips in "
-                           "red, the tip radius dashed. 0 % is the closed wheel (the chain's limit L0 -> 0).",
-                           {{"pro3_outline.csv", csv}});
+  Figure fig = make_figure(
+      "pro3_outline", "SWhegPro3 wheel opening over the push-rod stroke (spoke reading " + k.reading.name + ")",
+      pivoted ? "Exact outline at 0, 25, 50, 75 and 100 % of the assumed 0-50 mm stroke, to scale: three spoke arcs of "
+                "radius r2 about their centres F (purple), links from the pivots P (green) to the arcs' roots, the hub "
+                "plate of radius r1; push rods B-A in orange, tips in red. Dashed: the largest radius (spec: 0.12 m "
+                "closed, 0.22 m opened); dotted: the 124 mm rim circle. Each spoke turns about its pivot by alpha2 "
+                "(Eqs. alpha1, alpha2), so the wheel opens gradually from the rim (docs/paper-notes.md section 17)."
+              : "Exact outline (spoke arcs of radius r2 and the hub-to-root links) at 0, 25, 50, 75 and 100 % of the stroke, "
+                "to scale; tips in red, the largest radius dashed. 0 % is the closed rim, a separate assumption of this "
+                "reading (the chain's limit L0 -> 0; docs/paper-notes.md section 10).",
+      {{"pro3_outline.csv", csv}});
   fig.svg = p.canvas.document(fig.title);
   return fig;
+}
+
+// A climb verdict as a table cell: its colour and a short label.
+const char* verdict_colour(const std::string& v) {
+  if (v == "ok") return "#b7e1b0";
+  if (v == "no_steady_state") return "#ffd59e";
+  return "#f4a6a6";
+}
+std::string verdict_label(const std::string& v) {
+  if (v == "ok") return "ok";
+  if (v == "no_steady_state") return "drift";
+  return "jam";
+}
+std::string number_cell(const nlohmann::json& v, int decimals) {
+  return v.is_number() ? fixed(v.get<double>(), decimals) : std::string("-");
+}
+
+// The paper stairs' verdicts fully opened / at T_Aim, row by row (spoke readings, or arc
+// placements), as a coloured table with the C shrink ratios and, where given, range fractions.
+Figure verdict_table(const std::string& name, const std::string& title, const std::string& caption,
+                     const nlohmann::json& rows, const std::string& row_key, bool fractions) {
+  std::vector<std::string> stairs;
+  for (auto it = rows.at(0).at("stairs").begin(); it != rows.at(0).at("stairs").end(); ++it) stairs.push_back(it.key());
+  std::vector<std::string> shrink;
+  for (auto it = rows.at(0).at("shrink_ratio").begin(); it != rows.at(0).at("shrink_ratio").end(); ++it) shrink.push_back(it.key());
+  const std::vector<std::string> ranges = {"A", "B", "C"};
+  const double label_w = 170, cell_w = 46, row_h = 26, top = 70;
+  const double x_radius = label_w + 2 * cell_w * static_cast<double>(stairs.size()) + 10;
+  const double x_shrink = x_radius + 110;
+  const double x_frac = x_shrink + 60 * static_cast<double>(shrink.size()) + 10;
+  Canvas c;
+  c.width = static_cast<int>(std::ceil(x_frac + (fractions ? 100 * 3 : 0) + 10));
+  c.height = static_cast<int>(std::ceil(top + row_h * static_cast<double>(rows.size()) + 60));
+  c.body << c.text(10, 20, title, 14, "start");
+  std::string csv = row_key + ",stair,fully_opened,t_aim,x_aim_mm,delta_J_fully_opened_deg,delta_J_t_aim_deg\n";
+  for (std::size_t j = 0; j < stairs.size(); ++j) {
+    const double x = label_w + 2 * cell_w * static_cast<double>(j);
+    c.body << c.text(x + cell_w, top - 28, stairs[j], 12) << c.text(x + cell_w / 2, top - 10, "open", 10)
+           << c.text(x + 1.5 * cell_w, top - 10, "T_Aim", 10);
+  }
+  c.body << c.text(x_radius + 50, top - 28, "largest radius mm", 11) << c.text(x_radius + 50, top - 10, "closed / open", 10);
+  for (std::size_t j = 0; j < shrink.size(); ++j)
+    c.body << c.text(x_shrink + 60 * static_cast<double>(j) + 28, top - 28, "shrink " + shrink[j], 11)
+           << c.text(x_shrink + 60 * static_cast<double>(j) + 28, top - 10, "open/T_Aim", 10);
+  if (fractions)
+    for (std::size_t j = 0; j < ranges.size(); ++j)
+      c.body << c.text(x_frac + 100 * static_cast<double>(j) + 48, top - 28, ranges[j] + " climbs", 11)
+             << c.text(x_frac + 100 * static_cast<double>(j) + 48, top - 10, "open / T_Aim", 10);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows.at(i);
+    const double y = top + row_h * static_cast<double>(i);
+    const std::string label = r.at(row_key).is_string() ? r.at(row_key).get<std::string>() : fixed(r.at(row_key).get<double>(), 2) + " deg";
+    c.body << c.text(10, y + 17, label, 12, "start");
+    for (std::size_t j = 0; j < stairs.size(); ++j) {
+      const auto& st = r.at("stairs").at(stairs[j]);
+      for (int h = 0; h < 2; ++h) {
+        const std::string v = st.at(h == 0 ? "fully_opened" : "t_aim").get<std::string>();
+        const double x = label_w + 2 * cell_w * static_cast<double>(j) + cell_w * h;
+        c.body << "<rect x=\"" << f1(x + 1) << "\" y=\"" << f1(y + 1) << "\" width=\"" << f1(cell_w - 2) << "\" height=\""
+               << f1(row_h - 2) << "\" fill=\"" << verdict_colour(v) << "\"/>\n"
+               << c.text(x + cell_w / 2, y + 17, verdict_label(v), 11);
+      }
+      csv += (r.at(row_key).is_string() ? r.at(row_key).get<std::string>() : f6(r.at(row_key).get<double>())) + "," +
+             stairs[j] + "," + st.at("fully_opened").get<std::string>() + "," + st.at("t_aim").get<std::string>() + "," +
+             f6(st.at("x_aim_mm").get<double>()) + "," + number_cell(st.at("delta_J_fully_opened_deg"), 6) + "," +
+             number_cell(st.at("delta_J_t_aim_deg"), 6) + "\n";
+    }
+    c.body << c.text(x_radius + 50, y + 17, f1(r.at("closed_max_radius_mm").get<double>()) + " / " +
+                                                f1(r.at("fully_opened_max_radius_mm").get<double>()), 12);
+    for (std::size_t j = 0; j < shrink.size(); ++j)
+      c.body << c.text(x_shrink + 60 * static_cast<double>(j) + 28, y + 17, number_cell(r.at("shrink_ratio").at(shrink[j]), 2), 12);
+    if (fractions)
+      for (std::size_t j = 0; j < ranges.size(); ++j) {
+        const auto& fr = r.at("climbable_fraction").at(ranges[j]);
+        c.body << c.text(x_frac + 100 * static_cast<double>(j) + 48, y + 17,
+                         fixed(100 * fr.at("fully_opened").get<double>(), 0) + " / " + fixed(100 * fr.at("t_aim").get<double>(), 0) + " %", 12);
+      }
+  }
+  const double ly = top + row_h * static_cast<double>(rows.size()) + 25;
+  double lx = 10;
+  for (const char* v : {"ok", "no_steady_state", "cannot_climb"}) {
+    c.body << "<rect x=\"" << f1(lx) << "\" y=\"" << f1(ly - 12) << "\" width=\"16\" height=\"14\" fill=\"" << verdict_colour(v) << "\"/>\n"
+           << c.text(lx + 22, ly, std::string(verdict_label(v)) + " = " + v, 11, "start");
+    lx += 190;
+  }
+  Figure fig = make_figure(name, title, caption, {{name + ".csv", csv}});
+  fig.svg = c.document(title);
+  return fig;
+}
+
+Figure fig_pro3_readings(const nlohmann::json& climb) {
+  const auto& rows = climb.at("spoke_readings");
+  const double step = rows.at(0).at("climbable_fraction").at("A").at("step_mm").get<double>();
+  return verdict_table("pro3_readings", "SWhegPro3 stairs under every spoke reading of the robot file",
+                       "Friction climb model (docs/paper-notes.md sections 15, 17): each paper stair fully opened and at its "
+                       "T_Aim extension (ok: climbs and settles; drift: climbs without settling; jam: cannot climb), the "
+                       "closed and fully opened largest radius (spec 120 / 220 mm), the kinematic Delta-J shrink ratio on C1 "
+                       "and C2 (paper: 2.87 and 4.33), and the fraction of the A, B and C ranges that climbs on a " +
+                           fixed(step, 0) + " mm grid (the 1 mm grids of the default reading are in the claims).",
+                       rows, "reading", true);
+}
+
+Figure fig_pro3_arc_placement(const nlohmann::json& climb) {
+  return verdict_table("pro3_arc_placement", "SWhegPro3 stairs across the arc placement of the pivoted reading",
+                       "The arc's root in the closed wheel at each angle from the spoke's pivot (the robot file fixes it at "
+                       "theta3 = 21.53 deg before any climb; docs/paper-notes.md section 17): the paper stairs' verdicts fully "
+                       "opened and at T_Aim, the largest radii and the C shrink ratios. Not tuned, not claims.",
+                       climb.at("arc_root_sensitivity").at("rows"), "arc_root_from_pivot_deg", false);
 }
 
 Figure fig_sleg(const Robot& robot) {
@@ -498,6 +625,9 @@ FigureSet make_figures(const nlohmann::json& results, const std::string& swheg_l
   set.figures.push_back(fig_pro3_outline(pro3));
   set.figures.push_back(fig_span(pro3, rod));
   set.figures.push_back(fig_climb(pro3, rod));
+  const auto& climb = study_result(results, "pro3_climb");
+  set.figures.push_back(fig_pro3_readings(climb));
+  if (climb.contains("arc_root_sensitivity")) set.figures.push_back(fig_pro3_arc_placement(climb));
   set.figures.push_back(fig_wheelbase(wb, study_result(results, "sim_stairs")));
   set.figures.push_back(fig_phase(wb));
   set.figures.push_back(fig_rod_theta(pro, study_result(results, "rim_mapping")));

@@ -10,6 +10,7 @@
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/sim/hub_path.hpp"
+#include "wheelleg/sim/mjcf_export.hpp"
 #include "wheelleg/sim/simulate.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/parallel.hpp"
@@ -147,8 +148,8 @@ nlohmann::json row(const SimPoint& p) {
 // Transformation Controlling Method" (C1/C2, the shrink): redone in MuJoCo, and the dynamic
 // hub paths against the kinematic climb (section "Wheelbase Identification", no slippage).
 StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx) {
-  p.only_keys({"steps", "duration_s", "speed_rad_s", "wheelbase", "stairs", "tolerance", "unstable_stair", "shrink",
-               "kinematics"});
+  p.only_keys({"steps", "duration_s", "speed_rad_s", "wheelbase", "stairs", "tolerance", "unstable_stair", "stability",
+               "shrink", "kinematics"});
   const Robot robot = study_robot(ctx, "swhegpro3");
   sim::require_dynamics(robot);
   const double open_mm = require_pro3(robot).stroke_max_mm;
@@ -191,6 +192,14 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
     }
   }
   std::sort(wheelbases.begin(), wheelbases.end());
+  // Wheelbases at which the fully opened wheels would overlap are not simulated: they are
+  // listed as unreachable (the pivoted wheel reaches further than the chain reading's).
+  const double min_wheelbase = 2 * sim::pro3_spoke_chain(robot, open_mm).max_radius_mm;
+  nlohmann::json unreachable = nlohmann::json::array();
+  for (double w : wheelbases)
+    if (w < min_wheelbase) unreachable.push_back(w);
+  wheelbases.erase(std::remove_if(wheelbases.begin(), wheelbases.end(), [&](double w) { return w < min_wheelbase; }),
+                   wheelbases.end());
   std::vector<double> compare_wheelbases;
   for (std::size_t i = 0; i < wb.at("compare_mm").size(); ++i) compare_wheelbases.push_back(wb.at("compare_mm").at(i).number());
   std::vector<std::size_t> wjob;
@@ -274,6 +283,35 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   // The stair the paper finds unstable, one of "stairs".
   const SimStair* unstable_stair = p.has("unstable_stair") ? &stair_named(p.at("unstable_stair").string(), p.at("unstable_stair")) : nullptr;
 
+  // The stable / unstable lists (the paper's qualitative outcomes), each of "stairs"; the
+  // T_Aim ones among the shrink's t-aim cases.
+  struct StabilityList {
+    std::vector<const SimStair*> stable_open, unstable_open, stable_aim;
+    double max_gap_deg = 0;
+    bool given = false;
+  } stab;
+  if (p.has("stability")) {
+    const auto sb = p.at("stability");
+    sb.only_keys({"stable_fully_opened", "unstable_fully_opened", "stable_t_aim", "delta_J_bar_max_deg"});
+    stab.given = true;
+    stab.max_gap_deg = sb.at("delta_J_bar_max_deg").number_in(0.0, 90.0);
+    auto read = [&](const char* key, std::vector<const SimStair*>& v, bool t_aim) {
+      if (!sb.has(key)) return;
+      const auto ids = sb.at(key);
+      if (ids.size() > 50) ids.fail_expected("at most 50 stairs");
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        const SimStair& st = stair_named(ids.at(i).string(), ids.at(i));
+        bool listed = !t_aim;
+        for (const auto& sh : shrink) listed = listed || (sh.stair == &st && sh.objective == RodObjective::TAim);
+        if (!listed) ids.at(i).fail_expected("a stair of shrink/stairs with the t-aim objective");
+        v.push_back(&st);
+      }
+    };
+    read("stable_fully_opened", stab.stable_open, false);
+    read("unstable_fully_opened", stab.unstable_open, false);
+    read("stable_t_aim", stab.stable_aim, true);
+  }
+
   // ---- every key is read: the work starts.
   // ---- phase 1 (both cores, each task taken when a core is free): the objectives'
   // extensions (the slowest tasks, first), every simulation listed so far, the comparison climbs
@@ -317,7 +355,9 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
   }
   out.result["wheelbase"] = {{"tread_mm", wb_L}, {"riser_mm", wb_H},
                              {"metric", "delta_J_bar_deg (mean per-cycle J range while every hub is on the flight)"},
-                             {"curve", curve}};
+                             {"curve", curve},
+                             {"min_wheelbase_mm", min_wheelbase},
+                             {"unreachable_mm", unreachable}};
   auto gap_at = [&](double w) -> double {
     for (std::size_t i = 0; i < wheelbases.size(); ++i)
       if (wheelbases[i] == w) {
@@ -407,6 +447,54 @@ StudyOutput run_sim_stairs_study(const io::JsonNode& p, const StudyContext& ctx)
         "no margin: the paper gives none", "section 'Parameters of the Wheels'",
         {{"status", u.status}, {"steps_climbed", u.summary["steps_climbed"]},
          {"delta_J_bar_deg", io::number_or_null(u.delta_J_bar_deg)}, {"largest_other_delta_J_bar_deg", io::number_or_null(worst_other)}}));
+  }
+
+  // ---- stable or not (the paper's qualitative outcomes): climbs the flight with DeltaJ_bar
+  // at most the problem file's bound
+  if (stab.given) {
+    const double max_gap = stab.max_gap_deg;
+    const std::string why = "delta_J_bar_max_deg of the problem file (a labelled reading: midway between the paper's largest "
+                            "stable and smallest unstable Webots DeltaJ_bar)";
+    auto stable = [&](const SimPoint& pt) {
+      return pt.status == "climbed" && std::isfinite(pt.delta_J_bar_deg) && pt.delta_J_bar_deg <= max_gap;
+    };
+    auto decision = [&](const SimPoint& pt, bool want_stable) {
+      const std::string gap = std::isfinite(pt.delta_J_bar_deg) ? io::format_number(pt.delta_J_bar_deg) + " deg" : "none";
+      return flag_decision(want_stable ? "stable" : "unstable", want_stable ? stable(pt) : !stable(pt),
+                           "status " + pt.status + ", DeltaJ_bar " + gap + " against at most " + io::format_number(max_gap) +
+                               " deg for a stable climb");
+    };
+    auto details = [&](const SimPoint& pt) {
+      return nlohmann::json{{"status", pt.status},
+                            {"steps_climbed", pt.summary.is_object() ? pt.summary.at("steps_climbed") : nlohmann::json(nullptr)},
+                            {"delta_J_bar_deg", io::number_or_null(pt.delta_J_bar_deg)}, {"bound_deg", max_gap}};
+    };
+    for (const bool want_stable : {true, false})
+      for (const SimStair* st : want_stable ? stab.stable_open : stab.unstable_open) {
+        const SimPoint& pt = batch.at(st->job);
+        out.claims.push_back(boolean_claim(
+            std::string(want_stable ? "sim.stable." : "sim.unstable.") + st->id + ".fully_opened",
+            "MuJoCo, fully opened: " + st->id +
+                (want_stable ? " climbs the flight with DeltaJ_bar at most " : " does not climb the flight with DeltaJ_bar at most ") +
+                io::format_number(max_gap) + " deg",
+            want_stable ? "the robot climbs " + st->id + " stably fully opened (Webots and field)"
+                        : "the fully opened wheel climbs the low stair " + st->id + " unstably (the shrink is for this case)",
+            true, decision(pt, want_stable), why,
+            want_stable ? "section 'Moving Smoothness'" : "section 'Verification of Transformation Controlling Method'", details(pt)));
+      }
+    for (const SimStair* st : stab.stable_aim) {
+      std::optional<std::size_t> job;
+      for (std::size_t k = 0; k < shrink.size(); ++k)
+        if (shrink[k].stair == st && shrink[k].objective == RodObjective::TAim) job = shrink_job[k];
+      SimPoint none;
+      none.status = "not_simulated";
+      const SimPoint& pt = job ? batch.at(*job) : none;
+      out.claims.push_back(boolean_claim(
+          "sim.stable." + st->id + ".t_aim",
+          "MuJoCo, at the T_Aim extension: " + st->id + " climbs the flight with DeltaJ_bar at most " + io::format_number(max_gap) + " deg",
+          "with the optimal shrink wheel the robot climbs " + st->id + " stably", true, decision(pt, true), why,
+          "section 'Verification of Transformation Controlling Method'", details(pt)));
+    }
   }
 
   // ---- the shrink: DeltaJ_bar fully opened over DeltaJ_bar at each objective's extension

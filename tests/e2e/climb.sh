@@ -69,5 +69,6 @@ expect_exit 2 "limited to 20000 cells" rod-table --tread 240:450:1 --riser 80:18
 expect_true "no table left behind" test ! -e "$E2E_TMP/big.csv"
 cp "$E2E_TMP/t.csv" "$E2E_TMP/keep.csv"
 expect_exit 2 "--friction" rod-table --tread 280:300:10 --riser 120:160:20 --friction 0 -o "$E2E_TMP/t.csv"
+expect_exit 2 "--spoke-reading" rod-table --tread 280:300:10 --riser 120:160:20 --spoke-reading nope -o "$E2E_TMP/t.csv"
 expect_true "a failed run keeps the old file" cmp -s "$E2E_TMP/t.csv" "$E2E_TMP/keep.csv"
 finish

@@ -72,6 +72,7 @@ expect_json 'any(c["id"] == "rodlength.status.B1" and c["pass"] for c in d["clai
 
 # Bad input: exit 2, stdout empty, the flag named. An unreachable stair is a status (above).
 expect_exit 2 "--tread" rod-length --tread 0 --riser 120
+expect_exit 2 "--spoke-reading" rod-length --tread 300 --riser 120 --spoke-reading nope
 expect_exit 2 "--tread" rod-length --tread -300 --riser 120
 expect_exit 2 "--riser" rod-length --tread 300 --riser nan
 expect_exit 2 "--riser" rod-length --tread 300 --riser inf

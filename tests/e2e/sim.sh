@@ -18,6 +18,11 @@ expect_ok export mjcf --wheelbase 460 --extension 30 -o "$E2E_TMP/robot2.xml"
 expect_true "text output names the file" grep -q "robot2.xml" "$E2E_OUT"
 
 expect_exit 2 "--wheelbase" export mjcf --wheelbase 100 -o "$E2E_TMP/bad.xml"
+expect_exit 2 "--spoke-reading" export mjcf --spoke-reading nope -o "$E2E_TMP/bad.xml"
+expect_exit 2 "--spoke-reading" simulate --tread 300 --riser 160 --spoke-reading nope
+expect_ok export mjcf --spoke-reading centre_line -o "$E2E_TMP/chain.xml" --json
+expect_json 'd["spokes"]["spoke_reading"] == "centre_line" and d["spokes"]["hub_plate_radius_mm"] == 0'
+expect_true "the chain reading has no hub plate" bash -c '! grep -q hub_plate "$1"' _ "$E2E_TMP/chain.xml"
 expect_exit 2 "--extension" export mjcf --extension 80 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--stair" export mjcf --stair 300:160 -o "$E2E_TMP/bad.xml"
 expect_exit 2 "--stair" export mjcf --stair 300:160:x -o "$E2E_TMP/bad.xml"

@@ -40,6 +40,7 @@ expect_json 'd["status"] == "no_steady_state" and "differs" in d["reason"]'
 
 # Bad input: exit 2, stdout empty, stderr names the flag.
 expect_exit 2 "--max: 500 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 500
+expect_exit 2 "--spoke-reading" wheelbase --tread 300 --riser 160 --spoke-reading nope
 expect_exit 2 "--max: 600 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 600
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step 0
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step -1

@@ -36,7 +36,7 @@ Pro3ChainState<T> pro3_chain(const Pro3Linkage& k, const T& x_mm) {
   using std::cos;
   using std::sqrt;
   const T pi = T(kPi);
-  const T L1 = T(k.L1_mm), L2 = T(k.L2_mm), L3 = T(k.L3_mm);
+  const T L2 = T(k.L2_mm), L3 = T(k.L3_mm);  // L1 enters through pro3_alpha12
   const T r1 = T(k.r1_mm), r2 = T(k.r2_mm);
   const T th2 = T(k.theta2_rad), th3 = T(k.theta3_rad), th4 = T(k.theta4_rad);
 

@@ -22,6 +22,9 @@ namespace wheelleg {
 ///   "stairs": [{"id", "tread_mm", "riser_mm", "paper_case"?}] (at most 50),
 ///   "tolerance": {"D_bar_deg", "delta_J_bar_deg", "reason"},
 ///   "unstable_stair"?: "B1",
+///   "stability"?: {"stable_fully_opened": [ids], "unstable_fully_opened": [ids],
+///                  "stable_t_aim": [ids of shrink/stairs with the t-aim objective],
+///                  "delta_J_bar_max_deg"} (stable: climbs the flight with DeltaJ_bar <= the bound),
 ///   "shrink"?: {"stairs": ["C1", "C2"], "objectives": ["t-aim", "clearance", "pitch"],
 ///               "ratio_min"} (at most 20 pairs),
 ///   "kinematics"?: {"grid": {"tread_mm": [...], "riser_mm": [...]}} (at most 36 stairs)}.
@@ -29,6 +32,7 @@ namespace wheelleg {
 /// "sim.stair.<id>.delta_J_bar", "sim.stair.<unstable>.unstable" (against the stairs the
 /// paper climbs fully opened), "sim.shrink.<id>.<objective>" (DeltaJ_bar fully opened over
 /// DeltaJ_bar at the objective's extension >= ratio_min; objective with '_' for '-'),
+/// "sim.stable.<id>.fully_opened", "sim.unstable.<id>.fully_opened", "sim.stable.<id>.t_aim",
 /// "sim.kinematics.verdicts" (the kinematic and the dynamic climb agree on whether each of
 /// "stairs" is climbed). Result "kinematics_vs_dynamics": per stair of "stairs" and the grid,
 /// both verdicts and, where both climb and the kinematic climb settles, the Hausdorff distance
