@@ -38,17 +38,17 @@ TEST(MaxStep, BracketIsTightAndCorrectUnderBothReadings) {
   }
 }
 
-TEST(MaxStep, LimitLiesBetweenTheWheelsRadiusAndDiameterUnderBothReadings) {
-  // A geometric limit above the wheel's radius but below its diameter (the bracket itself is
-  // checked above).
-  for (const Robot& r : {io::load_robot("swhegpro3"), chain_robot()}) {
-    const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
-    MaxStepOptions o;
-    o.resolution_mm = 0.5;
-    const MaxStepResult m = max_single_step(w, o);
-    EXPECT_GT(m.max_riser_mm, w.max_radius_mm) << w.reading;
-    EXPECT_LT(m.max_riser_mm, 2 * w.max_radius_mm) << w.reading;
-  }
+TEST(MaxStep, ChainReadingLimitLiesBetweenTheWheelsRadiusAndDiameter) {
+  // The chain reading's rigid limit is geometric: above the wheel's radius, below its
+  // diameter (the bracket itself is checked above under both readings). The pivoted wheel's
+  // rigid limit lies below its radius: its arc root meets the nosing first (paper-notes §17).
+  const Robot r = chain_robot();
+  const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
+  MaxStepOptions o;
+  o.resolution_mm = 0.5;
+  const MaxStepResult m = max_single_step(w, o);
+  EXPECT_GT(m.max_riser_mm, w.max_radius_mm);
+  EXPECT_LT(m.max_riser_mm, 2 * w.max_radius_mm);
 }
 
 TEST(MaxStep, EveryExtensionReachesThePaperStepAndOptionsAreChecked) {

@@ -27,15 +27,16 @@ expect_true "sweep CSV header" grep -q "^wheelbase_mm,rmse_mm,pitch_rmse_deg" "$
 expect_ok wheelbase --tread 300 --riser 160
 expect_true "text output names the optimum" grep -q "optimum wheelbase" "$E2E_OUT"
 
-# A stair the fully opened wheel cannot climb under the rigid rule: a status, exit 0.
-expect_ok wheelbase --tread 300 --riser 120 --contact rigid --json
+# A stair the fully opened wheel cannot climb under the rigid rule: a status, exit 0 (the
+# chain reading; the pivoted wheel climbs it).
+expect_ok wheelbase --tread 300 --riser 120 --contact rigid --spoke-reading centre_line --json
 expect_json 'd["status"] == "cannot_climb" and "riser" in d["reason"]'
 # With friction (the default) it climbs by sliding its tips down the riser faces.
 expect_ok wheelbase --tread 300 --riser 120 --json
 expect_json 'd["status"] == "ok" and d["climb"]["contacts"]["riser_contacts"] > 0'
 
-# A climb that never settles (the partly opened wheel drifts along the treads): a status, exit 0.
-expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
+# A climb that never settles (the partly opened chain-reading wheel drifts along the treads): a status, exit 0.
+expect_ok wheelbase --tread 300 --riser 160 --extension 10 --spoke-reading centre_line --json
 expect_json 'd["status"] == "no_steady_state" and "differs" in d["reason"]'
 
 # Bad input: exit 2, stdout empty, stderr names the flag.
@@ -61,7 +62,7 @@ expect_true "climb CSV header" grep -q "^wheel_angle_deg,hub_x_mm,hub_y_mm,conta
 expect_true "climb CSV has one row per output step" test "$(($(wc -l < "$E2E_TMP/climb.csv") - 1))" -eq "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["output_steps"])' "$E2E_OUT")"
 expect_ok climb --tread 300 --riser 160 --steps 12 --wheelbase 510 --csv "$E2E_TMP/climb2.csv"
 expect_true "wheelbase columns" grep -q "rear_hub_x_mm,rear_hub_y_mm,body_pitch_deg,phase_difference_deg" "$E2E_TMP/climb2.csv"
-expect_ok climb --tread 300 --riser 120 --steps 6 --contact rigid --csv "$E2E_TMP/climb3.csv" --json
+expect_ok climb --tread 300 --riser 120 --steps 6 --contact rigid --spoke-reading centre_line --csv "$E2E_TMP/climb3.csv" --json
 expect_json 'd["status"] == "cannot_climb" and d["spoke_riser"]["hit"] and d["jam"] == "riser_face"'
 expect_exit 2 "--wheelbase" climb --tread 300 --riser 160 --wheelbase 100 --csv "$E2E_TMP/x.csv"
 expect_exit 2 "--riser" climb --tread 300 --riser -5 --csv "$E2E_TMP/x.csv"
