@@ -36,7 +36,9 @@ namespace wheelleg {
 /// "sim.kinematics.verdicts" (the kinematic and the dynamic climb agree on whether each of
 /// "stairs" is climbed). Result "kinematics_vs_dynamics": per stair of "stairs" and the grid,
 /// both verdicts and, where both climb and the kinematic climb settles, the Hausdorff distance
-/// between each simulated hub path and the kinematic steady path (sim/hub_path.hpp).
+/// between each simulated hub path and the kinematic steady path (sim/hub_path.hpp). Result
+/// "wheelbase" also gives "min_wheelbase_mm" (two fully opened maximum radii of the MJCF spoke
+/// chain) and "unreachable_mm", the wheelbases of the lists below it, which are not simulated.
 StudyOutput run_sim_stairs_study(const io::JsonNode& parameters, const StudyContext& ctx);
 
 }  // namespace wheelleg
