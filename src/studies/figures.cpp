@@ -252,6 +252,13 @@ Figure verdict_table(const std::string& name, const std::string& title, const st
                          fixed(100 * fr.at("fully_opened").get<double>(), 0) + " / " + fixed(100 * fr.at("t_aim").get<double>(), 0) + " %", 12);
       }
   }
+  // Row rules under the header and each row.
+  std::string rules;
+  for (std::size_t i = 0; i <= rows.size(); ++i) {
+    const double y = top + row_h * static_cast<double>(i);
+    rules += "M10 " + f1(y) + " H" + f1(c.width - 10) + " ";
+  }
+  c.body << "<path d=\"" << rules << "\" stroke=\"#999999\" stroke-width=\"0.6\" fill=\"none\"/>\n";
   const double ly = top + row_h * static_cast<double>(rows.size()) + 25;
   double lx = 10;
   for (const char* v : {"ok", "no_steady_state", "cannot_climb"}) {
