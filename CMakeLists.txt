@@ -80,6 +80,7 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_rod_length.json
   problems/swhegpro3_climb.json
   problems/swhegpro_rim_mapping.json
+  problems/swhegpro_sim.json
   problems/swhegpro_rim.json
   problems/swhegpro3_sim.json
   data/stairs/paper_stairs.json
@@ -88,6 +89,11 @@ set(WHEELLEG_DATA_FILES
   problems/swhegpro3_design_wheelbase.json
   problems/swhegpro3_design_spokes.json
   problems/swhegpro_design_rim.json
+  # The replay pages' script and style (issue 23), inlined into every page.
+  src/io/replay/replay.css
+  src/io/replay/replay_core.js
+  src/io/replay/replay_2d.js
+  src/io/replay/replay_3d.js
 )
 set(WHEELLEG_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
 set(WHEELLEG_DATA_ABS "")
@@ -147,16 +153,27 @@ add_library(wheelleg
   src/solvers/rod_table.cpp
   src/studies/rod_length_study.cpp
   src/studies/climb_verdict_study.cpp
+  src/sim/mjcf_common.cpp
+  src/sim/mujoco_load.cpp
+  src/sim/sim_run.cpp
   src/sim/mjcf_export.cpp
+  src/sim/terrain.cpp
+  src/sim/swhegpro_mjcf.cpp
+  src/sim/swhegpro_simulate.cpp
   src/sim/simulate.cpp
   src/sim/hub_path.cpp
   src/studies/sim_studies.cpp
+  src/studies/swhegpro_sim_studies.cpp
+  src/studies/swhegpro_figures.cpp
   src/io/smoothness_report.cpp
   src/models/outline.cpp
   src/io/outline_writer.cpp
   src/studies/outlines.cpp
   src/io/gnuplot.cpp
   src/studies/figures.cpp
+  src/io/replay_writer.cpp
+  src/studies/replays.cpp
+  src/sim/recording.cpp
   src/design/population.cpp
   src/design/problem.cpp
   src/design/optimize.cpp

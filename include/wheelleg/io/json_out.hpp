@@ -27,7 +27,7 @@ bool valid_utf8(std::string_view s);
 /// ordinary magnitudes, "-0" folded to "0".
 std::string format_number(double v, int significant = 6);
 
-/// A number, or null where it is not finite (a quantity the computation gave no value for).
+/// A finite number as itself, NaN or an infinity as null (a value the computation did not give).
 inline nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace wheelleg::io

@@ -5,8 +5,8 @@
 /// physics is MuJoCo's: this code only commands constant wheel speeds, steps the model and
 /// records what happens.
 ///
-/// Status rules (checked at every attitude sample, 100 Hz; thresholds from the robot file's
-/// "dynamics" section):
+/// Status rules (sim/sim_run.hpp; checked at every attitude sample, 100 Hz; thresholds from
+/// the robot file's "dynamics" section):
 ///   - "tipped_over": |pitch| > tip_over_pitch_limit_deg or |roll| > tip_over_roll_limit_deg;
 ///   - "fell_back": the body is more than one tread (flat ground: one maximum wheel radius)
 ///     behind the farthest it has reached;
@@ -30,6 +30,8 @@
 #include "wheelleg/progress.hpp"
 #include "wheelleg/robot.hpp"
 #include "wheelleg/sim/mjcf_export.hpp"
+#include "wheelleg/sim/recording.hpp"
+#include "wheelleg/sim/sim_run.hpp"
 
 namespace wheelleg::sim {
 
@@ -37,10 +39,6 @@ namespace wheelleg::sim {
 inline constexpr double kMaxDuration_s = 120.0;
 /// Duration when none is given, s. Runs normally end earlier, at their status.
 inline constexpr double kDefaultDuration_s = 60.0;
-/// Attitude sample rate, Hz (the SWheg logs' rate).
-inline constexpr double kAttitudeRate_hz = 100.0;
-/// Shortest duration a request may ask for, s: one attitude sample.
-inline constexpr double kMinDuration_s = 1.0 / kAttitudeRate_hz;
 /// Slowest commanded wheel speed that can be told from a stall, rad/s: at it, a hub on the
 /// robot's largest radius (specs.max_radius_mm) advances exactly the stall rule's
 /// stall_min_progress_mm per stall_window_s. Slower runs could only end "stalled", and the
@@ -51,10 +49,12 @@ double min_wheel_speed_rad_s(const Robot& robot);
 struct SimRequest {
   StairScene stair;                       ///< steps = 0: flat ground (library only)
   std::optional<double> extension_mm;     ///< default fully opened
-  std::optional<double> wheelbase_mm;     ///< default specs.hip_to_hip_mm
+  std::optional<double> wheelbase_mm;     ///< default (axles - 1) specs.hip_to_hip_mm
+  std::optional<int> modules;             ///< wheel modules; default specs.drive_motor_count (MjcfRequest::modules)
   std::optional<double> speed_rad_s;      ///< commanded wheel speed; default dynamics.default_wheel_speed_rad_s
   std::optional<double> duration_s;       ///< default kDefaultDuration_s, at most kMaxDuration_s
   ProgressFn progress;                    ///< simulated time in 100 Hz samples of the duration; never changes the result
+  bool record = false;                    ///< also record the solids and every body's pose per sample (a replay)
 };
 
 struct WheelStats {
@@ -77,6 +77,7 @@ struct SimResult {
   std::vector<AttitudeSample> attitude;   ///< 100 Hz from t = 0
   std::vector<double> body_x_mm, body_z_mm;  ///< body frame origin (hub-line midpoint), per sample
   std::vector<double> front_wheel_angle_rad; ///< first module's hinge angle, per sample
+  std::vector<int> steps_climbed_series;  ///< steps_climbed as it stood at each sample
   /// Hub centre of each module (layout.wheel_names order) per sample: world (x, z), mm,
   /// i.e. the kinematic model's planar frame once x is taken from the first riser.
   std::vector<std::vector<planar::Vec2>> hub_path_mm;
@@ -86,6 +87,7 @@ struct SimResult {
   int mujoco_warnings = 0;                ///< MuJoCo warning count (0 expected)
   double slope_rad = 0;                   ///< stair slope atan(H / L)
   MjcfLayout layout;
+  std::optional<SimRecording> recording;  ///< with SimRequest::record: solids and poses at each sample
 };
 
 /// Runs the simulation. InputError naming the flag for invalid or unreachable settings:
