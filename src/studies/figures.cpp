@@ -284,7 +284,7 @@ Figure fig_pro3_readings(const nlohmann::json& climb) {
                        "T_Aim extension (ok: climbs and settles; drift: climbs without settling; jam: cannot climb), the "
                        "closed and fully opened largest radius (spec 120 / 220 mm), the kinematic Delta-J shrink ratio on C1 "
                        "and C2 (paper: 2.87 and 4.33), and the fraction of the A, B and C ranges that climbs on a " +
-                           fixed(step, 0) + " mm grid (the 1 mm grids of the default reading are in the claims).",
+                           fixed(step, 0) + " mm grid (the default reading's finer grids are in the claims).",
                        rows, "reading", true);
 }
 
