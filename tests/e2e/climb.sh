@@ -11,8 +11,16 @@ expect_json 'd["verdict"] == "ok" and d["contact_model"] == "friction" and d["co
 expect_json 'd["contacts"]["slip_mm"] > 0 and d["contacts"]["max_friction_ratio"] <= 1 + 1e-9'
 expect_json 'd["steps_simulated"] < 150 and d["steady_tolerance_mm"] == 0.001'
 expect_ok climb --tread 300 --riser 120 --contact rigid --json
+# Rigid (no-slip) contact cannot climb C1: the pivoted wheel's arc root on the tread and its hub
+# plate on the nosing wedge it (the chain reading jammed on the riser face, pinned below).
+expect_json 'd["verdict"] == "cannot_climb" and d["jam"] == "wedged" and "hub_on_nosing" in d["reason"] and "step" in d["reason"]'
+expect_ok climb --tread 300 --riser 120 --contact rigid --spoke-reading centre_line --json
 expect_json 'd["verdict"] == "cannot_climb" and d["jam"] == "riser_face" and "step" in d["reason"]'
+# C2 fully opened (paper: unstable): the pivoted wheel climbs the flight with riser contacts but
+# never settles (no steady state after 150 steps, drifting); the chain reading jams on it.
 expect_ok climb --tread 300 --riser 80 --json
+expect_json 'd["verdict"] == "no_steady_state" and not d["steady"] and d["steps_simulated"] > 150 and d["drift_mm"] > 1 and d["contacts"]["riser_contacts"] > 0'
+expect_ok climb --tread 300 --riser 80 --spoke-reading centre_line --json
 expect_json 'd["verdict"] == "cannot_climb" and d["jam"] != "" and d["where_step"] > 0'
 expect_ok climb --tread 300 --riser 160 --friction 0.3 --json
 expect_json 'd["contacts"]["friction_coefficient"] == 0.3'
@@ -47,7 +55,12 @@ expect_json 'd["climb"]["status"] == "ok" and abs(d["extension_mm"] - 41.73) < 0
 expect_ok rod-length --tread 300 --riser 120 --objective pitch --json
 expect_json 'd["objective"] == "pitch" and d["status"] == "ok" and d["climb"]["status"] == "ok" and d["pitch"]["available"]'
 expect_json 'set(d["solver"]) >= {"algorithm", "evaluations", "status", "converged"} and d["solver"]["evaluations"] > 0'
+# B1 (340 x 165): the pivoted wheel climbs it; the clearance optimum lies inside the stroke, T_Aim beyond it.
 expect_ok rod-length --tread 340 --riser 165 --objective clearance --json
+expect_json 'd["status"] == "ok" and d["solver"]["converged"] and d["climb"]["status"] == "ok" and d["t_aim"]["status"] == "beyond_max_extension"'
+expect_json '0 <= d["extension_mm"] <= 50 and d["objective_value"] == d["climb"]["least_clearance_mm"] and d["objective_value"] > 0'
+# A 240 mm riser (above the highest single step) climbs at no extension: no_climbing_extension, not converged.
+expect_ok rod-length --tread 300 --riser 240 --objective clearance --json
 expect_json 'd["status"] == "no_climbing_extension" and not d["solver"]["converged"]'
 expect_exit 2 "--objective" rod-length --tread 300 --riser 120 --objective best
 
