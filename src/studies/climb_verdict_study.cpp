@@ -52,11 +52,30 @@ Decision climb_decision(const ClimbResult& c) {
     note = "cannot_climb at step " + std::to_string(c.where_step) + " of " + std::to_string(c.stair.steps) +
            " (hub x " + io::format_number(c.where_x_mm, 5) + " mm, jam " + c.jam + "): " + c.reason;
   else if (!c.steady)
-    note = "reached the landing but no steady state: step-to-step drift " + io::format_number(c.drift_mm, 3) + " mm";
+    note = "no steady state: " + no_steady_state_reason(c);
+  else if (c.orbit.analysed && c.orbit.decides)
+    note = "periodic orbit " + io::format_number(c.orbit.fixed_point_mm, 4) + " mm from the nosing, multiplier " +
+           io::format_number(c.orbit.multiplier, 4) + ", within " + io::format_number(kSteadyTolerance_mm) +
+           " mm of it from step " + std::to_string(c.orbit.steps_to_settle);
   else
     note = "steady from step " + std::to_string(c.steady_from_step) + ", periodicity residual " +
            io::format_number(c.steady_residual_mm, 3) + " mm <= " + io::format_number(kSteadyTolerance_mm) + " mm";
   return flag_decision("climbs_and_settles", c.verdict() == "ok", note);
+}
+
+// The map's drift on a stair that does not settle, read on the wheel: how far the contact at
+// the section moves along its spoke per step (positive: towards the tip).
+nlohmann::json drift_details(const ClimbResult& c) {
+  const ClimbOrbit& o = c.orbit;
+  nlohmann::json j = {{"drift_mm", c.drift_mm}};
+  if (!o.analysed) return j;
+  j["map_drift_per_step_mm"] = o.drift_mm;
+  j["map_fate"] = o.fate;
+  if (std::isfinite(o.contact_along_spoke_mm) && std::isfinite(o.contact_along_spoke_next_mm)) {
+    j["contact_along_spoke_mm"] = {o.contact_along_spoke_mm, o.contact_along_spoke_next_mm};
+    j["contact_towards_tip_per_step_mm"] = o.contact_along_spoke_next_mm - o.contact_along_spoke_mm;
+  }
+  return j;
 }
 
 /// One robot (one spoke reading) with what its climbs need: the climbable stroke and T_Aim's x*.
@@ -70,7 +89,7 @@ struct Setup {
     return std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
   }
   bool climbs(double L, double H, double x) const {
-    return climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, true).verdict() == "ok";
+    return climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok";
   }
 };
 
@@ -230,10 +249,23 @@ void paper_stair_claims(const io::JsonNode& p, const std::map<std::string, const
   }
   for (const auto& [id, node] : list("unstable")) {
     const StairRun& r = need(id, node);
+    const nlohmann::json drift = drift_details(r.open);
     out.claims.push_back(boolean_claim("climb.unstable." + id, "the fully opened wheel does not settle into a periodic climb on " + id,
                                        "climbing " + id + " is not stable: the spokes are too short and miss a step", false,
-                                       climb_decision(r.open), verdict_reason, paper_source::kSmoothness,
-                                       {{"drift_mm", r.open.drift_mm}}));
+                                       climb_decision(r.open), verdict_reason, paper_source::kSmoothness, drift));
+    // The paper's mechanism, "the contact point goes closer and closer to the spoke's end", as
+    // the step-to-step map states it: the contact's move along the spoke per step.
+    const double towards = drift.value("contact_towards_tip_per_step_mm", std::nan(""));
+    out.claims.push_back(bound_claim(
+        "climb.unstable." + id + ".contact_drift",
+        "the step-to-step map's drift on " + id + " fully opened, read on the wheel: the contact at the section moves "
+        "towards the spoke's tip from one step to the next (" + io::format_number(std::fabs(r.open.orbit.drift_mm), 4) +
+            " mm per step " + (r.open.orbit.drift_mm >= 0 ? "forward" : "back") + " along the treads)",
+        "the contact point goes closer and closer to the spoke's end, until the spoke misses a step",
+        Decision{"contact_towards_tip_per_step_mm", towards, Comparator::Above, 0, 0, "mm",
+                 "map fate " + r.open.orbit.fate + "; " + no_steady_state_reason(r.open) + r.open.reason},
+        "a drift towards the tip is the paper's mechanism; any positive move per step, nothing tuned",
+        paper_source::kSmoothness, drift));
   }
   for (const auto& [id, node] : list("unstable_low")) {
     const StairRun& r = need(id, node);
@@ -241,7 +273,7 @@ void paper_stair_claims(const io::JsonNode& p, const std::map<std::string, const
                                        "a fully opened wheel climbing a low stair such as " + id + " is unstable, the case the shrink is for",
                                        false, climb_decision(r.open), verdict_reason,
                                        "section 'Wheel Module Control', Fig. 'Kinematic Mapping of Pro3'(a)",
-                                       {{"drift_mm", r.open.drift_mm}}));
+                                       drift_details(r.open)));
   }
   const double ratio_min = p.at("shrink_ratio_min").number_in(0.0, 100.0);
   for (const auto& [id, node] : list("shrink")) {
