@@ -91,10 +91,11 @@ TEST(ClimbOrbit, OrbitVerdictAgreesWithTheSimulationWhereverItSettles) {
 }
 
 TEST(ClimbOrbit, MapThatDoesNotContinueTheClimbLeavesTheVerdictToTheSimulation) {
-  // 290 x 96 at its x*: the restart from rest at the section does not continue the simulated
-  // climb (the simulation's tip slides off the tread's end where the restart lets it down the
-  // riser): the orbit does not decide, and the verdict is the simulation's.
-  const double x = x_star(290, 96);
+  // 290 x 96 fully opened (pivoted reading): the restart from rest at the section does not
+  // continue the simulated climb (one pitch after the section the simulation's hub is 371.33 mm
+  // along, the map's 262.25 mm): the orbit does not decide, and the verdict is the simulation's.
+  // (Under the chain reading the same stair showed it at its x*, paper-notes 19.)
+  const double x = climbable_stroke(robot()).hi_mm;
   const ClimbResult c = climb_at(robot(), 290, 96, x);
   ASSERT_TRUE(c.orbit.analysed);
   EXPECT_FALSE(c.orbit.decides);

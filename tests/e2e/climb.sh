@@ -58,7 +58,9 @@ expect_json 'set(d["solver"]) >= {"algorithm", "evaluations", "status", "converg
 # B1 (340 x 165): the pivoted wheel climbs it; the clearance optimum lies inside the stroke, T_Aim beyond it.
 expect_ok rod-length --tread 340 --riser 165 --objective clearance --json
 expect_json 'd["status"] == "ok" and d["solver"]["converged"] and d["climb"]["status"] == "ok" and d["t_aim"]["status"] == "beyond_max_extension"'
-expect_json '0 <= d["extension_mm"] <= 50 and d["objective_value"] == d["climb"]["least_clearance_mm"] and d["objective_value"] > 0'
+# The objective is the approach's and the steady cycle's clearance; the reported climb adds the
+# transient before it settles, which here passes closer to a riser (docs/formats.md).
+expect_json '0 <= d["extension_mm"] <= 50 and d["objective_value"] >= d["climb"]["least_clearance_mm"] - 1e-9 and d["climb"]["least_clearance_mm"] > 0'
 # A 240 mm riser (above the highest single step) climbs at no extension: no_climbing_extension, not converged.
 expect_ok rod-length --tread 300 --riser 240 --objective clearance --json
 expect_json 'd["status"] == "no_climbing_extension" and not d["solver"]["converged"]'

@@ -35,17 +35,19 @@ expect_json 'd["status"] == "cannot_climb" and "riser" in d["reason"]'
 expect_ok wheelbase --tread 300 --riser 120 --json
 expect_json 'd["status"] == "ok" and d["climb"]["contacts"]["riser_contacts"] > 0'
 
-# A climb that never settles (the partly opened chain-reading wheel drifts along the treads): a status, exit 0.
-expect_ok wheelbase --tread 300 --riser 160 --extension 10 --spoke-reading centre_line --json
-expect_json 'd["status"] == "no_steady_state" and "differs" in d["reason"]'
-# A climb that never settles (the map does not describe it, the simulation drifts a step per
-# cycle to the landing): a status, exit 0.
-expect_ok wheelbase --tread 240 --riser 112 --extension 35.41 --json
+# A climb that never settles (chain reading: the map does not describe it, the simulation drifts
+# a step per cycle to the landing): a status, exit 0.
+expect_ok wheelbase --tread 240 --riser 112 --extension 35.41 --spoke-reading centre_line --json
 expect_json 'd["status"] == "no_steady_state" and "drift" in d["reason"]'
-# The partly opened wheel on 300 x 160 drifts slowly for about a hundred steps and then settles
-# on its periodic orbit after the 150th (issue 21: the verdict is the map's, not the cap's).
-expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
+# The partly opened chain-reading wheel on 300 x 160 drifts slowly for about a hundred steps and
+# then settles on its periodic orbit after the 150th (issue 21: the verdict is the map's, not the
+# cap's; paper-notes 19).
+expect_ok wheelbase --tread 300 --riser 160 --extension 10 --spoke-reading centre_line --json
 expect_json 'd["status"] == "ok" and d["climb"]["periodic_orbit"]["steps_to_settle"] > 150 and d["climb"]["periodic_orbit"]["multiplier"] < 1'
+# The pivoted wheel (default) nearly closed, 10 mm of rod, cannot lift itself onto a 160 mm
+# riser: its tips slip on the nosing, turn after turn, and the climb's progress guard stops it.
+expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
+expect_json 'd["status"] == "cannot_climb" and "no progress" in d["reason"]'
 
 # Bad input: exit 2, stdout empty, stderr names the flag.
 expect_exit 2 "--max: 500 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 500
