@@ -19,6 +19,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct ExportMjcfOptions {
+  std::string spoke_reading;
   std::string robot;
   std::optional<double> extension_mm, wheelbase_mm, rod_mm, load_kg;
   std::optional<int> modules;
@@ -101,7 +102,8 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
 }
 
 void run_export_mjcf(const ExportMjcfOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   if (robot.pro && !robot.pro3) {
     run_export_swhegpro(robot, o);
     return;
@@ -136,6 +138,7 @@ void setup_export(CLI::App& app) {
   auto* sub = ex->add_subcommand("mjcf", "One self-contained MuJoCo MJCF file of the robot and its scene (SWhegPro3: an optional "
                                          "staircase; SWhegPro: a mode and a terrain)");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--wheelbase", opt->wheelbase_mm, "SWhegPro3: front-rear hub distance, mm (default: the robot's hip_to_hip_mm "
                                                      "between neighbouring axles)")

@@ -14,6 +14,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct ExportOutlineOptions {
+  std::string spoke_reading;
   std::string robot;
   std::optional<double> extension_mm, rod_mm;
   std::string format;
@@ -25,7 +26,8 @@ void run_export_outline(const ExportOutlineOptions& o) {
   if (o.output.empty() && o.html.empty()) throw InputError("--output: give -o FILE (with --format), --html FILE, or both");
   if (!o.output.empty() && o.format.empty()) throw InputError("--format: required with -o (svg, dxf or csv)");
   if (o.output.empty() && !o.format.empty()) throw InputError("--output: --format needs -o FILE");
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const Outline outline = robot_outline(robot, o.extension_mm, o.rod_mm);
   std::optional<io::AtomicFile> html;  // checked before the stroke is computed
   if (!o.html.empty()) html.emplace(o.html);
@@ -37,6 +39,7 @@ void run_export_outline(const ExportOutlineOptions& o) {
                       {"arcs", outline.arcs.size()},
                       {"segments", outline.segments.size()},
                       {"max_radius_mm", outline.max_radius_mm()}};
+  if (robot.pro3) j["spoke_reading"] = robot.pro3->reading.name;
   std::optional<ReplayPage> page;
   if (html) {
     page = replay_page_of(stroke_replay(robot, o.extension_mm, o.rod_mm));
@@ -61,6 +64,7 @@ void setup_export_outline(CLI::App& export_app) {
   auto* sub = export_app.add_subcommand(
       "outline", "The exact wheel outline for CAD (arcs as arcs, mm, hub at the origin): SVG, DXF or CSV");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_extension_option(*sub, opt->extension_mm);
   sub->add_option("--rod", opt->rod_mm, "SWhegPro push-rod length of both half-rims, mm (default: closed)")
       ->check(kLengthMm);

@@ -26,6 +26,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct RodTableOptions {
+  std::string spoke_reading;
   std::string tread;
   std::string riser;
   std::string format = "csv";
@@ -62,7 +63,8 @@ void run_rod_table(const RodTableOptions& o) {
                      "; use --no-climb for larger tables");
   const io::TableFormat format = io::parse_table_format("--format", o.format);
   io::check_table_output(o.output, format);  // the sidecar too, before any work
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   const SpanInverse inv(*robot.pro3, robot_pro3_interval(robot, "--robot"));
 
   const ContactModel model = parse_contact_model("--contact", o.contact);
@@ -103,6 +105,7 @@ void setup_rod_table(CLI::App& app) {
   sub->footer("Limits: at most 1e8 cells with --no-climb, 1e6 with the climb verdicts (docs/formats.md, \"Limits\").");
   add_table_format_option(*sub, opt->format);
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   add_output_file_option(*sub, "-o,--output", opt->output, "Output file (stdout when absent; CSV into a regular file also writes FILE.meta.json)");
   sub->add_flag("--no-climb", opt->no_climb, "Leave out the climb_status and least_clearance_mm columns (fast: no climbs; needed above 1e6 cells)");
   add_contact_option(*sub, opt->contact, "Contact model of the climb verdicts");

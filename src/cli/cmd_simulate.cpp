@@ -21,6 +21,7 @@ namespace wheelleg::cli {
 
 namespace {
 struct SimulateOptions {
+  std::string spoke_reading;
   std::string robot;
   std::optional<double> tread_mm, riser_mm;
   std::optional<int> steps, modules;
@@ -81,7 +82,8 @@ void run_simulate_swhegpro(const Robot& robot, const SimulateOptions& o) {
 }
 
 void run_simulate(const SimulateOptions& o) {
-  const Robot robot = load_robot_option(o.robot);
+  Robot robot = load_robot_option(o.robot);
+  apply_spoke_reading(robot, o.spoke_reading);
   if (robot.pro && !robot.pro3) {
     run_simulate_swhegpro(robot, o);
     return;
@@ -131,6 +133,7 @@ void setup_simulate(CLI::App& app) {
   auto* sub = app.add_subcommand("simulate", "Dynamics in MuJoCo: the SWhegPro3 stair climb at a constant commanded wheel speed, or "
                                              "SWhegPro in wheel, RHex or SWheg mode on a terrain");
   add_robot_option(*sub, opt->robot, "swhegpro3");
+  add_spoke_reading_option(*sub, opt->spoke_reading);
   sub->add_option("--tread", opt->tread_mm, "SWhegPro3 (required): tread (the paper's L), mm")
       ->check(stair_size_in("a stair tread", kMinStairTread_mm, sim::kMaxSceneTread_mm));
   sub->add_option("--riser", opt->riser_mm, "SWhegPro3 (required): riser (the paper's H), mm")->check(kStairRiserMm);

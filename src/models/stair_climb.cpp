@@ -279,10 +279,27 @@ struct Climber {
     return check_slide(p.hub, scene.frame(wp(p), a), sa, scene.frame(wp(p), b), sb, opt.loads);
   }
 
+  // side * (m . n): m the unit direction from nosing `corner` to the centre of the arc of
+  // circle-line pair `q`, n the normal of the nosing's other face (0: the arc is tangent to
+  // q's face at the nosing).
+  double corner_tangent_margin(const WheelPose& p, const ContactPair& q, int corner, int side) const {
+    const auto& c = scene.stair.corners[ix(corner)];
+    const Vec2 m = climb::to_world(p, scene.wheel.arcs[ix(q.wheel)].centre) - c.p;
+    const int other = q.stair == c.tread ? c.riser : c.tread;
+    return side * planar::dot(m, scene.stair.segs[ix(other)].n) / planar::norm(m);
+  }
+
   // A pair not part of the new motion must come free: its gap a little later must not close.
+  // Checked at 1e-6 rad of turn (or mm of drop), and again at 1e-4 where the pair's closest
+  // points lie on both features: a pair that only grazes at first order (an arc tangent to a
+  // face at the point the wheel now pivots about, as the nearly closed pivoted wheel meets a
+  // nosing) penetrates at second order, by ~1e-6 mm at 1e-4 but only ~1e-10 mm at 1e-6. (An
+  // arc's circle beyond the arc's end, e.g. while the wheel pivots on the tip, is no feature.)
   bool separates(const ClimbPhase& nx, const ContactPair& o) const {
-    const PhasePose p = pose_at(nx, 1e-6);  // 1e-6 rad of turn, or 1e-6 mm of drop
-    return search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9;
+    const PhasePose p = pose_at(nx, 1e-6);
+    if (!(search.pair_gap(p, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9)) return false;
+    const PhasePose q = pose_at(nx, 1e-4);
+    return search.pair_gap(q, kind_of(o.kind), o.wheel, o.stair, o.side) >= -1e-9 || !scene.valid(wp(q), o);
   }
 
   std::optional<ClimbPhase> double_phase(const PhasePose& pe, double phi, const ContactPair& a,
@@ -425,16 +442,38 @@ struct Climber {
     struct Watch {
       ContactPair p;
       double shift;
-      double gap = 0;       // last evaluated gap + shift
-      double next_d = 0;    // next sample at which it must be evaluated
+      int corner = -1;     // >= 0: an arc sliding on this corner turning tangent to p's face there
+      int side = 1;
+      double gap = 0;      // last evaluated gap (or tangent margin) + shift
+      double next_d = 0;   // next sample at which it must be evaluated
     };
     std::vector<Watch> watch;
     const PhasePose p0 = pose_at(ph, 0.0);
     for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
       if (p == a || p == b) continue;
-      const double g = scene.gap(wp(p0), p);
+      const double g = scene.watch_gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
+    // An arc sliding on a nosing stays out of the step while the direction m from the nosing
+    // to the arc's centre keeps side * (m . n) >= 0 for the tread's and the riser's normal n;
+    // where m . n_tread = 0 the arc is tangent to the riser at the nosing and enters it, where
+    // m . n_riser = 0 to the tread (the pivot phases' closed-form Tangent event; here watched).
+    // The pair each leads to is the arc on that face.
+    for (const ContactPair* cur : {&a, &b}) {
+      if (cur->kind != PairKind::CornerCircle) continue;
+      const auto& corner = scene.stair.corners[ix(cur->stair)];
+      for (int seg : {corner.tread, corner.riser}) {
+        Watch w{{PairKind::CircleLine, cur->wheel, seg, 1}, 0, cur->stair, cur->side};
+        const double g = corner_tangent_margin(wp(p0), w.p, w.corner, w.side);
+        w.shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
+        watch.push_back(w);
+      }
+    }
+    // A distance watch closes no faster than its material points move; a corner's tangent
+    // margin is a cosine, not a distance, and is evaluated at every sample.
+    auto watched = [&](const Watch& w, const PhasePose& q) {
+      return (w.corner < 0 ? scene.watch_gap(wp(q), w.p) : corner_tangent_margin(wp(q), w.p, w.corner, w.side)) + w.shift;
+    };
     const double reach = 2.0 * scene.wheel.reach_mm + 1.0;
     double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
     // The slide's own quantities at d: false where the hub has no solution.
@@ -467,13 +506,13 @@ struct Climber {
     };
     auto schedule = [&](Watch& w, double d) {
       const double rate = v_bound + reach;
-      w.next_d = w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
+      w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
     };
     PhasePose pp;
     State prev = eval(0.0, true, pp);
     v_bound = 2 * prev.speed + 50;
     for (auto& w : watch) {
-      w.gap = scene.gap(wp(pp), w.p) + w.shift;
+      w.gap = watched(w, pp);
       schedule(w, 0.0);
     }
     double dprev = 0;
@@ -520,12 +559,12 @@ struct Climber {
         for (std::size_t j = 0; j < watch.size(); ++j) {
           Watch& w = watch[j];
           if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
-          const double g = scene.gap(wp(pc), w.p) + w.shift;
+          const double g = watched(w, pc);
           if (prev.solved && w.gap > 0 && g <= 0) {
             const double where = bisect([&](double m) {
               PhasePose q;
               slide_pose(ph, m, q);
-              return scene.gap(wp(q), w.p) + w.shift;
+              return watched(w, q);
             });
             const PhasePose pr = pose_at(ph, where);
             if (scene.valid(wp(pr), w.p)) {
@@ -567,12 +606,12 @@ struct Climber {
     std::vector<Watch> watch;
     for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + st.riser_mm + 1.0, wp(p0))) {
       if (p == q) continue;
-      const double g = scene.gap(wp(p0), p);
+      const double g = scene.watch_gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
     }
     double best = kInf;
     for (const auto& w : watch) {
-      auto f = [&](double s) { return scene.gap(wp(pose_at(ph, s)), w.p) + w.shift; };
+      auto f = [&](double s) { return scene.watch_gap(wp(pose_at(ph, s)), w.p) + w.shift; };
       const double at = first_crossing(f, 0.0, std::min(best, limit), kDropStepMm, kDropTolMm);
       if (at < best && scene.valid(wp(pose_at(ph, at)), w.p)) {
         best = at;

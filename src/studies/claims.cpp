@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "wheelleg/io/builtin_data.hpp"
+#include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/json_reader.hpp"
 
 namespace wheelleg {

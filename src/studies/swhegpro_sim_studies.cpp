@@ -180,19 +180,19 @@ StepScan scan_step(const Robot& robot, sim::ProMode mode, const std::string& gai
   return s;
 }
 
-struct Pro3Point {
+struct Pro3SimPoint {
   int modules = 4;
   nlohmann::json summary;
   std::string status;
   double delta_J = NAN, J_mean = NAN;
 };
 
-Pro3Point run_pro3(const Robot& pro3, int modules, const sim::StairScene& stair) {
+Pro3SimPoint run_pro3(const Robot& pro3, int modules, const sim::StairScene& stair) {
   sim::SimRequest q;
   q.stair = stair;
   q.modules = modules;
   const sim::SimResult r = sim::simulate(pro3, q);
-  Pro3Point p;
+  Pro3SimPoint p;
   p.modules = modules;
   p.summary = sim::simulation_summary_json(pro3, r);
   p.status = r.status;
@@ -444,7 +444,7 @@ void claims_stairs_step(const ProPlan& plan, const ProBatch& b, const std::vecto
   out.claims.push_back(c);
 }
 
-void claims_loads_pro3(const ProPlan& plan, const ProBatch& b, const std::vector<Pro3Point>& pro3, StudyOutput& out) {
+void claims_loads_pro3(const ProPlan& plan, const ProBatch& b, const std::vector<Pro3SimPoint>& pro3, StudyOutput& out) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& c : plan.loads) {
     const ProPoint& p = b.at(c.loaded);
@@ -468,7 +468,7 @@ void claims_loads_pro3(const ProPlan& plan, const ProBatch& b, const std::vector
                      {"wheelbase_mm", p.summary["settings"]["wheelbase_mm"]}, {"smoothness", p.summary["smoothness"]}});
   out.result["pro3_modules"] = {{"tread_mm", plan.pro3_stair.tread_mm}, {"riser_mm", plan.pro3_stair.riser_mm}, {"steps", plan.pro3_stair.steps},
                                 {"runs", prows}};
-  const Pro3Point &four = pro3.at(0), &six = pro3.at(1);
+  const Pro3SimPoint &four = pro3.at(0), &six = pro3.at(1);
   const bool both = four.status == "climbed" && six.status == "climbed";
   out.claims.push_back(bound_claim(
       "swhegpro.sim.pro3_six_wheels",
@@ -569,7 +569,7 @@ StudyOutput run_swhegpro_sim_study(const io::JsonNode& p, const StudyContext& ct
   // few sequential runs), the two SWhegPro3 climbs, then every listed run.
   struct Task {
     std::optional<StepScan> scan;
-    std::optional<Pro3Point> pro3;
+    std::optional<Pro3SimPoint> pro3;
     std::optional<ProPoint> point;
   };
   const std::size_t n_scan = plan.step_modes.size(), n_pro3 = plan.pro3_modules.size();
@@ -584,7 +584,7 @@ StudyOutput run_swhegpro_sim_study(const io::JsonNode& p, const StudyContext& ct
     return r;
   });
   std::vector<StepScan> scans;
-  std::vector<Pro3Point> pro3;
+  std::vector<Pro3SimPoint> pro3;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     if (t < n_scan) scans.push_back(std::move(*tasks[t].scan));
     else if (t < n_scan + n_pro3) pro3.push_back(std::move(*tasks[t].pro3));

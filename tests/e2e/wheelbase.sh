@@ -27,24 +27,31 @@ expect_true "sweep CSV header" grep -q "^wheelbase_mm,rmse_mm,pitch_rmse_deg" "$
 expect_ok wheelbase --tread 300 --riser 160
 expect_true "text output names the optimum" grep -q "optimum wheelbase" "$E2E_OUT"
 
-# A stair the fully opened wheel cannot climb under the rigid rule: a status, exit 0.
-expect_ok wheelbase --tread 300 --riser 120 --contact rigid --json
+# A stair the fully opened wheel cannot climb under the rigid rule: a status, exit 0 (the
+# chain reading; the pivoted wheel climbs it).
+expect_ok wheelbase --tread 300 --riser 120 --contact rigid --spoke-reading centre_line --json
 expect_json 'd["status"] == "cannot_climb" and "riser" in d["reason"]'
 # With friction (the default) it climbs by sliding its tips down the riser faces.
 expect_ok wheelbase --tread 300 --riser 120 --json
 expect_json 'd["status"] == "ok" and d["climb"]["contacts"]["riser_contacts"] > 0'
 
-# A climb that never settles (the map does not describe it, the simulation drifts a step per
-# cycle to the landing): a status, exit 0.
-expect_ok wheelbase --tread 240 --riser 112 --extension 35.41 --json
+# A climb that never settles (chain reading: the map does not describe it, the simulation drifts
+# a step per cycle to the landing): a status, exit 0.
+expect_ok wheelbase --tread 240 --riser 112 --extension 35.41 --spoke-reading centre_line --json
 expect_json 'd["status"] == "no_steady_state" and "drift" in d["reason"]'
-# The partly opened wheel on 300 x 160 drifts slowly for about a hundred steps and then settles
-# on its periodic orbit after the 150th (issue 21: the verdict is the map's, not the cap's).
-expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
+# The partly opened chain-reading wheel on 300 x 160 drifts slowly for about a hundred steps and
+# then settles on its periodic orbit after the 150th (issue 21: the verdict is the map's, not the
+# cap's; paper-notes 19).
+expect_ok wheelbase --tread 300 --riser 160 --extension 10 --spoke-reading centre_line --json
 expect_json 'd["status"] == "ok" and d["climb"]["periodic_orbit"]["steps_to_settle"] > 150 and d["climb"]["periodic_orbit"]["multiplier"] < 1'
+# The pivoted wheel (default) nearly closed, 10 mm of rod, cannot lift itself onto a 160 mm
+# riser: its tips slip on the nosing, turn after turn, and the climb's progress guard stops it.
+expect_ok wheelbase --tread 300 --riser 160 --extension 10 --json
+expect_json 'd["status"] == "cannot_climb" and "no progress" in d["reason"]'
 
 # Bad input: exit 2, stdout empty, stderr names the flag.
 expect_exit 2 "--max: 500 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 500
+expect_exit 2 "--spoke-reading" wheelbase --tread 300 --riser 160 --spoke-reading nope
 expect_exit 2 "--max: 600 mm must be above --min 600" wheelbase --tread 300 --riser 160 --min 600 --max 600
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step 0
 expect_exit 2 "--step" wheelbase --tread 300 --riser 160 --step -1
@@ -65,7 +72,7 @@ expect_true "climb CSV header" grep -q "^wheel_angle_deg,hub_x_mm,hub_y_mm,conta
 expect_true "climb CSV has one row per output step" test "$(($(wc -l < "$E2E_TMP/climb.csv") - 1))" -eq "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["output_steps"])' "$E2E_OUT")"
 expect_ok climb --tread 300 --riser 160 --steps 12 --wheelbase 510 --csv "$E2E_TMP/climb2.csv"
 expect_true "wheelbase columns" grep -q "rear_hub_x_mm,rear_hub_y_mm,body_pitch_deg,phase_difference_deg" "$E2E_TMP/climb2.csv"
-expect_ok climb --tread 300 --riser 120 --steps 6 --contact rigid --csv "$E2E_TMP/climb3.csv" --json
+expect_ok climb --tread 300 --riser 120 --steps 6 --contact rigid --spoke-reading centre_line --csv "$E2E_TMP/climb3.csv" --json
 expect_json 'd["status"] == "cannot_climb" and d["spoke_riser"]["hit"] and d["jam"] == "riser_face"'
 expect_exit 2 "--wheelbase" climb --tread 300 --riser 160 --wheelbase 100 --csv "$E2E_TMP/x.csv"
 expect_exit 2 "--riser" climb --tread 300 --riser -5 --csv "$E2E_TMP/x.csv"
