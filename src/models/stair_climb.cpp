@@ -426,6 +426,49 @@ struct Climber {
     return solved;
   }
 
+  // A candidate new contact of a double slide, with the shift that keeps it from firing on a
+  // pair touching at the start.
+  struct SlideWatch {
+    ContactPair p;
+    double shift;
+    int corner = -1;     // >= 0: an arc sliding on this corner turning tangent to p's face there
+    int side = 1;
+    double gap = 0;      // last evaluated gap (or tangent margin) + shift
+    double next_d = 0;   // next sample at which it must be evaluated
+  };
+
+  // The watched quantity at pose q: a distance watch's gap (it closes no faster than its
+  // material points move), or a corner's tangent margin (a cosine, evaluated at every sample).
+  double watched(const SlideWatch& w, const PhasePose& q) const {
+    return (w.corner < 0 ? scene.watch_gap(wp(q), w.p) : corner_tangent_margin(wp(q), w.p, w.corner, w.side)) + w.shift;
+  }
+
+  // Everything that can end the double slide on a, b by a new contact, from its start pose p0:
+  // every pair near the wheel, and for an arc sliding on a nosing the two faces it can turn
+  // tangent to. An arc on a nosing stays out of the step while the direction m from the nosing
+  // to the arc's centre keeps side * (m . n) >= 0 for the tread's and the riser's normal n; where
+  // m . n_tread = 0 the arc is tangent to the riser at the nosing and enters it, where
+  // m . n_riser = 0 to the tread (the pivot phases' closed-form Tangent event; here watched).
+  // The pair each leads to is the arc on that face.
+  std::vector<SlideWatch> slide_watches(const PhasePose& p0, const ContactPair& a, const ContactPair& b) const {
+    auto start_shift = [](double g) { return (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9; };
+    std::vector<SlideWatch> watch;
+    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
+      if (p == a || p == b) continue;
+      watch.push_back({p, start_shift(scene.watch_gap(wp(p0), p))});
+    }
+    for (const ContactPair* cur : {&a, &b}) {
+      if (cur->kind != PairKind::CornerCircle) continue;
+      const auto& corner = scene.stair.corners[ix(cur->stair)];
+      for (int seg : {corner.tread, corner.riser}) {
+        SlideWatch w{{PairKind::CircleLine, cur->wheel, seg, 1}, 0, cur->stair, cur->side};
+        w.shift = start_shift(corner_tangent_margin(wp(p0), w.p, w.corner, w.side));
+        watch.push_back(w);
+      }
+    }
+    return watch;
+  }
+
   // A double slide: sampled every kSlideStepRad, every function that can end it is watched.
   // The candidate new contacts are many and mostly far: a pair whose gap G > 0 cannot close
   // before its material points have moved G, and they move at most |hub velocity| + reach per
@@ -438,42 +481,7 @@ struct Climber {
     const ContactPair a = current[0], b = current[1];
     const double limit = std::min(kPi, stop_d);
     const double sa0 = ph.slip_sign[0], sb0 = ph.slip_sign[1];
-    // Candidate new contacts: every pair near the wheel, with its starting gap.
-    struct Watch {
-      ContactPair p;
-      double shift;
-      int corner = -1;     // >= 0: an arc sliding on this corner turning tangent to p's face there
-      int side = 1;
-      double gap = 0;      // last evaluated gap (or tangent margin) + shift
-      double next_d = 0;   // next sample at which it must be evaluated
-    };
-    std::vector<Watch> watch;
-    const PhasePose p0 = pose_at(ph, 0.0);
-    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
-      if (p == a || p == b) continue;
-      const double g = scene.watch_gap(wp(p0), p);
-      watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
-    }
-    // An arc sliding on a nosing stays out of the step while the direction m from the nosing
-    // to the arc's centre keeps side * (m . n) >= 0 for the tread's and the riser's normal n;
-    // where m . n_tread = 0 the arc is tangent to the riser at the nosing and enters it, where
-    // m . n_riser = 0 to the tread (the pivot phases' closed-form Tangent event; here watched).
-    // The pair each leads to is the arc on that face.
-    for (const ContactPair* cur : {&a, &b}) {
-      if (cur->kind != PairKind::CornerCircle) continue;
-      const auto& corner = scene.stair.corners[ix(cur->stair)];
-      for (int seg : {corner.tread, corner.riser}) {
-        Watch w{{PairKind::CircleLine, cur->wheel, seg, 1}, 0, cur->stair, cur->side};
-        const double g = corner_tangent_margin(wp(p0), w.p, w.corner, w.side);
-        w.shift = (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9;
-        watch.push_back(w);
-      }
-    }
-    // A distance watch closes no faster than its material points move; a corner's tangent
-    // margin is a cosine, not a distance, and is evaluated at every sample.
-    auto watched = [&](const Watch& w, const PhasePose& q) {
-      return (w.corner < 0 ? scene.watch_gap(wp(q), w.p) : corner_tangent_margin(wp(q), w.p, w.corner, w.side)) + w.shift;
-    };
+    std::vector<SlideWatch> watch = slide_watches(pose_at(ph, 0.0), a, b);
     const double reach = 2.0 * scene.wheel.reach_mm + 1.0;
     double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
     // The slide's own quantities at d: false where the hub has no solution.
@@ -504,7 +512,7 @@ struct Climber {
       s.vb = scene.valid(wp(p), b);
       return s;
     };
-    auto schedule = [&](Watch& w, double d) {
+    auto schedule = [&](SlideWatch& w, double d) {
       const double rate = v_bound + reach;
       w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
     };
@@ -557,7 +565,7 @@ struct Climber {
         if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).va ? 1.0 : -1.0; }), 0);
         if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).vb ? 1.0 : -1.0; }), 1);
         for (std::size_t j = 0; j < watch.size(); ++j) {
-          Watch& w = watch[j];
+          SlideWatch& w = watch[j];
           if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
           const double g = watched(w, pc);
           if (prev.solved && w.gap > 0 && g <= 0) {
