@@ -422,16 +422,22 @@ void EventSearch::closed_form_pivot_events(const ClimbPhase& ph, const PhasePose
   }
 }
 
-// Earliest event of phase `ph` in (0, d_limit]; returns Event with d = inf if none.
-Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
-  Event best;
-  auto consider = [&](Event e) {
-    if (e.d < best.d - 1e-12) best = e;
-  };
-  const double V = 3.0 * body.reach_mm + 2.0;
-  const PhasePose p0 = pose_at(ph, 0.0);
+// One window [w0, w1] of the root-isolated search: the pose at its start, the general speed
+// bound V and, while rolling, the per-pair bounds of the body's vertices and arc centres.
+struct EventSearch::Window {
+  double w0 = 0, w1 = 0, V = 0;
+  PhasePose pw;
+  const std::vector<double>& v_vertex;
+  const std::vector<double>& v_arc;
+};
 
-  // Closed-form events of the current contact.
+void EventSearch::keep_earliest(Event& best, const Event& e) {
+  if (e.d < best.d - 1e-12) best = e;
+}
+
+// Closed-form events of the current contact: rolling off the end of the arc or of the face;
+// while pivoting, an arc through the pivot becoming tangent to a segment through it.
+void EventSearch::current_contact_events(const ClimbPhase& ph, const PhasePose& p0, Event& best) const {
   if ((ph.motion == MotionKind::Roll)) {
     // The contact runs counter-clockwise along the arc at 1 rad per rad of rotation.
     const auto& arc = body.arcs[static_cast<std::size_t>(cur_a)];
@@ -441,47 +447,210 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     if (!body.closed_arc(cur_a)) {
       double off = arc.offset_of(std::atan2(dir.y, dir.x));
       if (off > arc.sweep_rad + 1e-9) off = 0;  // numerically just before the start
-      consider({std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
+      keep_earliest(best, {std::max(0.0, arc.sweep_rad - off), EvKind::ArcEnd, cur_a, cur_b, 1});
     }
     // The contact runs along the face at the arc's radius per rad.
     const Vec2 c0 = to_world(p0, arc.centre);
     const double t = planar::dot(q.e, c0 - arc.radius_mm * q.n - q.seg.a);
-    consider({std::max(0.0, (q.len - t) / arc.radius_mm), EvKind::SegEnd, cur_a, cur_b, 1});
-  } else {
-    // Pivot: an arc through the pivot becomes tangent to a segment through the pivot when
-    // the direction (arc centre - pivot), which turns clockwise at 1 rad/rad, is the
-    // segment's normal.
-    auto tangency = [&](int k, int s) {
-      const Vec2 c = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre);
-      const Vec2 v = c - ph.pivot;
-      const Vec2 n = geom.segs[static_cast<std::size_t>(s)].n;
-      double d = planar::wrap_2pi(std::atan2(v.y, v.x) - std::atan2(n.y, n.x));
-      if (d > 2 * kPi - 1e-10) d = 0;
-      // Only when the arc continues counter-clockwise from the pivot point (it will then
-      // roll forward): the pivot is not the arc's counter-clockwise end.
-      const auto& arc = body.arcs[static_cast<std::size_t>(k)];
-      const Vec2 pb = to_body(p0, ph.pivot) - arc.centre;
-      const double off = arc.offset_of(std::atan2(pb.y, pb.x));
-      const bool at_ccw_end = std::fabs(off - arc.sweep_rad) < 1e-9;
-      if (!at_ccw_end) consider({d, EvKind::Tangent, k, s, 1});
+    keep_earliest(best, {std::max(0.0, (q.len - t) / arc.radius_mm), EvKind::SegEnd, cur_a, cur_b, 1});
+    return;
+  }
+  // Pivot: an arc through the pivot becomes tangent to a segment through the pivot when
+  // the direction (arc centre - pivot), which turns clockwise at 1 rad/rad, is the
+  // segment's normal.
+  auto tangency = [&](int k, int s) {
+    const Vec2 c = to_world(p0, body.arcs[static_cast<std::size_t>(k)].centre);
+    const Vec2 v = c - ph.pivot;
+    const Vec2 n = geom.segs[static_cast<std::size_t>(s)].n;
+    double d = planar::wrap_2pi(std::atan2(v.y, v.x) - std::atan2(n.y, n.x));
+    if (d > 2 * kPi - 1e-10) d = 0;
+    // Only when the arc continues counter-clockwise from the pivot point (it will then
+    // roll forward): the pivot is not the arc's counter-clockwise end.
+    const auto& arc = body.arcs[static_cast<std::size_t>(k)];
+    const Vec2 pb = to_body(p0, ph.pivot) - arc.centre;
+    const double off = arc.offset_of(std::atan2(pb.y, pb.x));
+    const bool at_ccw_end = std::fabs(off - arc.sweep_rad) < 1e-9;
+    if (!at_ccw_end) keep_earliest(best, {d, EvKind::Tangent, k, s, 1});
+  };
+  if (cur_kind == EvKind::CornerArc) {
+    const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
+    tangency(cur_a, c.tread);
+    tangency(cur_a, c.riser);
+  } else if (cur_kind == EvKind::VertexSeg) {
+    const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
+    if (v.arc >= 0) tangency(v.arc, cur_b);
+  }
+}
+
+// A bound on |d gap / d d| of one pair over the window (derivation in events.hpp).
+// Generally 3 R + 2 (V). While rolling, the wheel turns at 1 rad/rad about the rolling
+// contact ic, and a body point b is |R (b - c_roll) + r_c n| <= |b - c_roll| + r_c from ic
+// for all d (c_roll, r_c: the rolling arc's centre, body frame, and radius); a fixed corner
+// K moves in the body frame at |K - ic|, and ic moves at r_c per rad. Pruning with a smaller
+// valid bound visits fewer intervals and finds the same first root (the same leaves are
+// bisected).
+double EventSearch::lipschitz(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b) const {
+  if (ph.motion != MotionKind::Roll) return w.V;
+  double v = w.V;
+  if (kind == EvKind::VertexSeg) v = w.v_vertex[static_cast<std::size_t>(a)];
+  else if (kind == EvKind::ArcSeg || kind == EvKind::CornerArc) v = w.v_arc[static_cast<std::size_t>(a)];
+  else if (kind == EvKind::CornerLink)
+    v = (planar::norm(geom.corners[static_cast<std::size_t>(b)].p - w.pw.ic) + ph.roll_radius_mm * (w.w1 - w.w0)) *
+            (1 + 1e-9) +
+        1e-9;
+  return std::min(w.V, v);
+}
+
+// Rolling, a vertex or an arc against a face: the vertex or the arc's centre q moves as
+// c0 + r d u + R(theta0 - d)(q - c_b), so its height over the face's line is
+// A + B d + C cos d + D sin d (first_root_trig).
+double EventSearch::rolling_trig_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b) const {
+  auto roll_trig = [&](Vec2 q_body, const StairSeg& q, double offset) {
+    const Vec2 q0 = planar::rotate(q_body - ph.arc_centre_body, ph.theta_start_rad);
+    return Trig{planar::dot(q.n, ph.roll_centre_start - q.seg.a) - offset,
+                ph.roll_radius_mm * planar::dot(q.n, ph.roll_dir), planar::dot(q.n, q0), planar::cross(q.n, q0)};
+  };
+  const auto& q = geom.segs[static_cast<std::size_t>(b)];
+  if (kind == EvKind::VertexSeg) {
+    const Vec2 vb = body.vertices[static_cast<std::size_t>(a)].b;
+    return first_root_trig(roll_trig(vb, q, 0.0), [&](double x) { return in_seg(q, to_world(pose_at(ph, x), vb)); }, w.w0, w.w1);
+  }
+  const auto& arc = body.arcs[static_cast<std::size_t>(a)];
+  return first_root_trig(roll_trig(arc.centre, q, arc.radius_mm), [&](double x) { return arc_seg_valid(pose_at(ph, x), a, b); },
+                         w.w0, w.w1);
+}
+
+// Rolling, a corner against an arc or a link: the gap is a polynomial in d, cos d and sin d
+// (first_root_poly).
+double EventSearch::rolling_poly_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side) const {
+  const Vec2 K = geom.corners[static_cast<std::size_t>(b)].p;
+  const Vec2 U = K - ph.roll_centre_start, u = ph.roll_dir;
+  const double r = ph.roll_radius_mm;
+  // The pair's raw gap at the window start decides its shift, as in first_root.
+  const PhasePose pw0 = pose_at(ph, w.w0);
+  TrigPoly h;
+  if (kind == EvKind::CornerArc) {
+    const auto& arc = body.arcs[static_cast<std::size_t>(a)];
+    const double ga = side * gap_corner_arc(pw0, b, a);
+    const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+    // |K - c_k(d)|^2 with c_k(d) = c0 + r d u + R(-d) q0 (q0: the arc's centre from the
+    // rolling centre, world, at d = 0); f <= 0  <=>  side (|K - c_k|^2 - (r_k - side shift)^2) <= 0.
+    const Vec2 q0 = planar::rotate(arc.centre - ph.arc_centre_body, ph.theta_start_rad);
+    const double re = arc.radius_mm - side * shift;
+    h = {side * (planar::dot(U, U) + planar::dot(q0, q0) - re * re), side * (-2 * r * planar::dot(U, u)), side * r * r,
+         side * (-2 * planar::dot(U, q0)), side * (2 * r * planar::dot(u, q0)), side * (-2 * planar::cross(U, q0)),
+         side * (2 * r * planar::cross(u, q0))};
+    return first_root_poly(h, [&](double x) { return corner_arc_valid(pose_at(ph, x), b, a); }, w.w0, w.w1);
+  }
+  const planar::Segment& link = body.links[static_cast<std::size_t>(a)];
+  const Vec2 e = link.b - link.a;
+  const double el = link_len[static_cast<std::size_t>(a)];
+  const double ga = side * gap_corner_link(pw0, b, a);
+  const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
+  // |e| (gap + shift): cross(e, c_b - a) + cross(R(-d) e0, U - r d u), e0 = R(theta0) e.
+  const Vec2 e0 = planar::rotate(e, ph.theta_start_rad);
+  h = {side * planar::cross(e, ph.arc_centre_body - link.a) + shift * el, 0, 0, side * planar::cross(e0, U),
+       side * (-r * planar::cross(e0, u)), side * planar::dot(e0, U), side * (-r * planar::dot(e0, u))};
+  return first_root_poly(h, [&](double x) { return corner_link_valid(pose_at(ph, x), b, a); }, w.w0, w.w1);
+}
+
+// Any phase, any pair: the Lipschitz branch-and-bound on the pair's gap (first_root).
+double EventSearch::bounded_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side) const {
+  std::function<double(double)> f;
+  std::function<bool(double)> valid;
+  if (kind == EvKind::VertexSeg) {
+    f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, d), a, b) ; };
+    valid = [&, a, b](double d) {
+      return in_seg(geom.segs[static_cast<std::size_t>(b)],
+                    to_world(pose_at(ph, d), body.vertices[static_cast<std::size_t>(a)].b));
     };
-    if (cur_kind == EvKind::CornerArc) {
-      const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
-      tangency(cur_a, c.tread);
-      tangency(cur_a, c.riser);
-    } else if (cur_kind == EvKind::VertexSeg) {
-      const auto& v = body.vertices[static_cast<std::size_t>(cur_a)];
-      if (v.arc >= 0) tangency(v.arc, cur_b);
+  } else if (kind == EvKind::ArcSeg) {
+    f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, d), a, b) ; };
+    valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, d), a, b); };
+  } else if (kind == EvKind::CornerArc) {
+    f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, d), b, a) ; };
+    valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, d), b, a); };
+  } else {
+    f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, d), b, a) ; };
+    valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, d), b, a); };
+  }
+  return first_root(f, valid, w.w0, w.w1, lipschitz(ph, w, kind, a, b));
+}
+
+// The first new contact of one pair in the window, kept when earliest (the pair in force is
+// left out).
+void EventSearch::pair_event(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side, Event& best) const {
+  if (is_current(kind, a, b)) return;
+  double d = kInf;
+  if (ph.motion == MotionKind::Roll && (kind == EvKind::VertexSeg || kind == EvKind::ArcSeg)) d = rolling_trig_root(ph, w, kind, a, b);
+  else if (ph.motion == MotionKind::Roll && (kind == EvKind::CornerArc || kind == EvKind::CornerLink))
+    d = rolling_poly_root(ph, w, kind, a, b, side);
+  else d = bounded_root(ph, w, kind, a, b, side);
+  if (d < kInf) keep_earliest(best, {d, kind, a, b, side});
+}
+
+// Every pair within reach of the hub at the window start: vertices and arcs against faces,
+// then corners against arcs and links.
+void EventSearch::window_events(const ClimbPhase& ph, const Window& w, Event& best) const {
+  const PhasePose& pw = w.pw;
+  const double reach = 1.5 * body.r_max + 1.0;
+  for (int s = 0; s < static_cast<int>(geom.segs.size()); ++s) {
+    const auto& q = geom.segs[static_cast<std::size_t>(s)];
+    if (planar::distance(pw.hub, q.seg) > reach) continue;
+    for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
+      // The rolling arc's own ends meet its line only at the closed-form ArcEnd event.
+      if ((ph.motion == MotionKind::Roll) && s == cur_b && body.vertices[static_cast<std::size_t>(v)].arc == cur_a)
+        continue;
+      pair_event(ph, w, EvKind::VertexSeg, v, s, 1, best);
+    }
+    for (int k = 0; k < static_cast<int>(body.arcs.size()); ++k) {
+      // Tangency of the pivoting arc to the pivot's own segments is closed-form above.
+      if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::CornerArc && k == cur_a) {
+        const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
+        if (s == c.tread || s == c.riser) continue;
+      }
+      if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::VertexSeg && s == cur_b &&
+          body.vertices[static_cast<std::size_t>(cur_a)].arc == k)
+        continue;
+      pair_event(ph, w, EvKind::ArcSeg, k, s, 1, best);
     }
   }
+  for (int c = 0; c < static_cast<int>(geom.corners.size()); ++c) {
+    const Vec2 cp = geom.corners[static_cast<std::size_t>(c)].p;
+    if (planar::norm(cp - pw.hub) > reach) continue;
+    // Which side of the corner a feature starts on; a zero gap is resolved by a step ahead.
+    auto side_of = [&](auto gap) {
+      const double g0 = gap(pw);
+      if (g0 > 1e-9) return 1;
+      if (g0 < -1e-9) return -1;
+      return gap(pose_at(ph, w.w0 + 1e-6)) >= 0 ? 1 : -1;
+    };
+    // Arcs and links interleaved, as in the closed forms.
+    const int n_arcs = static_cast<int>(body.arcs.size()), n_links = static_cast<int>(body.links.size());
+    for (int k = 0; k < std::max(n_arcs, n_links); ++k) {
+      if (k < n_arcs)
+        pair_event(ph, w, EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }), best);
+      if (k < n_links)
+        pair_event(ph, w, EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }), best);
+    }
+  }
+}
+
+// Earliest event of phase `ph` in (0, d_limit]; returns Event with d = inf if none. Three
+// steps: the current contact's own events in closed form; pivots' new contacts in closed
+// form; otherwise new contacts root-isolated window by window.
+Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
+  Event best;
+  const PhasePose p0 = pose_at(ph, 0.0);
+  current_contact_events(ph, p0, best);
   const double limit = std::min(d_limit, best.d);
 
   if (!(ph.motion == MotionKind::Roll) && closed_form_pivots) {
-    closed_form_pivot_events(ph, p0, limit, consider);
+    closed_form_pivot_events(ph, p0, limit, [&](Event e) { keep_earliest(best, e); });
     return best;
   }
 
-  // Rolling: the per-pair speed bounds of the body's points (see `lipschitz` below).
+  // Rolling: the per-pair speed bounds of the body's points (see `lipschitz`).
   std::vector<double> v_vertex, v_arc;
   if (ph.motion == MotionKind::Roll) {
     const Vec2 cr = ph.arc_centre_body;
@@ -489,148 +658,10 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     for (const auto& vx : body.vertices) v_vertex.push_back((planar::norm(vx.b - cr) + rr) * (1 + 1e-9) + 1e-9);
     for (const auto& arc : body.arcs) v_arc.push_back((planar::norm(arc.centre - cr) + rr) * (1 + 1e-9) + 1e-9);
   }
-  // Root-isolated events, window by window.
+  const double V = 3.0 * body.reach_mm + 2.0;
   for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
     const double w1 = std::min(limit, w0 + kWindowRad);
-    const PhasePose pw = pose_at(ph, w0);
-    const double reach = 1.5 * body.r_max + 1.0;
-    // A bound on |d gap / d d| of one pair over the window (derivation in events.hpp).
-    // Generally 3 R + 2 (V). While rolling, the wheel turns at 1 rad/rad about the rolling
-    // contact ic, and a body point b is |R (b - c_roll) + r_c n| <= |b - c_roll| + r_c from ic
-    // for all d (c_roll, r_c: the rolling arc's centre, body frame, and radius); a fixed corner
-    // K moves in the body frame at |K - ic|, and ic moves at r_c per rad. Pruning with a smaller
-    // valid bound visits fewer intervals and finds the same first root (the same leaves are
-    // bisected).
-    auto lipschitz = [&](EvKind kind, int a, int b) {
-      if (ph.motion != MotionKind::Roll) return V;
-      double v = V;
-      if (kind == EvKind::VertexSeg) v = v_vertex[static_cast<std::size_t>(a)];
-      else if (kind == EvKind::ArcSeg || kind == EvKind::CornerArc) v = v_arc[static_cast<std::size_t>(a)];
-      else if (kind == EvKind::CornerLink)
-        v = (planar::norm(geom.corners[static_cast<std::size_t>(b)].p - pw.ic) + ph.roll_radius_mm * (w1 - w0)) *
-                (1 + 1e-9) +
-            1e-9;
-      return std::min(V, v);
-    };
-    // Rolling: a vertex or an arc's centre q moves as c0 + r d u + R(theta0 - d)(q - c_b), so its
-    // height over a face's line is A + B d + C cos d + D sin d (first_root_trig).
-    auto roll_trig = [&](Vec2 q_body, const StairSeg& q, double offset) {
-      const Vec2 q0 = planar::rotate(q_body - ph.arc_centre_body, ph.theta_start_rad);
-      return Trig{planar::dot(q.n, ph.roll_centre_start - q.seg.a) - offset,
-                  ph.roll_radius_mm * planar::dot(q.n, ph.roll_dir), planar::dot(q.n, q0), planar::cross(q.n, q0)};
-    };
-    auto run = [&](EvKind kind, int a, int b, int side) {
-      if (is_current(kind, a, b)) return;
-      if (ph.motion == MotionKind::Roll && (kind == EvKind::VertexSeg || kind == EvKind::ArcSeg)) {
-        const auto& q = geom.segs[static_cast<std::size_t>(b)];
-        double d = kInf;
-        if (kind == EvKind::VertexSeg) {
-          const Vec2 vb = body.vertices[static_cast<std::size_t>(a)].b;
-          d = first_root_trig(roll_trig(vb, q, 0.0), [&](double x) { return in_seg(q, to_world(pose_at(ph, x), vb)); }, w0, w1);
-        } else {
-          const auto& arc = body.arcs[static_cast<std::size_t>(a)];
-          d = first_root_trig(roll_trig(arc.centre, q, arc.radius_mm),
-                              [&](double x) { return arc_seg_valid(pose_at(ph, x), a, b); }, w0, w1);
-        }
-        if (d < kInf) consider({d, kind, a, b, side});
-        return;
-      }
-      if (ph.motion == MotionKind::Roll && (kind == EvKind::CornerArc || kind == EvKind::CornerLink)) {
-        const Vec2 K = geom.corners[static_cast<std::size_t>(b)].p;
-        const Vec2 U = K - ph.roll_centre_start, u = ph.roll_dir;
-        const double r = ph.roll_radius_mm;
-        // The pair's raw gap at the window start decides its shift, as in first_root.
-        const PhasePose pw0 = pose_at(ph, w0);
-        TrigPoly h;
-        double d = kInf;
-        if (kind == EvKind::CornerArc) {
-          const auto& arc = body.arcs[static_cast<std::size_t>(a)];
-          const double ga = side * gap_corner_arc(pw0, b, a);
-          const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
-          // |K - c_k(d)|^2 with c_k(d) = c0 + r d u + R(-d) q0 (q0: the arc's centre from the
-          // rolling centre, world, at d = 0); f <= 0  <=>  side (|K - c_k|^2 - (r_k - side shift)^2) <= 0.
-          const Vec2 q0 = planar::rotate(arc.centre - ph.arc_centre_body, ph.theta_start_rad);
-          const double re = arc.radius_mm - side * shift;
-          h = {side * (planar::dot(U, U) + planar::dot(q0, q0) - re * re), side * (-2 * r * planar::dot(U, u)), side * r * r,
-               side * (-2 * planar::dot(U, q0)), side * (2 * r * planar::dot(u, q0)), side * (-2 * planar::cross(U, q0)),
-               side * (2 * r * planar::cross(u, q0))};
-          d = first_root_poly(h, [&](double x) { return corner_arc_valid(pose_at(ph, x), b, a); }, w0, w1);
-        } else {
-          const planar::Segment& link = body.links[static_cast<std::size_t>(a)];
-          const Vec2 e = link.b - link.a;
-          const double el = link_len[static_cast<std::size_t>(a)];
-          const double ga = side * gap_corner_link(pw0, b, a);
-          const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
-          // |e| (gap + shift): cross(e, c_b - a) + cross(R(-d) e0, U - r d u), e0 = R(theta0) e.
-          const Vec2 e0 = planar::rotate(e, ph.theta_start_rad);
-          h = {side * planar::cross(e, ph.arc_centre_body - link.a) + shift * el, 0, 0, side * planar::cross(e0, U),
-               side * (-r * planar::cross(e0, u)), side * planar::dot(e0, U), side * (-r * planar::dot(e0, u))};
-          d = first_root_poly(h, [&](double x) { return corner_link_valid(pose_at(ph, x), b, a); }, w0, w1);
-        }
-        if (d < kInf) consider({d, kind, a, b, side});
-        return;
-      }
-      std::function<double(double)> f;
-      std::function<bool(double)> valid;
-      if (kind == EvKind::VertexSeg) {
-        f = [&, a, b](double d) { return gap_vertex_seg(pose_at(ph, d), a, b) ; };
-        valid = [&, a, b](double d) {
-          return in_seg(geom.segs[static_cast<std::size_t>(b)],
-                        to_world(pose_at(ph, d), body.vertices[static_cast<std::size_t>(a)].b));
-        };
-      } else if (kind == EvKind::ArcSeg) {
-        f = [&, a, b](double d) { return gap_arc_seg(pose_at(ph, d), a, b) ; };
-        valid = [&, a, b](double d) { return arc_seg_valid(pose_at(ph, d), a, b); };
-      } else if (kind == EvKind::CornerArc) {
-        f = [&, a, b, side](double d) { return side * gap_corner_arc(pose_at(ph, d), b, a) ; };
-        valid = [&, a, b](double d) { return corner_arc_valid(pose_at(ph, d), b, a); };
-      } else {
-        f = [&, a, b, side](double d) { return side * gap_corner_link(pose_at(ph, d), b, a) ; };
-        valid = [&, a, b](double d) { return corner_link_valid(pose_at(ph, d), b, a); };
-      }
-      const double d = first_root(f, valid, w0, w1, lipschitz(kind, a, b));
-      if (d < kInf) consider({d, kind, a, b, side});
-    };
-    for (int s = 0; s < static_cast<int>(geom.segs.size()); ++s) {
-      const auto& q = geom.segs[static_cast<std::size_t>(s)];
-      if (planar::distance(pw.hub, q.seg) > reach) continue;
-      for (int v = 0; v < static_cast<int>(body.vertices.size()); ++v) {
-        // The rolling arc's own ends meet its line only at the closed-form ArcEnd event.
-        if ((ph.motion == MotionKind::Roll) && s == cur_b && body.vertices[static_cast<std::size_t>(v)].arc == cur_a)
-          continue;
-        run(EvKind::VertexSeg, v, s, 1);
-      }
-      for (int k = 0; k < static_cast<int>(body.arcs.size()); ++k) {
-        // Tangency of the pivoting arc to the pivot's own segments is closed-form above.
-        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::CornerArc && k == cur_a) {
-          const auto& c = geom.corners[static_cast<std::size_t>(cur_b)];
-          if (s == c.tread || s == c.riser) continue;
-        }
-        if (!(ph.motion == MotionKind::Roll) && cur_kind == EvKind::VertexSeg && s == cur_b &&
-            body.vertices[static_cast<std::size_t>(cur_a)].arc == k)
-          continue;
-        run(EvKind::ArcSeg, k, s, 1);
-      }
-    }
-    for (int c = 0; c < static_cast<int>(geom.corners.size()); ++c) {
-      const Vec2 cp = geom.corners[static_cast<std::size_t>(c)].p;
-      if (planar::norm(cp - pw.hub) > reach) continue;
-      // Which side of the corner a feature starts on; a zero gap is resolved by a step ahead.
-      auto side_of = [&](auto gap) {
-        const double g0 = gap(pw);
-        if (g0 > 1e-9) return 1;
-        if (g0 < -1e-9) return -1;
-        return gap(pose_at(ph, w0 + 1e-6)) >= 0 ? 1 : -1;
-      };
-      // Arcs and links interleaved, as in the closed forms.
-      const int n_arcs = static_cast<int>(body.arcs.size()), n_links = static_cast<int>(body.links.size());
-      for (int k = 0; k < std::max(n_arcs, n_links); ++k) {
-        if (k < n_arcs)
-          run(EvKind::CornerArc, k, c, side_of([&](const auto& pose) { return gap_corner_arc(pose, c, k); }));
-        if (k < n_links)
-          run(EvKind::CornerLink, k, c, side_of([&](const auto& pose) { return gap_corner_link(pose, c, k); }));
-      }
-    }
+    window_events(ph, Window{w0, w1, V, pose_at(ph, w0), v_vertex, v_arc}, best);
     if (best.d <= w1) break;
   }
   return best;

@@ -79,6 +79,17 @@ struct EventSearch {
   bool is_current(EvKind kind, int a, int b) const;
   template <typename Consider>
   void closed_form_pivot_events(const ClimbPhase& ph, const PhasePose& p0, double limit, Consider&& consider) const;
+
+  // The steps of next_event (events.cpp).
+  struct Window;  ///< one window of the root-isolated search
+  static void keep_earliest(Event& best, const Event& e);
+  void current_contact_events(const ClimbPhase& ph, const PhasePose& p0, Event& best) const;
+  double lipschitz(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b) const;
+  double rolling_trig_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b) const;
+  double rolling_poly_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side) const;
+  double bounded_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side) const;
+  void pair_event(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side, Event& best) const;
+  void window_events(const ClimbPhase& ph, const Window& w, Event& best) const;
 };
 
 /// First d in [a, b] at which f, positive at a, reaches <= 0: f is sampled every `step`, each
