@@ -16,6 +16,7 @@ add_executable(wheelleg_tests
   test_pro3_wheel.cpp
   test_stair_climb.cpp
   test_climb_contact.cpp
+  test_climb_events.cpp
   test_wheelbase.cpp
   test_rod_length.cpp
   test_rod_table.cpp
