@@ -56,16 +56,21 @@ void validate(const Robot& robot, const SimRequest& req, double speed, double du
 
 }  // namespace
 
-// Issue 11: the paper's Webots stair experiments ("Wheelbase Identification", "Stair
-// Climbing Experiments") redone in MuJoCo; model and rules in docs/paper-notes.md section 14.
-SimResult simulate(const Robot& robot, const SimRequest& req) {
-  const DynamicsParams& dyn = require_dynamics(robot);
-  if (!robot.pro3) throw InputError("--robot: robot \"" + robot.name + "\" has no SWhegPro3 wheel (wheel_linkage) to climb with");
-  SimResult r;
-  r.speed_rad_s = req.speed_rad_s.value_or(dyn.default_wheel_speed_rad_s);
-  r.duration_s = req.duration_s.value_or(kDefaultDuration_s);
-  validate(robot, req, r.speed_rad_s, r.duration_s);
+namespace {
 
+/// The compiled model of one run and the ids the loop reads.
+struct SimModel {
+  MjModelPtr mp;
+  MjDataPtr dp;
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  int body = -1, qadr_body = -1;
+  std::vector<int> wheel_body, wheel_qadr, actuator;  ///< per wheel
+  std::vector<int> geom_wheel;                        ///< per geom: its wheel, -1 for none
+};
+
+/// The request's MJCF (sim/mjcf_export.hpp), compiled; its layout stored in `r.layout`.
+SimModel build_sim_model(const Robot& robot, const SimRequest& req, SimResult& r) {
   MjcfRequest mreq;
   mreq.extension_mm = req.extension_mm;
   mreq.wheelbase_mm = req.wheelbase_mm;
@@ -74,131 +79,125 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
   const MjcfModel model = export_mjcf(robot, mreq);
   r.layout = model.layout;
   const MjcfLayout& L = r.layout;
-  r.slope_rad = std::atan2(req.stair.riser_mm, req.stair.tread_mm);
 
-  MjModelPtr mp = load_mjcf_string(model.xml);
-  mjModel* m = mp.get();
-  MjDataPtr dp = make_data(m);
-  mjData* d = dp.get();
-
-  const int body = named_id(m, mjOBJ_BODY, "body");
-  const int qadr_body = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "root")];
+  SimModel s;
+  s.mp = load_mjcf_string(model.xml);
+  s.m = s.mp.get();
+  s.dp = make_data(s.m);
+  s.d = s.dp.get();
+  mjModel* m = s.m;
+  s.body = named_id(m, mjOBJ_BODY, "body");
+  s.qadr_body = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "root")];
   const std::size_t nw = L.wheel_names.size();
-  std::vector<int> wheel_body(nw), wheel_qadr(nw), actuator(nw);
+  s.wheel_body.resize(nw), s.wheel_qadr.resize(nw), s.actuator.resize(nw);
   for (std::size_t i = 0; i < nw; ++i) {
     const std::string suffix = L.wheel_names[i].substr(6);
-    wheel_body[i] = named_id(m, mjOBJ_BODY, L.wheel_names[i]);
-    wheel_qadr[i] = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "hinge_" + suffix)];
-    actuator[i] = named_id(m, mjOBJ_ACTUATOR, "drive_" + suffix);
+    s.wheel_body[i] = named_id(m, mjOBJ_BODY, L.wheel_names[i]);
+    s.wheel_qadr[i] = m->jnt_qposadr[named_id(m, mjOBJ_JOINT, "hinge_" + suffix)];
+    s.actuator[i] = named_id(m, mjOBJ_ACTUATOR, "drive_" + suffix);
   }
-  std::vector<int> geom_wheel(static_cast<std::size_t>(m->ngeom), -1);
+  s.geom_wheel.assign(static_cast<std::size_t>(m->ngeom), -1);
   for (int g = 0; g < m->ngeom; ++g)
     for (std::size_t i = 0; i < nw; ++i)
-      if (m->geom_bodyid[g] == wheel_body[i]) geom_wheel[static_cast<std::size_t>(g)] = static_cast<int>(i);
+      if (m->geom_bodyid[g] == s.wheel_body[i]) s.geom_wheel[static_cast<std::size_t>(g)] = static_cast<int>(i);
+  return s;
+}
 
-  for (std::size_t i = 0; i < nw; ++i) d->ctrl[actuator[i]] = r.speed_rad_s;
-  r.wheels.resize(nw);
-  for (std::size_t i = 0; i < nw; ++i) r.wheels[i].name = L.wheel_names[i];
-  r.hub_path_mm.resize(nw);
-
-  const double dt = m->opt.timestep;
-  const long stride = attitude_stride(dt);
-  const long total_steps = std::lround(std::ceil(r.duration_s / dt - 1e-9));
-  const int steps = req.stair.steps;
-  const double back_limit_mm = steps > 0 ? req.stair.tread_mm : L.chain.max_radius_mm;
-  const double torque_limit = L.wheel_torque_limit_nm;
-  std::vector<double> jacp(3 * static_cast<std::size_t>(m->nv));
-  std::vector<double> slip_sum(nw), torque_sum(nw);
-  std::vector<int> slip_count(nw);
-  std::vector<long> saturated(nw);
-  StatusRules rules(dyn, back_limit_mm);
+/// Per-wheel sums over the run's steps.
+struct WheelSums {
+  explicit WheelSums(std::size_t nw) : slip_sum(nw), torque_sum(nw), slip_count(nw), saturated(nw) {}
+  std::vector<double> slip_sum, torque_sum;
+  std::vector<int> slip_count;
+  std::vector<long> saturated;
   long done_steps = 0;
-  const std::size_t samples_total = static_cast<std::size_t>(total_steps / stride);
+};
 
-  auto hub = [&](std::size_t i, int axis) { return d->xpos[3 * wheel_body[i] + axis] * kMToMm; };
-  for (long step = 0; step <= total_steps; ++step) {
-    mj_step1(m, d);  // positions, velocities, contacts of this instant
-    if (step % stride == 0) {
-      const AttitudeSample a = attitude_of_quaternion(d->qpos + qadr_body + 3);
-      const double bx = d->xpos[3 * body] * kMToMm, bz = d->xpos[3 * body + 2] * kMToMm;
-      r.attitude.push_back(a);
-      r.body_x_mm.push_back(bx);
-      r.body_z_mm.push_back(bz);
-      r.front_wheel_angle_rad.push_back(d->qpos[wheel_qadr[0]]);
-      r.time_s = static_cast<double>(step) * dt;
-      if (req.record) {
-        if (!r.recording) r.recording = start_recording(m, d);
-        record_sample(*r.recording, m, d, r.time_s);
-      }
-      double rear_x = INFINITY, rear_z = INFINITY;
-      for (std::size_t i = 0; i < nw; ++i) {
-        rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
-        r.hub_path_mm[i].push_back({hub(i, 0), hub(i, 2)});
-      }
-      int climbed = 0;
-      for (int k = 1; k <= steps; ++k)
-        if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;
-      r.steps_climbed = std::max(r.steps_climbed, climbed);
-      r.steps_climbed_series.push_back(r.steps_climbed);
-      const std::size_t n = r.attitude.size();
-      if (req.progress)
-        req.progress(n - 1, samples_total, std::to_string(r.steps_climbed) + " of " + std::to_string(steps) + " steps climbed");
-      const bool goal = steps > 0 && climbed == steps && rear_x > L.riser_x_mm.back() + L.chain.max_radius_mm;
-      if (rules.check(a, r.body_x_mm, goal, "every hub is on the top landing")) {
-        r.status = rules.status();
-        r.reason = rules.reason();
-        if (goal && r.status == "climbed") r.climb_time_s = r.time_s;
-      }
-      if (!r.status.empty() || step == total_steps) break;
-    }
-    // Contact-point slip: velocity of the wheel's material point at each contact, tangential part.
-    for (int c = 0; c < d->ncon; ++c) {
-      const mjContact& con = d->contact[c];
-      int w = geom_wheel[static_cast<std::size_t>(con.geom1)];
-      if (w < 0) w = geom_wheel[static_cast<std::size_t>(con.geom2)];
-      if (w < 0) continue;
-      const std::size_t wi = static_cast<std::size_t>(w);
-      mj_jac(m, d, jacp.data(), nullptr, con.pos, wheel_body[wi]);
-      double v[3] = {0, 0, 0};
-      for (int k = 0; k < 3; ++k)
-        for (int j = 0; j < m->nv; ++j) v[k] += jacp[static_cast<std::size_t>(k * m->nv + j)] * d->qvel[j];
-      const double vn = v[0] * con.frame[0] + v[1] * con.frame[1] + v[2] * con.frame[2];
-      const double vt = std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - vn * vn));
-      slip_sum[wi] += vt;
-      ++slip_count[wi];
-    }
-    for (std::size_t i = 0; i < nw; ++i) {
-      if (slip_count[i] > 0) {
-        r.wheels[i].contact_time_s += dt;
-        r.wheels[i].slip_distance_mm += slip_sum[i] / slip_count[i] * dt * kMToMm;
-      }
-      slip_sum[i] = 0;
-      slip_count[i] = 0;
-    }
-    mj_step2(m, d);  // actuation, constraint forces, integration
-    for (std::size_t i = 0; i < nw; ++i) {
-      const double tau = std::fabs(d->actuator_force[actuator[i]]);
-      torque_sum[i] += tau;
-      r.wheels[i].peak_abs_torque_nm = std::max(r.wheels[i].peak_abs_torque_nm, tau);
-      if (tau >= torque_limit * (1 - 1e-9)) ++saturated[i];
-    }
-    ++done_steps;
+/// One attitude sample (every `stride` steps): attitude, body and hub positions, steps
+/// climbed, progress, recording and the status rules. True when the run ends here.
+bool take_sim_sample(const SimModel& s, const SimRequest& req, long step, double dt, std::size_t samples_total,
+                     StatusRules& rules, SimResult& r) {
+  const mjData* d = s.d;
+  const MjcfLayout& L = r.layout;
+  const int steps = req.stair.steps;
+  const std::size_t nw = s.wheel_body.size();
+  auto hub = [&](std::size_t i, int axis) { return d->xpos[3 * s.wheel_body[i] + axis] * kMToMm; };
+  const AttitudeSample a = attitude_of_quaternion(d->qpos + s.qadr_body + 3);
+  const double bx = d->xpos[3 * s.body] * kMToMm, bz = d->xpos[3 * s.body + 2] * kMToMm;
+  r.attitude.push_back(a);
+  r.body_x_mm.push_back(bx);
+  r.body_z_mm.push_back(bz);
+  r.front_wheel_angle_rad.push_back(d->qpos[s.wheel_qadr[0]]);
+  r.time_s = static_cast<double>(step) * dt;
+  if (req.record) {
+    if (!r.recording) r.recording = start_recording(s.m, s.d);
+    record_sample(*r.recording, s.m, s.d, r.time_s);
   }
-  report_progress(req.progress, samples_total, samples_total);
-  if (r.status.empty()) {
-    rules.finish("the duration ran out before the climb ended");
+  double rear_x = INFINITY, rear_z = INFINITY;
+  for (std::size_t i = 0; i < nw; ++i) {
+    rear_x = std::min(rear_x, hub(i, 0)), rear_z = std::min(rear_z, hub(i, 2));
+    r.hub_path_mm[i].push_back({hub(i, 0), hub(i, 2)});
+  }
+  int climbed = 0;
+  for (int k = 1; k <= steps; ++k)
+    if (rear_x > L.riser_x_mm[static_cast<std::size_t>(k - 1)] && rear_z > k * req.stair.riser_mm) climbed = k;
+  r.steps_climbed = std::max(r.steps_climbed, climbed);
+  r.steps_climbed_series.push_back(r.steps_climbed);
+  const std::size_t n = r.attitude.size();
+  if (req.progress)
+    req.progress(n - 1, samples_total, std::to_string(r.steps_climbed) + " of " + std::to_string(steps) + " steps climbed");
+  const bool goal = steps > 0 && climbed == steps && rear_x > L.riser_x_mm.back() + L.chain.max_radius_mm;
+  if (rules.check(a, r.body_x_mm, goal, "every hub is on the top landing")) {
     r.status = rules.status();
     r.reason = rules.reason();
+    if (goal && r.status == "climbed") r.climb_time_s = r.time_s;
   }
-  for (std::size_t i = 0; i < nw; ++i) {
-    r.wheels[i].mean_abs_torque_nm = done_steps ? torque_sum[i] / static_cast<double>(done_steps) : 0;
-    r.wheels[i].torque_saturated_fraction = done_steps ? static_cast<double>(saturated[i]) / static_cast<double>(done_steps) : 0;
-    r.wheels[i].turned_rad = d->qpos[wheel_qadr[i]];
-  }
-  for (int w = 0; w < mjNWARNING; ++w) r.mujoco_warnings += d->warning[w].number;
+  return !r.status.empty();
+}
 
-  // Smoothness window: every hub on the flight, i.e. the body on the stair's slope. Flat
-  // ground: the whole run.
+/// Contact-point slip of this instant: velocity of the wheel's material point at each
+/// contact, tangential part, averaged per wheel over its contacts.
+void add_contact_slip(const SimModel& s, double dt, std::vector<double>& jacp, WheelSums& sums, SimResult& r) {
+  const mjModel* m = s.m;
+  mjData* d = s.d;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int w = s.geom_wheel[static_cast<std::size_t>(con.geom1)];
+    if (w < 0) w = s.geom_wheel[static_cast<std::size_t>(con.geom2)];
+    if (w < 0) continue;
+    const std::size_t wi = static_cast<std::size_t>(w);
+    mj_jac(m, d, jacp.data(), nullptr, con.pos, s.wheel_body[wi]);
+    double v[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < m->nv; ++j) v[k] += jacp[static_cast<std::size_t>(k * m->nv + j)] * d->qvel[j];
+    const double vn = v[0] * con.frame[0] + v[1] * con.frame[1] + v[2] * con.frame[2];
+    const double vt = std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - vn * vn));
+    sums.slip_sum[wi] += vt;
+    ++sums.slip_count[wi];
+  }
+  for (std::size_t i = 0; i < r.wheels.size(); ++i) {
+    if (sums.slip_count[i] > 0) {
+      r.wheels[i].contact_time_s += dt;
+      r.wheels[i].slip_distance_mm += sums.slip_sum[i] / sums.slip_count[i] * dt * kMToMm;
+    }
+    sums.slip_sum[i] = 0;
+    sums.slip_count[i] = 0;
+  }
+}
+
+/// Drive torques of this step: sums, peaks and saturated steps.
+void add_drive_torques(const SimModel& s, double torque_limit, WheelSums& sums, SimResult& r) {
+  for (std::size_t i = 0; i < r.wheels.size(); ++i) {
+    const double tau = std::fabs(s.d->actuator_force[s.actuator[i]]);
+    sums.torque_sum[i] += tau;
+    r.wheels[i].peak_abs_torque_nm = std::max(r.wheels[i].peak_abs_torque_nm, tau);
+    if (tau >= torque_limit * (1 - 1e-9)) ++sums.saturated[i];
+  }
+}
+
+/// Smoothness window: every hub on the flight, i.e. the body on the stair's slope (flat
+/// ground: the whole run), and the attitude samples per wheel pitch over it.
+void set_smoothness_window(const Robot& robot, int steps, SimResult& r) {
+  const MjcfLayout& L = r.layout;
   const std::size_t n = r.attitude.size();
   if (steps > 0) {
     const double first = L.riser_x_mm.front(), last = L.riser_x_mm.back();
@@ -220,6 +219,67 @@ SimResult simulate(const Robot& robot, const SimRequest& req) {
     if (turned > 0 && seconds > 0)
       r.period_samples = static_cast<std::size_t>(std::lround(kAttitudeRate_hz * (2 * kPi / spokes) / (turned / seconds)));
   }
+}
+
+}  // namespace
+
+// Issue 11: the paper's Webots stair experiments ("Wheelbase Identification", "Stair
+// Climbing Experiments") redone in MuJoCo; model and rules in docs/paper-notes.md section 14.
+// Steps: validate, build the model, step it (sample, slip, torques), finish the wheels' sums,
+// the smoothness window.
+SimResult simulate(const Robot& robot, const SimRequest& req) {
+  const DynamicsParams& dyn = require_dynamics(robot);
+  if (!robot.pro3) throw InputError("--robot: robot \"" + robot.name + "\" has no SWhegPro3 wheel (wheel_linkage) to climb with");
+  SimResult r;
+  r.speed_rad_s = req.speed_rad_s.value_or(dyn.default_wheel_speed_rad_s);
+  r.duration_s = req.duration_s.value_or(kDefaultDuration_s);
+  validate(robot, req, r.speed_rad_s, r.duration_s);
+
+  const SimModel s = build_sim_model(robot, req, r);
+  const MjcfLayout& L = r.layout;
+  r.slope_rad = std::atan2(req.stair.riser_mm, req.stair.tread_mm);
+  mjModel* m = s.m;
+  mjData* d = s.d;
+  const std::size_t nw = L.wheel_names.size();
+  for (std::size_t i = 0; i < nw; ++i) d->ctrl[s.actuator[i]] = r.speed_rad_s;
+  r.wheels.resize(nw);
+  for (std::size_t i = 0; i < nw; ++i) r.wheels[i].name = L.wheel_names[i];
+  r.hub_path_mm.resize(nw);
+
+  const double dt = m->opt.timestep;
+  const long stride = attitude_stride(dt);
+  const long total_steps = std::lround(std::ceil(r.duration_s / dt - 1e-9));
+  const int steps = req.stair.steps;
+  const double back_limit_mm = steps > 0 ? req.stair.tread_mm : L.chain.max_radius_mm;
+  std::vector<double> jacp(3 * static_cast<std::size_t>(m->nv));
+  WheelSums sums(nw);
+  StatusRules rules(dyn, back_limit_mm);
+  const std::size_t samples_total = static_cast<std::size_t>(total_steps / stride);
+
+  for (long step = 0; step <= total_steps; ++step) {
+    mj_step1(m, d);  // positions, velocities, contacts of this instant
+    if (step % stride == 0) {
+      if (take_sim_sample(s, req, step, dt, samples_total, rules, r) || step == total_steps) break;
+    }
+    add_contact_slip(s, dt, jacp, sums, r);
+    mj_step2(m, d);  // actuation, constraint forces, integration
+    add_drive_torques(s, L.wheel_torque_limit_nm, sums, r);
+    ++sums.done_steps;
+  }
+  report_progress(req.progress, samples_total, samples_total);
+  if (r.status.empty()) {
+    rules.finish("the duration ran out before the climb ended");
+    r.status = rules.status();
+    r.reason = rules.reason();
+  }
+  const long done_steps = sums.done_steps;
+  for (std::size_t i = 0; i < nw; ++i) {
+    r.wheels[i].mean_abs_torque_nm = done_steps ? sums.torque_sum[i] / static_cast<double>(done_steps) : 0;
+    r.wheels[i].torque_saturated_fraction = done_steps ? static_cast<double>(sums.saturated[i]) / static_cast<double>(done_steps) : 0;
+    r.wheels[i].turned_rad = d->qpos[s.wheel_qadr[i]];
+  }
+  for (int w = 0; w < mjNWARNING; ++w) r.mujoco_warnings += d->warning[w].number;
+  set_smoothness_window(robot, steps, r);
   return r;
 }
 
