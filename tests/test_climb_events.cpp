@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/climb/contact.hpp"
 #include "wheelleg/models/climb/events.hpp"
@@ -19,12 +21,8 @@ using namespace wheelleg;
 using namespace wheelleg::climb;
 using planar::Vec2;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
-
-const Robot& events_robot() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
 
 /// The phase the wheel starts in at body angle theta0, resting on its lowest point on the
 /// ground before the first riser (the hand-made counterpart of the climb's first phase):
@@ -72,44 +70,66 @@ std::string describe(const Event& e) {
          " b " + std::to_string(e.b) + " side " + std::to_string(e.side);
 }
 
-}  // namespace
-
-// Pivots: every point turns on a circle about the pivot, so the closed forms (A cos x = B)
-// and the branch-and-bound on the gaps must name the same first event at the same angle.
-TEST(ClimbEvents, PivotClosedFormsMatchBranchAndBound) {
-  const Pro3Linkage& k = *events_robot().pro3;
-  int pivots = 0;
+/// The wheel closed, half open and fully opened before a 300 x 160 mm flight, with the hub
+/// where the climb starts (models/stair_climb.cpp, approach_start).
+struct StartScene {
+  double extension_mm = 0;
+  Pro3Wheel wheel;
+  Scene scene;
+  double hub_x = 0;
+};
+std::vector<StartScene> start_scenes() {
+  const Pro3Linkage& k = *pro3_robot().pro3;
+  std::vector<StartScene> v;
   for (const double x_mm : {k.stroke_min_mm, 0.5 * (k.stroke_min_mm + k.stroke_max_mm), k.stroke_max_mm}) {
     const Pro3Wheel wheel = make_pro3_wheel(k, x_mm);
     StairProfile st;
     st.tread_mm = 300, st.riser_mm = 160, st.steps = 3;
     st.approach_mm = 2 * wheel.max_radius_mm + 50;
-    const Scene scene{wheel_features(wheel), build_stair(st)};
-    const double hub_x = -st.approach_mm + wheel.max_radius_mm + 1.0;  // as the climb starts
-    for (int i = 0; i < 48; ++i) {
-      const double theta0 = wheel.spoke_pitch_rad() * i / 48.0;
-      EventSearch closed(scene, true), bnb(scene, false);
-      const ClimbPhase ph = resting_phase(scene, theta0, hub_x, closed);
-      resting_phase(scene, theta0, hub_x, bnb);
-      if (ph.motion != MotionKind::Pivot) continue;
-      ++pivots;
-      const Event a = closed.next_event(ph, kPi), b = bnb.next_event(ph, kPi);
-      SCOPED_TRACE("extension " + std::to_string(x_mm) + " mm, theta0 " + std::to_string(theta0) + ": closed " + describe(a) +
-                   ", branch-and-bound " + describe(b));
-      // Resting on the ground, a forward pivot about the lowest vertex brings the wheel down
-      // onto the ground again within one spoke pitch.
-      ASSERT_TRUE(std::isfinite(a.d));
-      EXPECT_GT(a.d, 0.0);
-      EXPECT_LE(a.d, wheel.spoke_pitch_rad() + 1e-9);
-      EXPECT_NEAR(a.d, b.d, 1e-9);
-      EXPECT_EQ(a.kind, b.kind);
-      EXPECT_EQ(a.a, b.a);
-      EXPECT_EQ(a.b, b.b);
-      if (is_contact(a.kind)) {
-        EXPECT_NEAR(closed.pair_gap(pose_at(ph, a.d), a.kind, a.a, a.b, a.side), 0.0, 1e-6);
-      }
-    }
+    v.push_back({x_mm, wheel, Scene{wheel_features(wheel), build_stair(st)}, -st.approach_mm + wheel.max_radius_mm + 1.0});
   }
+  return v;
+}
+
+/// Calls f(scene, theta0) for each start scene at 48 body angles over one spoke pitch.
+template <typename F>
+void for_each_start(F&& f) {
+  const std::vector<StartScene> scenes = start_scenes();
+  for (const StartScene& sc : scenes)
+    for (int i = 0; i < 48; ++i) {
+      const double theta0 = sc.wheel.spoke_pitch_rad() * i / 48.0;
+      SCOPED_TRACE("extension " + std::to_string(sc.extension_mm) + " mm, theta0 " + std::to_string(theta0));
+      f(sc, theta0);
+    }
+}
+
+}  // namespace
+
+// Pivots: every point turns on a circle about the pivot, so the closed forms (A cos x = B)
+// and the branch-and-bound on the gaps must name the same first event at the same angle.
+TEST(ClimbEvents, PivotClosedFormsMatchBranchAndBound) {
+  int pivots = 0;
+  for_each_start([&](const StartScene& sc, double theta0) {
+    EventSearch closed(sc.scene, true), bnb(sc.scene, false);
+    const ClimbPhase ph = resting_phase(sc.scene, theta0, sc.hub_x, closed);
+    resting_phase(sc.scene, theta0, sc.hub_x, bnb);
+    if (ph.motion != MotionKind::Pivot) return;
+    ++pivots;
+    const Event a = closed.next_event(ph, kPi), b = bnb.next_event(ph, kPi);
+    SCOPED_TRACE("closed " + describe(a) + ", branch-and-bound " + describe(b));
+    // Resting on the ground, a forward pivot about the lowest vertex brings the wheel down
+    // onto the ground again within one spoke pitch.
+    ASSERT_TRUE(std::isfinite(a.d));
+    EXPECT_GT(a.d, 0.0);
+    EXPECT_LE(a.d, sc.wheel.spoke_pitch_rad() + 1e-9);
+    EXPECT_NEAR(a.d, b.d, 1e-9);
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.a, b.a);
+    EXPECT_EQ(a.b, b.b);
+    if (is_contact(a.kind)) {
+      EXPECT_NEAR(closed.pair_gap(pose_at(ph, a.d), a.kind, a.a, a.b, a.side), 0.0, 1e-6);
+    }
+  });
   RecordProperty("pivots", pivots);
   EXPECT_GT(pivots, 10);  // the sweep must exercise the closed forms
 }
@@ -117,42 +137,32 @@ TEST(ClimbEvents, PivotClosedFormsMatchBranchAndBound) {
 // Rolling on an arc: the first event is the arc's end, the face's end or a new contact that
 // closes exactly there; a search limited to before it finds no new contact.
 TEST(ClimbEvents, RollingEventClosesItsPairAndHonoursTheLimit) {
-  const Pro3Linkage& k = *events_robot().pro3;
   int rolls = 0;
-  for (const double x_mm : {k.stroke_min_mm, 0.5 * (k.stroke_min_mm + k.stroke_max_mm), k.stroke_max_mm}) {
-    const Pro3Wheel wheel = make_pro3_wheel(k, x_mm);
-    StairProfile st;
-    st.tread_mm = 300, st.riser_mm = 160, st.steps = 3;
-    st.approach_mm = 2 * wheel.max_radius_mm + 50;
-    const Scene scene{wheel_features(wheel), build_stair(st)};
-    const double hub_x = -st.approach_mm + wheel.max_radius_mm + 1.0;
-    for (int i = 0; i < 48; ++i) {
-      const double theta0 = wheel.spoke_pitch_rad() * i / 48.0;
-      EventSearch search(scene, true);
-      const ClimbPhase ph = resting_phase(scene, theta0, hub_x, search);
-      if (ph.motion != MotionKind::Roll) continue;
-      ++rolls;
-      const Event e = search.next_event(ph, kPi);
-      SCOPED_TRACE("extension " + std::to_string(x_mm) + " mm, theta0 " + std::to_string(theta0) + ": " + describe(e));
-      ASSERT_TRUE(std::isfinite(e.d));
-      EXPECT_GE(e.d, 0.0);
-      if (is_contact(e.kind)) {
-        EXPECT_NEAR(search.pair_gap(pose_at(ph, e.d), e.kind, e.a, e.b, e.side), 0.0, 1e-6);
-        // Free just before: the search found where the pair closes, not a pair already shut.
-        if (e.d > 1e-6) {
-          EXPECT_GT(search.pair_gap(pose_at(ph, 0.5 * e.d), e.kind, e.a, e.b, e.side), 0.0);
-        }
-      }
-      // A limit before the event: no new contact in (0, limit] (the current contact's own
-      // ends are closed forms, reported whatever the limit).
-      if (e.d > 1e-3) {
-        const Event cut = search.next_event(ph, 0.5 * e.d);
-        if (std::isfinite(cut.d)) {
-          EXPECT_FALSE(is_contact(cut.kind)) << describe(cut);
-        }
+  for_each_start([&](const StartScene& sc, double theta0) {
+    EventSearch search(sc.scene, true);
+    const ClimbPhase ph = resting_phase(sc.scene, theta0, sc.hub_x, search);
+    if (ph.motion != MotionKind::Roll) return;
+    ++rolls;
+    const Event e = search.next_event(ph, kPi);
+    SCOPED_TRACE(describe(e));
+    ASSERT_TRUE(std::isfinite(e.d));
+    EXPECT_GE(e.d, 0.0);
+    if (is_contact(e.kind)) {
+      EXPECT_NEAR(search.pair_gap(pose_at(ph, e.d), e.kind, e.a, e.b, e.side), 0.0, 1e-6);
+      // Free just before: the search found where the pair closes, not a pair already shut.
+      if (e.d > 1e-6) {
+        EXPECT_GT(search.pair_gap(pose_at(ph, 0.5 * e.d), e.kind, e.a, e.b, e.side), 0.0);
       }
     }
-  }
+    // A limit before the event: no new contact in (0, limit] (the current contact's own
+    // ends are closed forms, reported whatever the limit).
+    if (e.d > 1e-3) {
+      const Event cut = search.next_event(ph, 0.5 * e.d);
+      if (std::isfinite(cut.d)) {
+        EXPECT_FALSE(is_contact(cut.kind)) << describe(cut);
+      }
+    }
+  });
   RecordProperty("rolls", rolls);
   EXPECT_GT(rolls, 0);
 }
