@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/io/sha256.hpp"
 #include "wheelleg/models/climb/contact.hpp"
@@ -24,26 +25,14 @@
 using namespace wheelleg;
 using planar::Vec2;
 
+using wheelleg::test_support::pro3_robot;
+using wheelleg::test_support::pro3_chain_robot;
 namespace {
-const Robot& robot() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
-// The chain-triangle reading (centre_line) several cases below were worked out with
-// (docs/paper-notes.md §15); the pivoted reading (§17) is the default robot().
-const Robot& chain_robot() {
-  static const Robot r = [] {
-    Robot c = io::load_robot("swhegpro3");
-    select_spoke_reading(*c.pro3, "centre_line");
-    return c;
-  }();
-  return r;
-}
 climb::Scene::Frame frame(Vec2 point, Vec2 normal) {
   return {point, normal, {normal.y, -normal.x}};
 }
 ClimbResult friction_climb(double L, double H, double x, std::optional<double> mu = std::nullopt,
-                           const Robot& r = chain_robot()) {
+                           const Robot& r = pro3_chain_robot()) {
   return climb_at(r, L, H, x, ContactModel::Friction, mu);
 }
 double deg(double d) { return deg_to_rad(d); }
@@ -119,7 +108,7 @@ TEST(ClimbContact, DoubleSlideIntoTheRiserFootByHand) {
 
 TEST(ClimbContact, LoadsFromTheRobotFileByHand) {
   const double S = std::atan2(160.0, 300.0);
-  const climb::WheelLoads L = climb::pro3_wheel_loads(robot(), S, 510.0);
+  const climb::WheelLoads L = climb::pro3_wheel_loads(pro3_robot(), S, 510.0);
   const double sprung = 17.65 - 4 * 1.15, shift = 85.0 * std::tan(S) / 510.0;
   const double wf = (sprung * (0.5 - shift) / 2 + 1.15) * 9.81, wr = (sprung * (0.5 + shift) / 2 + 1.15) * 9.81;
   ASSERT_EQ(L.cases.size(), 2u);
@@ -131,14 +120,14 @@ TEST(ClimbContact, LoadsFromTheRobotFileByHand) {
   EXPECT_NEAR(L.cases[1].push_limit_n, 0.6 * wf, 1e-9);
   EXPECT_NEAR(L.torque_limit_nmm, 0.01562 * 20 * 39 * 1 * 0.9 * 1000, 1e-6);
   EXPECT_DOUBLE_EQ(L.mu, 0.6);
-  EXPECT_DOUBLE_EQ(climb::pro3_wheel_loads(robot(), S, 510.0, 0.8).mu, 0.8);
+  EXPECT_DOUBLE_EQ(climb::pro3_wheel_loads(pro3_robot(), S, 510.0, 0.8).mu, 0.8);
 }
 
 // ---------------------------------------------------------------- kinematics vs finite differences
 
 TEST(ClimbContact, DoubleSlideVelocityMatchesTheClosedFormHubByFiniteDifferences) {
   // A tip on a riser face and an arc on a tread, solved in closed form at each angle.
-  const Pro3Wheel w = make_pro3_wheel(*chain_robot().pro3, 45.0);
+  const Pro3Wheel w = make_pro3_wheel(*pro3_chain_robot().pro3, 45.0);
   StairProfile st;
   st.tread_mm = 300, st.riser_mm = 120, st.steps = 3, st.approach_mm = 500, st.landing_mm = 800;
   const climb::Scene scene{climb::wheel_features(w), build_stair(st)};
@@ -214,7 +203,7 @@ TEST(ClimbContact, RiserSlipIntoTheFootOnC1) {
   // The same stair under the rigid rule jams on that riser face.
   StairProfile st;
   st.tread_mm = 300, st.riser_mm = 120, st.steps = 12;
-  const ClimbResult r = simulate_climb(make_pro3_wheel(*chain_robot().pro3, 41.73), st);
+  const ClimbResult r = simulate_climb(make_pro3_wheel(*pro3_chain_robot().pro3, 41.73), st);
   EXPECT_EQ(r.status, "cannot_climb");
   EXPECT_EQ(r.jam, "riser_face");
 }
@@ -229,11 +218,11 @@ TEST(ClimbContact, NosingToRiserStickWithHighFriction) {
 
 TEST(ClimbContact, JamByTorque) {
   // The same climb with a motor a fifth as strong stops on the torque limit, and says where.
-  ClimbOptions o = pro3_climb_options(robot(), 300, 160);
+  ClimbOptions o = pro3_climb_options(pro3_robot(), 300, 160);
   o.loads.torque_limit_nmm = 0.2 * o.loads.torque_limit_nmm;
   StairProfile st;
   st.tread_mm = 300, st.riser_mm = 160, st.steps = 8;
-  const ClimbResult c = simulate_climb(make_pro3_wheel(*robot().pro3, 50), st, o);
+  const ClimbResult c = simulate_climb(make_pro3_wheel(*pro3_robot().pro3, 50), st, o);
   ASSERT_EQ(c.status, "cannot_climb");
   EXPECT_EQ(c.jam, "torque");
   EXPECT_NE(c.reason.find("motor limit"), std::string::npos) << c.reason;
@@ -346,7 +335,7 @@ TEST(ClimbContact, RigidModelReproducesTheReferenceTrajectoriesExactly) {
     st.tread_mm = r.L, st.riser_mm = r.H, st.steps = 48;
     ClimbOptions o;
     o.contact = ContactModel::Rigid;
-    const ClimbResult c = simulate_climb(make_pro3_wheel(*chain_robot().pro3, r.x), st, o);
+    const ClimbResult c = simulate_climb(make_pro3_wheel(*pro3_chain_robot().pro3, r.x), st, o);
     EXPECT_EQ(io::sha256_hex(climb_csv(c, std::nullopt)), r.sha) << r.L << " x " << r.H << " at " << r.x;
   }
 }
@@ -360,8 +349,8 @@ TEST(ClimbContact, SteadyStateIsJudgedPhysicallyAndSimulatedUntilReached) {
     for (ContactModel m : {ContactModel::Rigid, ContactModel::Friction}) {
       StairProfile st;
       st.tread_mm = L, st.riser_mm = H, st.steps = kClimbStepCap;
-      const ClimbResult c = simulate_climb(make_pro3_wheel(*chain_robot().pro3, 50), st,
-                                           pro3_climb_options(chain_robot(), L, H, m));
+      const ClimbResult c = simulate_climb(make_pro3_wheel(*pro3_chain_robot().pro3, 50), st,
+                                           pro3_climb_options(pro3_chain_robot(), L, H, m));
       EXPECT_EQ(c.verdict(), "ok") << L << "x" << H << " " << to_string(m) << " drift " << c.drift_mm;
       EXPECT_LE(c.steady_residual_mm, kSteadyTolerance_mm);
       EXPECT_LT(c.steps_simulated, kClimbStepCap);
@@ -377,10 +366,10 @@ TEST(ClimbContact, SteadyStateIsJudgedPhysicallyAndSimulatedUntilReached) {
 }
 
 TEST(ClimbContact, NoPenetrationAtEveryOutputStepWithFriction) {
-  for (const Robot* r : {&chain_robot(), &robot()})
+  for (const Robot* r : {&pro3_chain_robot(), &pro3_robot()})
   for (auto [L, H, x] : {std::tuple{300.0, 120.0, 41.73}, std::tuple{300.0, 160.0, 50.0}, std::tuple{300.0, 80.0, 50.0},
                          std::tuple{260.0, 165.0, 45.0}, std::tuple{300.0, 80.0, 31.876}, std::tuple{300.0, 120.0, 0.0}}) {
-    if (r == &chain_robot() && x < 1) continue;  // the chain reading has no wheel at x = 0
+    if (r == &pro3_chain_robot() && x < 1) continue;  // the chain reading has no wheel at x = 0
     const ClimbResult c = friction_climb(L, H, x, std::nullopt, *r);
     double worst = -1e300, worst_phi = 0;
     for (const auto& s : c.samples) {
@@ -400,7 +389,7 @@ TEST(ClimbContact, NoPenetrationAtEveryOutputStepWithFriction) {
 }
 
 TEST(ClimbContact, PeriodicAdvanceOnceSteadyWithFriction) {
-  for (const Robot* r : {&chain_robot(), &robot()})
+  for (const Robot* r : {&pro3_chain_robot(), &pro3_robot()})
   for (auto [L, H, x] : {std::tuple{300.0, 120.0, 41.73}, std::tuple{300.0, 160.0, 50.0}}) {
     const ClimbResult c = friction_climb(L, H, x, std::nullopt, *r);
     ASSERT_TRUE(c.steady) << c.reason;
@@ -419,16 +408,16 @@ TEST(ClimbContact, PivotedWheelOnThePaperStairs) {
   // docs/paper-notes.md §17: under the pivoted spokes C2 climbs and settles at T_Aim (the chain
   // reading wedged there), fully opened it never settles; B1 and C1 climb and settle fully
   // opened; the hub plate is part of the outline the stair may touch.
-  const ClimbResult c2_aim = friction_climb(300, 80, 31.876, std::nullopt, robot());
+  const ClimbResult c2_aim = friction_climb(300, 80, 31.876, std::nullopt, pro3_robot());
   EXPECT_EQ(c2_aim.verdict(), "ok") << c2_aim.reason;
-  const ClimbResult c2_open = friction_climb(300, 80, 50, std::nullopt, robot());
+  const ClimbResult c2_open = friction_climb(300, 80, 50, std::nullopt, pro3_robot());
   EXPECT_EQ(c2_open.verdict(), "no_steady_state") << c2_open.reason;
-  EXPECT_EQ(friction_climb(340, 165, 50, std::nullopt, robot()).verdict(), "ok");
-  EXPECT_EQ(friction_climb(300, 120, 50, std::nullopt, robot()).verdict(), "ok");
-  EXPECT_EQ(friction_climb(300, 80, 31.876, std::nullopt, chain_robot()).verdict(), "cannot_climb");
+  EXPECT_EQ(friction_climb(340, 165, 50, std::nullopt, pro3_robot()).verdict(), "ok");
+  EXPECT_EQ(friction_climb(300, 120, 50, std::nullopt, pro3_robot()).verdict(), "ok");
+  EXPECT_EQ(friction_climb(300, 80, 31.876, std::nullopt, pro3_chain_robot()).verdict(), "cannot_climb");
   // The nearly closed wheel (x = 0, a 124 mm rim) on C1's 120 mm risers: it gets up every
   // step by slipping and never settles.
-  const ClimbResult closed = friction_climb(300, 120, 0.0, std::nullopt, robot());
+  const ClimbResult closed = friction_climb(300, 120, 0.0, std::nullopt, pro3_robot());
   EXPECT_EQ(closed.verdict(), "no_steady_state") << closed.reason;
   EXPECT_GT(closed.slip_mm, 1000.0);
 }
@@ -441,12 +430,12 @@ TEST(ClimbContact, NoPenetrationOverTheStairMapUnderBothReadings) {
   // nosing turning tangent to one of the nosing's faces) the same scan with treads every 30 mm
   // and 20 steps found the pivoted wheel inside the stair in 102 of 240 climbs, by up to
   // 100 mm, and the chain reading's in one of 192 (7.2 mm); after them in none.
-  for (const Robot* r : {&robot(), &chain_robot()}) {
+  for (const Robot* r : {&pro3_robot(), &pro3_chain_robot()}) {
     int climbs = 0;
     for (double L = 240; L <= 450; L += 70)
       for (double H = 80; H <= 165; H += 17)
         for (double x : {0.0, 10.0, 25.0, 40.0, 50.0}) {
-          if (r == &chain_robot() && x < 1) continue;
+          if (r == &pro3_chain_robot() && x < 1) continue;
           StairProfile st;
           st.tread_mm = L, st.riser_mm = H, st.steps = 8;
           const ClimbResult c = simulate_climb(make_pro3_wheel(*r->pro3, x), st,
@@ -473,11 +462,11 @@ TEST(ClimbContact, NoPenetrationOverTheStairMapUnderBothReadings) {
 // ---------------------------------------------------------------- table verdicts
 
 TEST(ClimbTable, SmallTablesClimbEveryCell) {
-  const SpanInverse inv(*robot().pro3);
+  const SpanInverse inv(*pro3_robot().pro3);
   RodTableSpec spec;
   spec.tread = {290.0, 5.0, 3};
   spec.riser = {140.0, 5.0, 3};
-  const ClimbTable t = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 2);
+  const ClimbTable t = build_climb_table(pro3_robot(), inv, spec, ContactModel::Friction, std::nullopt, 2);
   for (const auto& c : t.cells) EXPECT_TRUE(c.climbed);
   EXPECT_EQ(t.check_cells, 0u);
 }
@@ -516,14 +505,14 @@ TEST(ClimbTable, ProgressCountsEveryCellOnceAndNeverChangesTheMap) {
 
 TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
   // A 13 x 13 grid over the A range, lattice stride 4: every cell against its own full climb.
-  const SpanInverse inv(*robot().pro3);
+  const SpanInverse inv(*pro3_robot().pro3);
   RodTableSpec spec;
   spec.tread = {240.0, 5.0, 13};
   spec.riser = {135.0, 2.5, 13};
-  const ClimbTable t = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 2, 4);
+  const ClimbTable t = build_climb_table(pro3_robot(), inv, spec, ContactModel::Friction, std::nullopt, 2, 4);
   ASSERT_EQ(t.cells.size(), 169u);
   EXPECT_LT(t.climbs, 169u + kClimbTableCheckCells);  // fewer climbs than cells + check
-  const ClimbableStroke stroke = climbable_stroke(robot());
+  const ClimbableStroke stroke = climbable_stroke(pro3_robot());
   std::size_t interpolated = 0, mismatches = 0;
   for (std::size_t i = 0; i < 13; ++i)
     for (std::size_t j = 0; j < 13; ++j) {
@@ -532,7 +521,7 @@ TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
       const double x = std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
       // The table's detail: the approach and the orbit's steady cycle (the verdict is the same
       // at every detail; the clearance leaves out the transient between them).
-      const ClimbResult c = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
+      const ClimbResult c = climb_at(pro3_robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
       const ClimbCell& cell = t.cells[i * 13 + j];
       if (cell.climbed) {  // climbed cells are exact
         EXPECT_EQ(cell.code, climb_code(c.verdict())) << L << " x " << H;
@@ -548,7 +537,7 @@ TEST(ClimbTable, QuadtreeVerdictsAgreeWithFullClimbs) {
   EXPECT_LE(static_cast<double>(mismatches), 0.05 * static_cast<double>(interpolated));
   EXPECT_EQ(t.check_mismatches > 0, mismatches > 0);
   // Same bytes at any thread count.
-  const ClimbTable t1 = build_climb_table(robot(), inv, spec, ContactModel::Friction, std::nullopt, 1, 4);
+  const ClimbTable t1 = build_climb_table(pro3_robot(), inv, spec, ContactModel::Friction, std::nullopt, 1, 4);
   for (std::size_t k = 0; k < t.cells.size(); ++k) {
     EXPECT_EQ(t.cells[k].code, t1.cells[k].code);
     EXPECT_EQ(t.cells[k].clearance_mm, t1.cells[k].clearance_mm);
@@ -562,7 +551,7 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   // well as the best scanned extension (to the scan's own resolution). Under the chain reading
   // (most of its partly opened climbs settle quickly; under the pivoted reading many run the
   // whole 150 steps without settling, which makes the scan minutes long).
-  const Robot& robot = chain_robot();
+  const Robot& robot = pro3_chain_robot();
   const ClimbableStroke s = climbable_stroke(robot);
   double best_clear = -1, best_pitch = 1e9;
   for (double x = std::ceil(s.lo_mm); x <= s.hi_mm + 1e-9; x += 1.0) {
@@ -608,7 +597,7 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
 // conversion (undefined behaviour, a UBSan error) in the step bookkeeping.
 TEST(ClimbBounds, DenormalTreadGivesAVerdict) {
   for (double L : {1e-320, 1e-300, 1e-9}) {
-    const ClimbResult c = climb_at(robot(), L, 160.0, robot().pro3->stroke_max_mm);
+    const ClimbResult c = climb_at(pro3_robot(), L, 160.0, pro3_robot().pro3->stroke_max_mm);
     EXPECT_FALSE(c.verdict().empty()) << L;
     EXPECT_GE(c.steps_simulated, 0) << L;
   }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/parallel.hpp"
@@ -20,23 +21,20 @@
 using namespace wheelleg;
 using planar::Vec2;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
-const Robot& robot() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
 // The simulation's own verdict: until it repeats over two cycles, at most `steps` steps.
 ClimbResult simulated(double L, double H, double x, int steps) {
   StairProfile st;
   st.tread_mm = L, st.riser_mm = H, st.steps = steps;
-  ClimbOptions o = pro3_climb_options(robot(), L, H, ContactModel::Friction, std::nullopt, true);
+  ClimbOptions o = pro3_climb_options(pro3_robot(), L, H, ContactModel::Friction, std::nullopt, true);
   o.decide_by_orbit = false;
   o.verdict_only = true;
-  return simulate_climb(pro3_wheel_for(robot(), x), st, o);
+  return simulate_climb(pro3_wheel_for(pro3_robot(), x), st, o);
 }
 double x_star(double L, double H) {
-  static const SpanInverse inv(*robot().pro3);
-  static const ClimbableStroke stroke = climbable_stroke(robot());
+  static const SpanInverse inv(*pro3_robot().pro3);
+  static const ClimbableStroke stroke = climbable_stroke(pro3_robot());
   RodStatus st;
   return std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
 }
@@ -64,7 +62,7 @@ TEST(ClimbOrbit, OrbitVerdictAgreesWithTheSimulationWhereverItSettles) {
       stairs.size(),
       [&](std::size_t i) {
         const double x = x_star(stairs[i].L, stairs[i].H);
-        const ClimbResult o = climb_at(robot(), stairs[i].L, stairs[i].H, x, ContactModel::Friction, std::nullopt,
+        const ClimbResult o = climb_at(pro3_robot(), stairs[i].L, stairs[i].H, x, ContactModel::Friction, std::nullopt,
                                        ClimbDetail::Verdict);
         return Outcome{o.verdict(), simulated(stairs[i].L, stairs[i].H, x, 60).verdict()};
       },
@@ -95,28 +93,28 @@ TEST(ClimbOrbit, MapThatDoesNotContinueTheClimbLeavesTheVerdictToTheSimulation) 
   // continue the simulated climb (one pitch after the section the simulation's hub is 371.33 mm
   // along, the map's 262.25 mm): the orbit does not decide, and the verdict is the simulation's.
   // (Under the chain reading the same stair showed it at its x*, paper-notes 19.)
-  const double x = climbable_stroke(robot()).hi_mm;
-  const ClimbResult c = climb_at(robot(), 290, 96, x);
+  const double x = climbable_stroke(pro3_robot()).hi_mm;
+  const ClimbResult c = climb_at(pro3_robot(), 290, 96, x);
   ASSERT_TRUE(c.orbit.analysed);
   EXPECT_FALSE(c.orbit.decides);
   EXPECT_FALSE(c.orbit.not_deciding.empty());
   EXPECT_EQ(c.verdict(), simulated(290, 96, x, kClimbStepCap).verdict());
-  EXPECT_EQ(climb_at(robot(), 290, 96, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict(), c.verdict());
+  EXPECT_EQ(climb_at(pro3_robot(), 290, 96, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict(), c.verdict());
   // Where it decides, it says so.
-  EXPECT_TRUE(climb_at(robot(), 300, 160, 50).orbit.decides);
+  EXPECT_TRUE(climb_at(pro3_robot(), 300, 160, 50).orbit.decides);
 }
 
 TEST(ClimbOrbit, FixedPointAndMultiplierAreThoseOfTheSimulatedCrossings) {
   // Simulated long enough to settle, the section's crossings converge on the orbit's fixed
   // point at the rate of its multiplier.
   for (auto [L, H, x] : {std::tuple{300.0, 160.0, 50.0}, std::tuple{315.0, 138.0, 50.0}, std::tuple{260.0, 165.0, 50.0}}) {
-    const ClimbResult c = climb_at(robot(), L, H, x);
+    const ClimbResult c = climb_at(pro3_robot(), L, H, x);
     ASSERT_TRUE(c.orbit.analysed) << L << " x " << H;
     ASSERT_TRUE(c.orbit.found) << L << " x " << H << ": " << no_steady_state_reason(c);
     StairProfile st;
     st.tread_mm = L, st.riser_mm = H, st.steps = kClimbStepCap;
-    ClimbOptions o = pro3_climb_options(robot(), L, H, ContactModel::Friction, std::nullopt, false);
-    const ClimbResult sim = simulate_climb(pro3_wheel_for(robot(), x), st, o);
+    ClimbOptions o = pro3_climb_options(pro3_robot(), L, H, ContactModel::Friction, std::nullopt, false);
+    const ClimbResult sim = simulate_climb(pro3_wheel_for(pro3_robot(), x), st, o);
     const double pitch = c.wheel.spoke_pitch_rad();
     std::vector<double> s;  // the simulated crossings' states, measured on the section's step
     for (int k = 0; k < 140; ++k) {
@@ -155,7 +153,7 @@ TEST(ClimbOrbit, RestPoseIsTheSimulatedPoseWhileTheWheelIsCarried) {
   // a tread or a nosing), the lowest hub height without entering the stair is its own.
   for (auto [L, H, x] : {std::tuple{300.0, 160.0, 50.0}, std::tuple{300.0, 120.0, 41.73}, std::tuple{340.0, 150.0, 50.0},
                          std::tuple{320.0, 140.0, 50.0}}) {
-    const ClimbResult c = climb_at(robot(), L, H, x);
+    const ClimbResult c = climb_at(pro3_robot(), L, H, x);
     int checked = 0;
     for (const auto& s : c.samples) {
       if (s.motion != MotionKind::Pivot && s.motion != MotionKind::Roll) continue;
@@ -175,13 +173,13 @@ TEST(ClimbOrbit, RestPoseIsTheSimulatedPoseWhileTheWheelIsCarried) {
 TEST(ClimbOrbit, VerdictIsTheSameAtEveryDetailAndDeterministic) {
   for (auto [L, H, x] : {std::tuple{300.0, 160.0, 50.0}, std::tuple{300.0, 120.0, 41.73}, std::tuple{340.0, 165.0, 50.0},
                          std::tuple{300.0, 80.0, 31.88}, std::tuple{350.0, 140.0, 50.0}}) {
-    const ClimbResult v = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict);
-    const ClimbResult s = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
-    const ClimbResult f = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Full);
+    const ClimbResult v = climb_at(pro3_robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict);
+    const ClimbResult s = climb_at(pro3_robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
+    const ClimbResult f = climb_at(pro3_robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Full);
     EXPECT_EQ(v.verdict(), s.verdict()) << L << " x " << H;
     EXPECT_EQ(s.verdict(), f.verdict()) << L << " x " << H;
     EXPECT_EQ(s.orbit.fixed_point_mm, f.orbit.fixed_point_mm);
-    const ClimbResult again = climb_at(robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
+    const ClimbResult again = climb_at(pro3_robot(), L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
     EXPECT_EQ(again.orbit.fixed_point_mm, s.orbit.fixed_point_mm);
     EXPECT_EQ(again.orbit.multiplier, s.orbit.multiplier);
     EXPECT_EQ(again.riser_clearance_mm, s.riser_clearance_mm);
@@ -189,7 +187,7 @@ TEST(ClimbOrbit, VerdictIsTheSameAtEveryDetailAndDeterministic) {
 }
 
 TEST(ClimbOrbit, OrbitJsonCarriesTheIssuesKeys) {
-  const ClimbResult c = climb_at(robot(), 300, 160, 50);
+  const ClimbResult c = climb_at(pro3_robot(), 300, 160, 50);
   const nlohmann::json j = climb_summary_json(c).at("periodic_orbit");
   for (const char* k : {"found", "stable", "multiplier", "fixed_point", "steps_to_settle", "method"})
     EXPECT_TRUE(j.contains(k)) << k;
@@ -197,7 +195,7 @@ TEST(ClimbOrbit, OrbitJsonCarriesTheIssuesKeys) {
   EXPECT_NEAR(j.at("multiplier").get<double>(), c.orbit.multiplier, 0);
   EXPECT_LT(std::fabs(c.orbit.multiplier), 1.0);
   // A climb that drifts has no fixed point to report: nulls, and the drift per step.
-  const ClimbResult d = climb_at(robot(), 340, 165, 50);
+  const ClimbResult d = climb_at(pro3_robot(), 340, 165, 50);
   const nlohmann::json jd = climb_summary_json(d);
   if (d.orbit.analysed && !d.orbit.found) {
     EXPECT_FALSE(jd.at("periodic_orbit").at("found").get<bool>());

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
 #include "wheelleg/interval.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
@@ -13,10 +14,7 @@
 using namespace wheelleg;
 
 namespace {
-const Pro3Linkage& linkage() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return *r.pro3;
-}
+const Pro3Linkage& linkage() { return *wheelleg::test_support::pro3_robot().pro3; }
 double span(double x) { return pro3_chain(linkage(), x).span_mm; }
 }  // namespace
 

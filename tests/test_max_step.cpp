@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/pro3_wheel.hpp"
 #include "wheelleg/solvers/max_step.hpp"
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro3_chain_robot;
 namespace {
 bool climbs(const Pro3Wheel& w, double riser_mm) {
   StairProfile st;
@@ -15,16 +17,10 @@ bool climbs(const Pro3Wheel& w, double riser_mm) {
   return simulate_climb(w, st).status == "ok";
 }
 
-// The chain-triangle reading these findings were made with (docs/paper-notes.md §12).
-Robot chain_robot() {
-  Robot r = io::load_robot("swhegpro3");
-  select_spoke_reading(*r.pro3, "centre_line");
-  return r;
-}
 }  // namespace
 
 TEST(MaxStep, BracketIsTightAndCorrectUnderBothReadings) {
-  for (const Robot& r : {io::load_robot("swhegpro3"), chain_robot()}) {
+  for (const Robot& r : {io::load_robot("swhegpro3"), pro3_chain_robot()}) {
     const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
     MaxStepOptions o;
     o.resolution_mm = 0.5;
@@ -42,7 +38,7 @@ TEST(MaxStep, ChainReadingLimitLiesBetweenTheWheelsRadiusAndDiameter) {
   // The chain reading's rigid limit is geometric: above the wheel's radius, below its
   // diameter (the bracket itself is checked above under both readings). The pivoted wheel's
   // rigid limit lies below its radius: its arc root meets the nosing first (paper-notes §17).
-  const Robot r = chain_robot();
+  const Robot r = pro3_chain_robot();
   const Pro3Wheel w = make_pro3_wheel(*r.pro3, r.pro3->stroke_max_mm);
   MaxStepOptions o;
   o.resolution_mm = 0.5;
@@ -52,7 +48,7 @@ TEST(MaxStep, ChainReadingLimitLiesBetweenTheWheelsRadiusAndDiameter) {
 }
 
 TEST(MaxStep, EveryExtensionReachesThePaperStepAndOptionsAreChecked) {
-  const Robot r = chain_robot();
+  const Robot r = pro3_chain_robot();
   MaxStepOptions o;
   o.resolution_mm = 1.0;
   for (double x : {10.0, 30.0, 50.0}) {

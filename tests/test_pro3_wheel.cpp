@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/outline.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
@@ -17,12 +18,9 @@
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
-const Robot& robot() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
-const Pro3Linkage& linkage() { return *robot().pro3; }
+const Pro3Linkage& linkage() { return *pro3_robot().pro3; }
 Pro3Linkage reading(const std::string& name) {
   Pro3Linkage k = linkage();
   select_spoke_reading(k, name);
@@ -114,7 +112,7 @@ TEST(Pro3Wheel, ClosedWheelIsTheRimCircle) {
   }
   EXPECT_LE(worst, 1e-9);  // every arc on the 124 mm rim circle
   // Specification: rim radius 0.12 m (two significant digits).
-  EXPECT_NEAR(w.max_radius_mm, robot().specs.rim_radius_mm, 5.0);
+  EXPECT_NEAR(w.max_radius_mm, pro3_robot().specs.rim_radius_mm, 5.0);
   // Gaps of 120 - 110.9 = 9.1 deg between the arcs.
   EXPECT_NEAR(rad_to_deg(angle_between(w.spokes[0].tip, w.spokes[1].root)), 120 - 110.895, 1e-3);
   // x = 0 (alpha2 = 0.0021 deg) is the same wheel within 0.008 mm (the tip, 214 mm from its
@@ -135,7 +133,7 @@ TEST(Pro3Wheel, OuterReachAtFullExtensionIsTheSpecMaximum) {
   EXPECT_NEAR(w.L5_mm, L5, 1e-9);
   EXPECT_NEAR(w.max_radius_mm, L5 + k.r2_mm, 1e-9);
   EXPECT_NEAR(w.max_radius_mm, 219.21, 0.005);
-  EXPECT_NEAR(w.max_radius_mm, robot().specs.max_radius_mm, 5.0);
+  EXPECT_NEAR(w.max_radius_mm, pro3_robot().specs.max_radius_mm, 5.0);
   EXPECT_NEAR(w.tip_radius_mm, 216.63, 0.005);
   // At the stop theta0: 220.36 mm.
   EXPECT_NEAR(2 * k.r1_mm * std::sin(k.theta0_rad / 2) + k.r2_mm, 220.357, 5e-4);
@@ -282,7 +280,7 @@ TEST(Pro3Wheel, ChainReadingFullyOpenedMaxRadius) {
   EXPECT_NEAR(w.max_radius_mm, 207.19, 0.01);
   for (double x = 1.0; x <= chain().stroke_max_mm; x += 1.0) {
     const Pro3Wheel wx = make_pro3_wheel(chain(), x);
-    EXPECT_LT(wx.max_radius_mm, robot().specs.max_radius_mm) << x;
+    EXPECT_LT(wx.max_radius_mm, pro3_robot().specs.max_radius_mm) << x;
     EXPECT_GT(wx.max_radius_mm, 200.0) << x;
   }
   // The outer-edge reading reaches 220 mm.
@@ -292,7 +290,7 @@ TEST(Pro3Wheel, ChainReadingFullyOpenedMaxRadius) {
 
 TEST(Pro3Wheel, ChainReadingClosedWheelIsTheRim) {
   const Pro3Wheel w = make_pro3_closed_wheel(chain());
-  EXPECT_NEAR(w.max_radius_mm, robot().specs.rim_radius_mm, 5.0);
+  EXPECT_NEAR(w.max_radius_mm, pro3_robot().specs.rim_radius_mm, 5.0);
   for (const auto& s : w.spokes) {
     EXPECT_NEAR(planar::norm(s.arc.centre), 0.0, 1e-12);
     EXPECT_NEAR(planar::norm(s.tip), chain().r2_mm, 1e-9);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "test_support.hpp"
 #include "wheelleg/io/outline_writer.hpp"
 #include "wheelleg/io/replay_writer.hpp"
 #include "wheelleg/io/robot_io.hpp"
@@ -26,20 +27,16 @@
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
 
-const Robot& pro3() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
-
 ClimbResult short_climb(double tread, double riser, int steps) {
-  const Pro3Wheel wheel = pro3_wheel_for(pro3(), std::nullopt);
+  const Pro3Wheel wheel = pro3_wheel_for(pro3_robot(), std::nullopt);
   StairProfile st;
   st.tread_mm = tread;
   st.riser_mm = riser;
   st.steps = steps;
-  return simulate_climb(wheel, st, pro3_climb_options(pro3(), tread, riser, ContactModel::Friction, std::nullopt, false));
+  return simulate_climb(wheel, st, pro3_climb_options(pro3_robot(), tread, riser, ContactModel::Friction, std::nullopt, false));
 }
 
 /// The data object of the (first) replay on a page, as the page's script reads it.
@@ -140,9 +137,9 @@ TEST(Replay, ClimbPageRoundTripsTheTrajectoryCsv) {
   for (bool rigid : {false, true}) {
     ClimbResult c = short_climb(300, 120, 3);
     if (rigid) {
-      const Pro3Wheel wheel = pro3_wheel_for(pro3(), std::nullopt);
+      const Pro3Wheel wheel = pro3_wheel_for(pro3_robot(), std::nullopt);
       StairProfile st{300, 160, 2};
-      c = simulate_climb(wheel, st, pro3_climb_options(pro3(), 300, 160, ContactModel::Rigid, std::nullopt, false));
+      c = simulate_climb(wheel, st, pro3_climb_options(pro3_robot(), 300, 160, ContactModel::Rigid, std::nullopt, false));
     }
     for (std::optional<double> wb : {std::optional<double>(), std::optional<double>(510.0)}) {
       ClimbReplayOptions o;
@@ -290,7 +287,7 @@ TEST(Replay, InconsistentReplaysAreRefused) {
 // Decimation keeps every n-th frame and the last, in the table, the per-frame shapes and the
 // marker categories alike; the stride leaves at most the limit.
 TEST(Replay, EveryNthFrameKeepsTheLastAndStaysConsistent) {
-  const io::Replay s = stroke_replay(pro3(), std::nullopt, std::nullopt, 10);
+  const io::Replay s = stroke_replay(pro3_robot(), std::nullopt, std::nullopt, 10);
   ASSERT_EQ(s.frames(), 10u);
   const io::Replay d = io::every_nth_frame(s, 4);
   EXPECT_EQ(d.frames(), 4u);  // 0, 4, 8, 9
@@ -312,11 +309,11 @@ TEST(Replay, EveryNthFrameKeepsTheLastAndStaysConsistent) {
 // The stroke replay's frame at each extension or rod length is the outline `export outline`
 // writes there, and its readout the model's numbers.
 TEST(Replay, StrokeFramesAreTheExportedOutline) {
-  const io::Replay r = stroke_replay(pro3(), 25.0, std::nullopt, 21);
+  const io::Replay r = stroke_replay(pro3_robot(), 25.0, std::nullopt, 21);
   ASSERT_EQ(r.frames(), 21u);
   const auto& ext = r.table.column("extension_mm").numbers;
   EXPECT_EQ(r.table.column("configuration").labels[0], "closed (wheel mode)");
-  const ExtensionRange er = valid_extension_range(pro3());
+  const ExtensionRange er = valid_extension_range(pro3_robot());
   EXPECT_DOUBLE_EQ(*ext[1], er.lo_mm);
   EXPECT_DOUBLE_EQ(*ext[20], er.hi_mm);
   EXPECT_NEAR(*ext[r.start_frame], 25.0, (er.hi_mm - er.lo_mm) / 19 / 2 + 1e-9);
@@ -325,12 +322,12 @@ TEST(Replay, StrokeFramesAreTheExportedOutline) {
     if (l.name == "spoke arcs") arcs = &l;
   ASSERT_TRUE(arcs);
   for (std::size_t i = 1; i < r.frames(); i += 6) {
-    const Outline o = robot_outline(pro3(), *ext[i], std::nullopt);
+    const Outline o = robot_outline(pro3_robot(), *ext[i], std::nullopt);
     ASSERT_EQ(arcs->shapes[i].arcs.size(), o.arcs.size());
     for (std::size_t k = 0; k < o.arcs.size(); ++k)
       EXPECT_EQ(io::svg_path_data(arcs->shapes[i].arcs[k]), io::svg_path_data(o.arcs[k].arc));
     EXPECT_NEAR(*r.table.column("max_radius_mm").numbers[i], o.max_radius_mm(), 1e-12);
-    EXPECT_NEAR(*r.table.column("rod_length_mm").numbers[i], pro3().pro3->rod_base_length_mm + *ext[i], 1e-12);
+    EXPECT_NEAR(*r.table.column("rod_length_mm").numbers[i], pro3_robot().pro3->rod_base_length_mm + *ext[i], 1e-12);
   }
   const Robot pro = io::load_robot("swhegpro");
   const io::Replay s = stroke_replay(pro, std::nullopt, 115.0, 31);
@@ -348,9 +345,9 @@ TEST(Replay, SimRecordingPosesEveryBodyAtEverySample) {
   sim::SimRequest q;
   q.stair = {300, 150, 1};
   q.duration_s = 2.5;
-  const sim::SimResult plain = sim::simulate(pro3(), q);
+  const sim::SimResult plain = sim::simulate(pro3_robot(), q);
   q.record = true;
-  const sim::SimResult rec = sim::simulate(pro3(), q);
+  const sim::SimResult rec = sim::simulate(pro3_robot(), q);
   EXPECT_FALSE(plain.recording.has_value());
   ASSERT_TRUE(rec.recording.has_value());
   EXPECT_EQ(rec.status, plain.status);
@@ -384,7 +381,7 @@ TEST(Replay, SimRecordingPosesEveryBodyAtEverySample) {
     EXPECT_NEAR(std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0)), rec.attitude[i].pitch_rad, 1e-9);
   }
   // The replay: the readout's pitch is nose up positive, every body posed from its columns.
-  const io::Replay r = sim_replay(pro3(), rec);
+  const io::Replay r = sim_replay(pro3_robot(), rec);
   EXPECT_NO_THROW(io::validate_replay(r));
   EXPECT_EQ(r.frames(), rec.attitude.size());
   ASSERT_TRUE(r.scene3d);
@@ -393,7 +390,7 @@ TEST(Replay, SimRecordingPosesEveryBodyAtEverySample) {
   EXPECT_DOUBLE_EQ(*r.table.column("body_pitch_deg").numbers[mid], -rad_to_deg(rec.attitude[mid].pitch_rad));
   EXPECT_DOUBLE_EQ(*r.table.column("body_x_mm").numbers[mid], R.poses[mid][0].pos_mm[0]);
   EXPECT_DOUBLE_EQ(*r.table.column("pose_wheel_front_left_qw").numbers[mid], R.poses[mid][1].quat[0]);
-  EXPECT_THROW(sim_replay(pro3(), plain), std::logic_error);
+  EXPECT_THROW(sim_replay(pro3_robot(), plain), std::logic_error);
 }
 
 // A page is one file: every load is forbidden by its policy, nothing refers to another file or

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
 #include "wheelleg/io/json_out.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
@@ -17,10 +18,7 @@
 using namespace wheelleg;
 
 namespace {
-const Pro3Linkage& pro3() {
-  static const Robot robot = io::load_robot("swhegpro3");
-  return *robot.pro3;
-}
+const Pro3Linkage& pro3() { return *wheelleg::test_support::pro3_robot().pro3; }
 double T(double x) { return pro3_chain(pro3(), x).span_mm; }
 }  // namespace
 

@@ -13,23 +13,21 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/solvers/rod_table.hpp"
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
-const Robot& robot() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
 const SpanInverse& inverse() {
-  static const SpanInverse inv(*robot().pro3);
+  static const SpanInverse inv(*pro3_robot().pro3);
   return inv;
 }
 double exact(double tread, double riser) {
-  const auto& k = *robot().pro3;
+  const auto& k = *pro3_robot().pro3;
   return solve_span_bracketed(k, inverse().interval(), pro3_target_span_mm(k, tread, riser)).extension_mm;
 }
 RodTableSpec spec(double t0, double ts, std::size_t tn, double r0, double rs, std::size_t rn) {
@@ -38,13 +36,9 @@ RodTableSpec spec(double t0, double ts, std::size_t tn, double r0, double rs, st
   s.riser = {r0, rs, rn};
   return s;
 }
-std::string expect_input_error(const RodTableSpec& s) {
-  try {
-    validate_rod_table_spec(s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+// The message of the InputError the spec's validation throws, or "(no error)".
+std::string spec_error(const RodTableSpec& s) {
+  return wheelleg::test_support::input_error([&] { validate_rod_table_spec(s); });
 }
 // Brute force: every cell on an n x n lattice (edges and corners included) against the
 // bracketed solve; a lower bound of the true maximum that tightens as n grows.
@@ -67,7 +61,7 @@ double brute_force_error(const RodTableSpec& s, int n = 41) {
 }
 std::string write_table(const RodTableSpec& s, io::TableFormat f) {
   const BilinearError err = rod_table_bilinear_error(inverse(), s);
-  const auto meta = rod_table_meta(s, inverse(), err, "test", robot(), "wheelleg rod-table --test");
+  const auto meta = rod_table_meta(s, inverse(), err, "test", pro3_robot(), "wheelleg rod-table --test");
   std::ostringstream os;
   auto w = io::make_table_writer(f, os, meta, rod_table_columns(s));
   write_rod_table_rows(inverse(), s, *w);
@@ -77,17 +71,17 @@ std::string write_table(const RodTableSpec& s, io::TableFormat f) {
 }  // namespace
 
 TEST(RodTable, SpecValidationNamesTheFlag) {
-  EXPECT_NE(expect_input_error(spec(0, 1, 3, 100, 1, 3)).find("--tread"), std::string::npos);
-  EXPECT_NE(expect_input_error(spec(-5, 1, 3, 100, 1, 3)).find("--tread"), std::string::npos);
-  EXPECT_NE(expect_input_error(spec(240, 1, 3, 0, 1, 3)).find("--riser"), std::string::npos);
-  EXPECT_NE(expect_input_error(spec(240, 0, 3, 100, 1, 3)).find("--tread"), std::string::npos);
-  EXPECT_NE(expect_input_error(spec(240, 1, 3, 100, -1, 3)).find("--riser"), std::string::npos);
-  EXPECT_NE(expect_input_error(spec(240, 1, 3, NAN, 1, 3)).find("--riser"), std::string::npos);
-  const std::string big = expect_input_error(spec(240, 1e-5, 100001, 100, 1e-3, 1000));
+  EXPECT_NE(spec_error(spec(0, 1, 3, 100, 1, 3)).find("--tread"), std::string::npos);
+  EXPECT_NE(spec_error(spec(-5, 1, 3, 100, 1, 3)).find("--tread"), std::string::npos);
+  EXPECT_NE(spec_error(spec(240, 1, 3, 0, 1, 3)).find("--riser"), std::string::npos);
+  EXPECT_NE(spec_error(spec(240, 0, 3, 100, 1, 3)).find("--tread"), std::string::npos);
+  EXPECT_NE(spec_error(spec(240, 1, 3, 100, -1, 3)).find("--riser"), std::string::npos);
+  EXPECT_NE(spec_error(spec(240, 1, 3, NAN, 1, 3)).find("--riser"), std::string::npos);
+  const std::string big = spec_error(spec(240, 1e-5, 100001, 100, 1e-3, 1000));
   EXPECT_NE(big.find("1e8"), std::string::npos) << big;
   EXPECT_NE(big.find("--tread"), std::string::npos);
-  EXPECT_EQ(expect_input_error(spec(240, 1e-5, 100000, 100, 1e-3, 1000)), "(no error)");  // exactly 1e8
-  EXPECT_EQ(expect_input_error(spec(240, 1, 1001, 100, 1, 1001)), "(no error)");  // the 1 mm grid
+  EXPECT_EQ(spec_error(spec(240, 1e-5, 100000, 100, 1e-3, 1000)), "(no error)");  // exactly 1e8
+  EXPECT_EQ(spec_error(spec(240, 1, 1001, 100, 1, 1001)), "(no error)");  // the 1 mm grid
 }
 
 // Brute force per cell: the largest error on an n x n lattice of the cell (a lower bound of
@@ -160,7 +154,7 @@ TEST(RodTable, BilinearErrorBoundHoldsAtRandomPointsOfFirmwareCells) {
     }
     ASSERT_LE(worst, b + 1e-12) << t0 << " x " << r0;  // + the exact solves' own 1e-13 mm
     const double span_hi = inverse().interval().span_hi_mm;
-    const double tmax = pro3_target_span_mm(*robot().pro3, t0 + dt, r0 + dr);
+    const double tmax = pro3_target_span_mm(*pro3_robot().pro3, t0 + dt, r0 + dr);
     if (tmax < span_hi - 2 && worst > 0) worst_smooth_ratio = std::max(worst_smooth_ratio, b / cell_brute_force(t0, dt, r0, dr, 9));
   }
   EXPECT_LT(worst_smooth_ratio, 3.0);  // smooth cells: the bound is close to the true maximum
@@ -205,8 +199,8 @@ TEST(RodTable, CsvReadsBack) {
     EXPECT_NEAR(r, s.riser.at(rows % 8), 1e-9);
     EXPECT_NEAR(std::stod(f[2]), std::atan2(r, t) * 180 / 3.14159265358979323846, 5e-5);
     EXPECT_NEAR(std::stod(f[4]), exact(t, r), 5e-7) << line;
-    const RodStatus st = solve_span_bracketed(*robot().pro3, inverse().interval(),
-                                              pro3_target_span_mm(*robot().pro3, t, r)).status;
+    const RodStatus st = solve_span_bracketed(*pro3_robot().pro3, inverse().interval(),
+                                              pro3_target_span_mm(*pro3_robot().pro3, t, r)).status;
     EXPECT_EQ(f[5], to_string(st));
     EXPECT_TRUE(f[3] == "A" || f[3] == "B" || f[3] == "C" || f[3] == "none");
     ++rows;
@@ -220,7 +214,7 @@ TEST(RodTable, JsonAndYamlStateTheError) {
   EXPECT_EQ(j.at("rows").size(), 20u);
   const double e = j.at("meta").at("facts").at("max_bilinear_error_mm").get<double>();
   EXPECT_NEAR(e, rod_table_bilinear_error(inverse(), s).max_mm, 1e-15);
-  EXPECT_EQ(j.at("meta").at("robot_sha256").get<std::string>(), robot().sha256);
+  EXPECT_EQ(j.at("meta").at("robot_sha256").get<std::string>(), pro3_robot().sha256);
   const std::string y = write_table(s, io::TableFormat::Ros2Yaml);
   EXPECT_NE(y.find("max_bilinear_error_mm: "), std::string::npos);
   EXPECT_NE(y.find("      extension_mm: ["), std::string::npos);
@@ -266,7 +260,7 @@ TEST(RodTable, CHeaderCompilesAndInterpolates) {
   EXPECT_NEAR(v, exact(290, 110), err + 1e-5);  // within the stated error of the exact value
   EXPECT_EQ(type, "C");
   const std::string header = write_table(s, io::TableFormat::CHeader);
-  EXPECT_NE(header.find(robot().sha256), std::string::npos);
+  EXPECT_NE(header.find(pro3_robot().sha256), std::string::npos);
   EXPECT_NE(header.find("wheelleg rod-table --test"), std::string::npos);
   fs::remove_all(dir);
 }

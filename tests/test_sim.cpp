@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "test_expect.hpp"
+#include "test_support.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -21,12 +21,8 @@
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro3_robot;
 namespace {
-
-const Robot& pro3() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return r;
-}
 
 using wheelleg::test_support::expect_input_error;
 
@@ -41,12 +37,12 @@ TEST(MjcfExport, LoadsAndMassHubsAndTrackMatchTheRobotFile) {
     sim::MjcfRequest req;
     req.wheelbase_mm = wheelbase;
     req.stair = sim::StairScene{300, 160, 6};
-    const sim::MjcfModel model = sim::export_mjcf(pro3(), req);
+    const sim::MjcfModel model = sim::export_mjcf(pro3_robot(), req);
     sim::MjModelPtr m = sim::load_mjcf_string(model.xml);
     ASSERT_TRUE(m);
     double mass = 0;
     for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
-    EXPECT_NEAR(mass, pro3().specs.total_mass_kg, 1e-9);
+    EXPECT_NEAR(mass, pro3_robot().specs.total_mass_kg, 1e-9);
     sim::MjDataPtr d = sim::make_data(m.get());
     mj_forward(m.get(), d.get());
     auto hub = [&](const char* name, int axis) {
@@ -56,33 +52,33 @@ TEST(MjcfExport, LoadsAndMassHubsAndTrackMatchTheRobotFile) {
     };
     EXPECT_NEAR(hub("wheel_front_left", 0) - hub("wheel_rear_left", 0), wheelbase, 1e-9);
     EXPECT_NEAR(hub("wheel_front_right", 0) - hub("wheel_rear_right", 0), wheelbase, 1e-9);
-    EXPECT_NEAR(hub("wheel_front_left", 1) - hub("wheel_front_right", 1), pro3().specs.leg_to_leg_mm, 1e-9);
-    EXPECT_NEAR(hub("wheel_rear_left", 1) - hub("wheel_rear_right", 1), pro3().specs.leg_to_leg_mm, 1e-9);
+    EXPECT_NEAR(hub("wheel_front_left", 1) - hub("wheel_front_right", 1), pro3_robot().specs.leg_to_leg_mm, 1e-9);
+    EXPECT_NEAR(hub("wheel_rear_left", 1) - hub("wheel_rear_right", 1), pro3_robot().specs.leg_to_leg_mm, 1e-9);
     EXPECT_EQ(m->nu, 4);
     // Actuator torque limit = Kt * I_max * reduction * belt * efficiency (robot file drive train).
-    const auto& dt = pro3().drive;
+    const auto& dt = pro3_robot().drive;
     const double limit = dt.motor_torque_constant_nm_per_a * dt.motor_current_limit_a * dt.reduction_ratio * dt.belt_ratio *
                          dt.gearbox_efficiency;
     for (int a = 0; a < m->nu; ++a) {
       EXPECT_NEAR(m->actuator_forcerange[2 * a + 1], limit, 1e-8);
       EXPECT_NEAR(m->actuator_forcerange[2 * a], -limit, 1e-8);
     }
-    EXPECT_NEAR(m->geom_friction[0], pro3().contact.friction_coefficient, 1e-12);
+    EXPECT_NEAR(m->geom_friction[0], pro3_robot().contact.friction_coefficient, 1e-12);
   }
   // Default wheelbase: the robot file's hip_to_hip_mm.
-  EXPECT_DOUBLE_EQ(sim::export_mjcf(pro3(), {}).layout.wheelbase_mm, pro3().specs.hip_to_hip_mm);
+  EXPECT_DOUBLE_EQ(sim::export_mjcf(pro3_robot(), {}).layout.wheelbase_mm, pro3_robot().specs.hip_to_hip_mm);
 }
 
 TEST(MjcfExport, SpokeChainDeviationIsTheChordSagitta) {
   for (double x : {10.0, 30.0, 50.0}) {
-    const sim::SpokeChain c = sim::pro3_spoke_chain(pro3(), x);
-    const double r2 = pro3().pro3->r2_mm;
-    const double sweep = pro3().pro3->L_arc_mm / r2;
+    const sim::SpokeChain c = sim::pro3_spoke_chain(pro3_robot(), x);
+    const double r2 = pro3_robot().pro3->r2_mm;
+    const double sweep = pro3_robot().pro3->L_arc_mm / r2;
     const double sagitta = r2 * (1 - std::cos(sweep / c.arc_chords / 2));
     // The chords' vertices lie on the arc, so the largest gap is a chord's sagitta (sampled
     // exactly at the chord midpoints); the links are exact.
     EXPECT_NEAR(c.max_deviation_mm, sagitta, 1e-9) << x;
-    EXPECT_LE(c.max_deviation_mm, pro3().dynamics->outline_max_chord_deviation_mm);
+    EXPECT_LE(c.max_deviation_mm, pro3_robot().dynamics->outline_max_chord_deviation_mm);
     EXPECT_EQ(c.pieces.size(), static_cast<std::size_t>(3 * (c.arc_chords + 1)));
   }
 }
@@ -90,15 +86,15 @@ TEST(MjcfExport, SpokeChainDeviationIsTheChordSagitta) {
 TEST(MjcfExport, ErrorsNameTheFlag) {
   sim::MjcfRequest req;
   req.wheelbase_mm = 100;
-  expect_input_error([&] { sim::export_mjcf(pro3(), req); }, "--wheelbase");
+  expect_input_error([&] { sim::export_mjcf(pro3_robot(), req); }, "--wheelbase");
   req = {};
   req.extension_mm = 80;
-  expect_input_error([&] { sim::export_mjcf(pro3(), req); }, "--extension");
+  expect_input_error([&] { sim::export_mjcf(pro3_robot(), req); }, "--extension");
   req = {};
   req.stair = sim::StairScene{300, 160, sim::kMaxStairSteps + 1};
-  expect_input_error([&] { sim::export_mjcf(pro3(), req); }, "--stair");
+  expect_input_error([&] { sim::export_mjcf(pro3_robot(), req); }, "--stair");
   req.stair = sim::StairScene{300, -1, 3};
-  expect_input_error([&] { sim::export_mjcf(pro3(), req); }, "--stair");
+  expect_input_error([&] { sim::export_mjcf(pro3_robot(), req); }, "--stair");
   expect_input_error([&] { sim::export_mjcf(io::load_robot("swhegpro"), {}); }, "--robot");
 }
 
@@ -107,7 +103,7 @@ TEST(MjcfExport, ErrorsNameTheFlag) {
 TEST(Simulate, FreeFallMatchesGravity) {
   sim::MjcfRequest req;
   req.ground = false;
-  sim::MjModelPtr m = sim::load_mjcf_string(sim::export_mjcf(pro3(), req).xml);
+  sim::MjModelPtr m = sim::load_mjcf_string(sim::export_mjcf(pro3_robot(), req).xml);
   sim::MjDataPtr d = sim::make_data(m.get());
   const double z0 = d->qpos[2], dt = m->opt.timestep;
   const int n = 300;
@@ -132,7 +128,7 @@ TEST(Simulate, FlatGroundRollingSpeedMatchesTheWheelGeometry) {
   req.stair = {300, 160, 0};
   req.duration_s = 8;
   req.speed_rad_s = 2;
-  const sim::SimResult r = sim::simulate(pro3(), req);
+  const sim::SimResult r = sim::simulate(pro3_robot(), req);
   ASSERT_EQ(r.status, "duration_reached") << r.reason;
   const double pitch = 2 * kPi / 3;
   const std::size_t from = 100;
@@ -158,7 +154,7 @@ TEST(Simulate, LogCostColumnIsTheSwhegCostOnEveryRow) {
   sim::SimRequest req;
   req.stair = {300, 160, 2};
   req.duration_s = 4;
-  const sim::SimResult r = sim::simulate(pro3(), req);
+  const sim::SimResult r = sim::simulate(pro3_robot(), req);
   const auto path = temp_path("log.csv");
   {
     std::ofstream out(path);
@@ -180,20 +176,20 @@ TEST(Simulate, TwoRunsAreByteIdentical) {
   sim::SimRequest req;
   req.stair = {300, 160, 2};
   req.duration_s = 4;
-  const sim::SimResult a = sim::simulate(pro3(), req), b = sim::simulate(pro3(), req);
-  EXPECT_EQ(io::dump_json(sim::simulation_summary_json(pro3(), a)), io::dump_json(sim::simulation_summary_json(pro3(), b)));
+  const sim::SimResult a = sim::simulate(pro3_robot(), req), b = sim::simulate(pro3_robot(), req);
+  EXPECT_EQ(io::dump_json(sim::simulation_summary_json(pro3_robot(), a)), io::dump_json(sim::simulation_summary_json(pro3_robot(), b)));
   EXPECT_EQ(io::attitude_log_csv(a.attitude), io::attitude_log_csv(b.attitude));
 }
 
 TEST(Simulate, ClimbsThePaperStairFullyOpened) {
   sim::SimRequest req;
   req.stair = {300, 160, 6};
-  const sim::SimResult r = sim::simulate(pro3(), req);
+  const sim::SimResult r = sim::simulate(pro3_robot(), req);
   EXPECT_EQ(r.status, "climbed") << r.reason;
   EXPECT_EQ(r.steps_climbed, 6);
   ASSERT_TRUE(r.climb_time_s.has_value());
   EXPECT_EQ(r.mujoco_warnings, 0);
-  const nlohmann::json j = sim::simulation_summary_json(pro3(), r);
+  const nlohmann::json j = sim::simulation_summary_json(pro3_robot(), r);
   // Same shape as `wheelleg smoothness --json`.
   ASSERT_TRUE(j["smoothness"].is_object());
   for (const char* k : {"J", "cycles", "deviation", "samples", "window", "status", "rate_hz", "yaw_reference"})
@@ -209,13 +205,13 @@ TEST(Simulate, RiserFarBeyondTheSpokesDoesNotClimb) {
   sim::SimRequest req;
   req.stair = {400, 450, 1};
   req.duration_s = 10;
-  const sim::SimResult r = sim::simulate(pro3(), req);
+  const sim::SimResult r = sim::simulate(pro3_robot(), req);
   EXPECT_NE(r.status, "climbed");
   EXPECT_EQ(r.steps_climbed, 0);
 }
 
 TEST(Simulate, InvalidSettingsNameTheFlag) {
-  auto run = [](sim::SimRequest req) { return [req] { sim::simulate(pro3(), req); }; };
+  auto run = [](sim::SimRequest req) { return [req] { sim::simulate(pro3_robot(), req); }; };
   sim::SimRequest req;
   req.speed_rad_s = 1000;  // beyond the motors' no-load speed at the wheel
   expect_input_error(run(req), "--speed");
@@ -287,7 +283,7 @@ TEST(Simulate, HubPathsAreRecordedPerModule) {
   sim::SimRequest req;
   req.stair = {300, 160, 2};
   req.duration_s = 0.5;
-  const sim::SimResult r = sim::simulate(pro3(), req);
+  const sim::SimResult r = sim::simulate(pro3_robot(), req);
   ASSERT_EQ(r.hub_path_mm.size(), r.layout.wheel_names.size());
   for (std::size_t i = 0; i < r.hub_path_mm.size(); ++i) {
     ASSERT_EQ(r.hub_path_mm[i].size(), r.attitude.size());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "test_support.hpp"
 #include "wheelleg/io/robot_io.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/models/stair_climb.hpp"
@@ -16,18 +17,8 @@ namespace {
 // The chain-triangle reading (centre_line) the rigid-model findings of docs/paper-notes.md
 // §10 were made with; the general properties (no penetration, exact contacts, closed forms
 // against the root search) are checked under the pivoted reading (§17) too.
-const Pro3Linkage& linkage() {
-  static const Pro3Linkage k = [] {
-    Pro3Linkage c = *io::load_robot("swhegpro3").pro3;
-    select_spoke_reading(c, "centre_line");
-    return c;
-  }();
-  return k;
-}
-const Pro3Linkage& pivoted() {
-  static const Robot r = io::load_robot("swhegpro3");
-  return *r.pro3;
-}
+const Pro3Linkage& linkage() { return *wheelleg::test_support::pro3_chain_robot().pro3; }
+const Pro3Linkage& pivoted() { return *wheelleg::test_support::pro3_robot().pro3; }
 // The rigid (paper's no-slip) model with the settings these tests were written for.
 ClimbOptions rigid_options() {
   ClimbOptions o;

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "test_expect.hpp"
+#include "test_support.hpp"
 #include "wheelleg/errors.hpp"
 #include "wheelleg/io/attitude_log.hpp"
 #include "wheelleg/io/json_out.hpp"
@@ -28,12 +28,8 @@
 
 using namespace wheelleg;
 
+using wheelleg::test_support::pro_robot;
 namespace {
-
-const Robot& pro() {
-  static const Robot r = io::load_robot("swhegpro");
-  return r;
-}
 
 using wheelleg::test_support::expect_input_error;
 
@@ -49,7 +45,7 @@ sim::SwhegproSimResult short_run(sim::ProMode mode, const std::string& terrain, 
   q.terrain = sim::parse_terrain(terrain, "--terrain");
   q.duration_s = duration;
   q.modules = modules;
-  return sim::simulate_swhegpro(pro(), q);
+  return sim::simulate_swhegpro(pro_robot(), q);
 }
 
 }  // namespace
@@ -59,9 +55,9 @@ sim::SwhegproSimResult short_run(sim::ProMode mode, const std::string& terrain, 
 // within the chord tolerance, and the chain's reach is the outline's plus the capsule.
 TEST(SwhegproMjcf, HalfRimsAreCapsuleChainsOfTheExactOutline) {
   for (sim::ProMode mode : {sim::ProMode::Wheel, sim::ProMode::RHex, sim::ProMode::SWheg}) {
-    const sim::SwhegproLayout L = sim::swhegpro_modules(pro(), mode, std::nullopt, 6);
-    const Outline o0 = robot_outline(pro(), std::nullopt, L.rod_mm[0]);  // both rods at half-rim 0's length
-    const Outline o1 = robot_outline(pro(), std::nullopt, L.rod_mm[1]);
+    const sim::SwhegproLayout L = sim::swhegpro_modules(pro_robot(), mode, std::nullopt, 6);
+    const Outline o0 = robot_outline(pro_robot(), std::nullopt, L.rod_mm[0]);  // both rods at half-rim 0's length
+    const Outline o1 = robot_outline(pro_robot(), std::nullopt, L.rod_mm[1]);
     ASSERT_EQ(o0.arcs.size(), 2u);
     const planar::Arc rim0 = o0.arcs[0].arc, rim1 = o1.arcs[1].arc;
     ASSERT_EQ(L.chain.pieces.size(), 2 * L.rim0_pieces);
@@ -69,35 +65,35 @@ TEST(SwhegproMjcf, HalfRimsAreCapsuleChainsOfTheExactOutline) {
       const planar::Arc& a = k < L.rim0_pieces ? rim0 : rim1;
       for (planar::Vec2 v : {L.chain.pieces[k].a, L.chain.pieces[k].b}) EXPECT_LT(planar::distance(v, a), 1e-9) << k;
     }
-    const double tol = pro().dynamics->outline_max_chord_deviation_mm;
+    const double tol = pro_robot().dynamics->outline_max_chord_deviation_mm;
     EXPECT_GT(L.chain.max_deviation_mm, 0.0);
     EXPECT_LE(L.chain.max_deviation_mm, tol);
     // The chord sagitta bound r (1 - cos(t / 2)) at the arcs' radius, checked by hand.
     const double chord = rim0.sweep_rad / static_cast<double>(L.rim0_pieces);
     EXPECT_NEAR(L.chain.max_deviation_mm, rim0.radius_mm * (1 - std::cos(chord / 2)), 1e-6);
     EXPECT_NEAR(L.chain.max_radius_mm, L.outline_max_radius_mm + L.chain.capsule_radius_mm, tol);
-    EXPECT_EQ(L.chain.capsule_radius_mm, pro().dynamics->rim_modules->rim_capsule_radius_mm);
+    EXPECT_EQ(L.chain.capsule_radius_mm, pro_robot().dynamics->rim_modules->rim_capsule_radius_mm);
   }
 }
 
 // Legged modes open to the table's 130 mm maximum radius unless --rod says otherwise; wheel
 // mode is the closed rim; RHex mode opens one half-rim only.
 TEST(SwhegproMjcf, OpeningsFollowTheModeAndTheSpecification) {
-  const sim::SwhegproLayout w = sim::swhegpro_modules(pro(), sim::ProMode::Wheel, std::nullopt, 6);
-  const sim::SwhegproLayout r = sim::swhegpro_modules(pro(), sim::ProMode::RHex, std::nullopt, 6);
-  const sim::SwhegproLayout s = sim::swhegpro_modules(pro(), sim::ProMode::SWheg, std::nullopt, 6);
-  const double closed = pro().pro->closed_rod_mm;
+  const sim::SwhegproLayout w = sim::swhegpro_modules(pro_robot(), sim::ProMode::Wheel, std::nullopt, 6);
+  const sim::SwhegproLayout r = sim::swhegpro_modules(pro_robot(), sim::ProMode::RHex, std::nullopt, 6);
+  const sim::SwhegproLayout s = sim::swhegpro_modules(pro_robot(), sim::ProMode::SWheg, std::nullopt, 6);
+  const double closed = pro_robot().pro->closed_rod_mm;
   EXPECT_EQ(w.rod_mm[0], closed);
   EXPECT_EQ(w.rod_mm[1], closed);
   EXPECT_NEAR(w.opening_rad[0], 0.0, 1e-12);
-  EXPECT_NEAR(s.outline_max_radius_mm, pro().specs.max_radius_mm, 1e-6);
+  EXPECT_NEAR(s.outline_max_radius_mm, pro_robot().specs.max_radius_mm, 1e-6);
   EXPECT_EQ(r.rod_mm[0], s.rod_mm[0]);
   EXPECT_EQ(r.rod_mm[1], closed);
   EXPECT_EQ(s.rod_mm[1], s.rod_mm[0]);
   // q_down turns half-rim 0's farthest point (on the line from the hub through its arc's
   // centre) straight below the hub.
   for (const auto* L : {&r, &s}) {
-    const planar::Arc a = robot_outline(pro(), std::nullopt, L->rod_mm[0]).arcs[0].arc;
+    const planar::Arc a = robot_outline(pro_robot(), std::nullopt, L->rod_mm[0]).arcs[0].arc;
     const double dir = std::atan2(a.centre.y, a.centre.x);
     ASSERT_TRUE(a.contains_angle(dir));
     const planar::Vec2 down = planar::rotate(a.point_at(dir), -L->leg_down_angle_rad);
@@ -105,20 +101,20 @@ TEST(SwhegproMjcf, OpeningsFollowTheModeAndTheSpecification) {
     EXPECT_NEAR(-down.y, L->outline_max_radius_mm, 1e-6);
   }
   // --rod opens to another length inside the stroke.
-  const sim::SwhegproLayout wide = sim::swhegpro_modules(pro(), sim::ProMode::SWheg, 125.0, 6);
+  const sim::SwhegproLayout wide = sim::swhegpro_modules(pro_robot(), sim::ProMode::SWheg, 125.0, 6);
   EXPECT_GT(wide.outline_max_radius_mm, s.outline_max_radius_mm);
 }
 
 // MuJoCo's summed body masses are the table's total (six modules) or the body plus four
 // modules, plus any load; hubs at hip_to_hip_mm along x and leg_to_leg_mm across.
 TEST(SwhegproMjcf, MassesSumToTheSpecificationAndModulesSitAtTheRobotFilesSpacing) {
-  const RobotSpecs& sp = pro().specs;
+  const RobotSpecs& sp = pro_robot().specs;
   for (int modules : {4, 6})
     for (double load : {0.0, 12.0}) {
       sim::SwhegproMjcfRequest req;
       req.modules = modules;
       req.load_kg = load;
-      const sim::SwhegproModel model = sim::export_swhegpro_mjcf(pro(), req);
+      const sim::SwhegproModel model = sim::export_swhegpro_mjcf(pro_robot(), req);
       sim::MjModelPtr m = sim::load_mjcf_string(model.xml);
       const double body = sp.total_mass_kg - sp.drive_motor_count * sp.module_mass_kg;
       EXPECT_NEAR(total_body_mass(m.get()), (modules == 6 ? sp.total_mass_kg : body + modules * sp.module_mass_kg) + load, 1e-9);
@@ -134,7 +130,7 @@ TEST(SwhegproMjcf, MassesSumToTheSpecificationAndModulesSitAtTheRobotFilesSpacin
       if (modules == 6) {
         EXPECT_NEAR(hub("LF", 0) - hub("LM", 0), sp.hip_to_hip_mm, 1e-9);
       }
-      const double limit = sim::wheel_torque_limit_nm(pro().drive);
+      const double limit = sim::wheel_torque_limit_nm(pro_robot().drive);
       for (int a = 0; a < m->nu; ++a) EXPECT_NEAR(m->actuator_forcerange[2 * a + 1], limit, 1e-8);
       if (load > 0) {
         EXPECT_NEAR(model.layout.payload_height_mm, load / (1600.0 * sp.body_length_mm * sp.body_width_mm * 1e-9), 1e-9);
@@ -198,8 +194,8 @@ TEST(Terrain, FieldHeightsAreSeededUniformAndBounded) {
 TEST(Terrain, ScenesHoldWhatTheSpecAsks) {
   sim::SwhegproMjcfRequest req;
   req.terrain = sim::parse_terrain("uneven:3", "--terrain");
-  const sim::SwhegproModel u = sim::export_swhegpro_mjcf(pro(), req);
-  const RoughField& f = pro().dynamics->terrains->uneven;
+  const sim::SwhegproModel u = sim::export_swhegpro_mjcf(pro_robot(), req);
+  const RoughField& f = pro_robot().dynamics->terrains->uneven;
   const sim::TerrainLayout& T = u.layout.terrain;
   const std::size_t nx = static_cast<std::size_t>(std::ceil(f.length_mm / f.cell_mm)) + 1, ny = static_cast<std::size_t>(std::ceil(f.width_mm / f.cell_mm)) + 1;
   EXPECT_EQ(T.cells, nx * ny);
@@ -228,17 +224,17 @@ TEST(Terrain, ScenesHoldWhatTheSpecAsks) {
       EXPECT_NEAR((1.0 - dist) * 1e3, h[i * ny + j], 1e-3) << i << "," << j;  // float elevations: micrometres
     }
   req.terrain = sim::parse_terrain("stair:300:120:3", "--terrain");
-  const sim::SwhegproModel s = sim::export_swhegpro_mjcf(pro(), req);
+  const sim::SwhegproModel s = sim::export_swhegpro_mjcf(pro_robot(), req);
   ASSERT_EQ(s.layout.terrain.riser_x_mm.size(), 3u);
   EXPECT_NEAR(s.layout.terrain.riser_x_mm[1] - s.layout.terrain.riser_x_mm[0], 300.0, 1e-9);
-  EXPECT_NEAR(s.layout.terrain.riser_x_mm[0], s.layout.front_x_mm + pro().dynamics->approach_gap_mm, 1e-9);
+  EXPECT_NEAR(s.layout.terrain.riser_x_mm[0], s.layout.front_x_mm + pro_robot().dynamics->approach_gap_mm, 1e-9);
   EXPECT_NEAR(s.layout.terrain.slope_rad, std::atan2(120.0, 300.0), 1e-12);
   req.terrain = sim::parse_terrain("grass", "--terrain");
-  sim::MjModelPtr g = sim::load_mjcf_string(sim::export_swhegpro_mjcf(pro(), req).xml);
+  sim::MjModelPtr g = sim::load_mjcf_string(sim::export_swhegpro_mjcf(pro_robot(), req).xml);
   const int ground = mj_name2id(g.get(), mjOBJ_GEOM, "ground");
   EXPECT_EQ(g->geom_condim[ground], 6);
-  EXPECT_NEAR(g->geom_friction[3 * ground], pro().dynamics->terrains->grass_friction_coefficient, 1e-12);
-  EXPECT_NEAR(g->geom_friction[3 * ground + 2], pro().dynamics->terrains->grass_rolling_resistance_mm * 1e-3, 1e-12);
+  EXPECT_NEAR(g->geom_friction[3 * ground], pro_robot().dynamics->terrains->grass_friction_coefficient, 1e-12);
+  EXPECT_NEAR(g->geom_friction[3 * ground + 2], pro_robot().dynamics->terrains->grass_rolling_resistance_mm * 1e-3, 1e-12);
 }
 
 // The legged modes track exactly the schedule `wheelleg gait` tabulates: the run's clock and
@@ -247,7 +243,7 @@ TEST(Terrain, ScenesHoldWhatTheSpecAsks) {
 TEST(SwhegproSim, LeggedModesTrackTheGaitSchedule) {
   const sim::SwhegproSimResult r = short_run(sim::ProMode::SWheg, "flat", 2.5);
   ASSERT_TRUE(r.schedule);
-  const RimModuleDynamics& rm = *pro().dynamics->rim_modules;
+  const RimModuleDynamics& rm = *pro_robot().dynamics->rim_modules;
   LegClock c;
   c.mode = LegMode::SWheg;
   c.theta_s_rad = rm.swheg_clock.theta_s_rad;
@@ -273,8 +269,8 @@ TEST(SwhegproSim, LeggedModesTrackTheGaitSchedule) {
 // rolling radius by about 1 %).
 TEST(SwhegproSim, WheelModeRollsAtTheDifferentialDriveSpeed) {
   const sim::SwhegproSimResult r = short_run(sim::ProMode::Wheel, "flat", 3.0);
-  const DriveCommand c = differential_drive(r.speed_cmd_m_s, 0, pro().specs.leg_to_leg_mm * 1e-3, r.layout.rolling_radius_mm * 1e-3,
-                                            pro().drive.reduction_ratio, pro().drive.belt_ratio);
+  const DriveCommand c = differential_drive(r.speed_cmd_m_s, 0, pro_robot().specs.leg_to_leg_mm * 1e-3, r.layout.rolling_radius_mm * 1e-3,
+                                            pro_robot().drive.reduction_ratio, pro_robot().drive.belt_ratio);
   EXPECT_DOUBLE_EQ(r.wheel_speed_cmd_rad_s, c.left_wheel_rad_s);
   EXPECT_NEAR(r.mean_speed_m_s, r.speed_cmd_m_s, 0.03 * r.speed_cmd_m_s);
   EXPECT_EQ(r.status, "duration_reached");
@@ -299,7 +295,7 @@ TEST(SwhegproSim, SpecificResistanceIsThePapersFormulaOfTheMechanicalPower) {
 TEST(SwhegproSim, TwoRunsAreByteIdenticalAndSeedsMatter) {
   auto run = [](const std::string& terrain) {
     const sim::SwhegproSimResult r = short_run(sim::ProMode::RHex, terrain, 1.5);
-    return io::dump_json(sim::swhegpro_summary_json(pro(), r)) + io::attitude_log_csv(r.attitude);
+    return io::dump_json(sim::swhegpro_summary_json(pro_robot(), r)) + io::attitude_log_csv(r.attitude);
   };
   EXPECT_EQ(run("uneven:5"), run("uneven:5"));
   EXPECT_NE(run("uneven:5"), run("uneven:6"));
@@ -315,55 +311,55 @@ TEST(SwhegproSim, ProgressCountsSamplesAndChangesNothing) {
     EXPECT_LE(done, t);
     last = done, total = t, ++calls;
   };
-  const sim::SwhegproSimResult a = sim::simulate_swhegpro(pro(), q);
+  const sim::SwhegproSimResult a = sim::simulate_swhegpro(pro_robot(), q);
   q.progress = nullptr;
-  const sim::SwhegproSimResult b = sim::simulate_swhegpro(pro(), q);
+  const sim::SwhegproSimResult b = sim::simulate_swhegpro(pro_robot(), q);
   EXPECT_EQ(last, total);
   EXPECT_GT(calls, 50u);
-  EXPECT_EQ(io::dump_json(sim::swhegpro_summary_json(pro(), a)), io::dump_json(sim::swhegpro_summary_json(pro(), b)));
+  EXPECT_EQ(io::dump_json(sim::swhegpro_summary_json(pro_robot(), a)), io::dump_json(sim::swhegpro_summary_json(pro_robot(), b)));
 }
 
 TEST(SwhegproSim, ErrorsNameTheFlag) {
   auto req = [] { return sim::SwhegproSimRequest{}; };
   auto q = req();
   q.speed_m_s = 0;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--speed");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--speed");
   q = req();
   q.mode = sim::ProMode::RHex;
   q.speed_m_s = 1.5;  // the clock's flight phase would outrun the motors
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--speed");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--speed");
   q = req();
   q.duration_s = sim::kProMaxDuration_s + 1;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--duration");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--duration");
   // Physical lower bounds (issue 24): one attitude sample, and a speed the stall rule can tell
   // from a stall (20 mm per 3 s in the robot file).
   q = req();
   q.duration_s = 0.5 * sim::kMinDuration_s;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--duration");
-  EXPECT_NEAR(sim::min_pro_speed_m_s(pro()), 0.020 / 3.0, 1e-12);
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--duration");
+  EXPECT_NEAR(sim::min_pro_speed_m_s(pro_robot()), 0.020 / 3.0, 1e-12);
   q = req();
-  q.speed_m_s = 0.99 * sim::min_pro_speed_m_s(pro());
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "stall");
+  q.speed_m_s = 0.99 * sim::min_pro_speed_m_s(pro_robot());
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "stall");
   q = req();
   q.terrain = sim::parse_terrain("uneven", "--terrain");
   q.duration_s = 40;  // off the end of the 3 m field
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--duration");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--duration");
   q = req();
   q.load_kg = -1;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--load-kg");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--load-kg");
   q = req();
   q.modules = 5;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--modules");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--modules");
   q = req();
   q.rod_mm = 140;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--rod");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--rod");
   q = req();
   q.mode = sim::ProMode::Wheel;
   q.rod_mm = 120;
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--rod");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--rod");
   q = req();
   q.gait = "gallop";
-  expect_input_error([&] { sim::simulate_swhegpro(pro(), q); }, "--gait");
+  expect_input_error([&] { sim::simulate_swhegpro(pro_robot(), q); }, "--gait");
   expect_input_error([&] { sim::simulate_swhegpro(io::load_robot("swhegpro3"), {}); }, "--robot");
 }
 
