@@ -606,3 +606,21 @@ TEST(ClimbBounds, DenormalTreadGivesAVerdict) {
   EXPECT_EQ(climb::clamped_int(std::nan("")), 0);
   EXPECT_EQ(climb::clamped_int(-3.0), -3);
 }
+
+TEST(ClimbBounds, AWheelSpinningInPlaceStopsAfterThreeRevolutions) {
+  // The nearly closed pivoted wheel on B1 (340 x 165): its tips slip on the first nosing turn
+  // after turn. The local guard ends it after three revolutions without a quarter tread of
+  // progress (it used to spin about 2e5 deg to the stair-wide cap): the same status and jam.
+  const ClimbResult c = climb_at(pro3_robot(), 340, 165, 3.125);
+  EXPECT_EQ(c.verdict(), "cannot_climb");
+  EXPECT_EQ(c.jam, "no_progress");
+  EXPECT_NE(c.reason.find("spins in place"), std::string::npos) << c.reason;
+  ASSERT_FALSE(c.phases.empty());
+  const double turned = c.phases.back().phi_end_rad;
+  EXPECT_GT(turned, 6 * M_PI);
+  EXPECT_LT(turned, 6 * M_PI + 2 * M_PI * 4);  // the approach and the first step take little
+  // A wheel that climbs is not stopped by it: at 28.125 mm it reaches the landing (drifting,
+  // no_steady_state), fully opened it settles.
+  EXPECT_EQ(climb_at(pro3_robot(), 340, 165, 28.125).status, "ok");
+  EXPECT_EQ(climb_at(pro3_robot(), 340, 165, 50).verdict(), "ok");
+}

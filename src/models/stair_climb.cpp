@@ -44,6 +44,7 @@ constexpr double kSlideStepRad = 0.002;
 constexpr double kDropStepMm = 0.25;
 constexpr double kAngleTolRad = 1e-11;
 constexpr double kDropTolMm = 1e-10;
+constexpr double kSpinInPlaceTurnRad = 6 * kPi;  // three revolutions: see run_from
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -805,6 +806,12 @@ struct Climber {
     auto hub_now = [&](double phi) { return res.hub_at(phi); };
     const int guard_max = (friction ? 400 : 200) * (stop_at.guard_steps >= 0 ? stop_at.guard_steps : st.steps + 2);
     int still = 0;  // contact changes in a row without any motion
+    // Local "no progress": a climbing wheel carries its hub about a tread forward per spoke
+    // pitch, so three revolutions (nine pitches) in which the hub advances less than a quarter
+    // tread are a wheel spinning in place (its tips slipping on a nosing, turn after turn). Its
+    // contact sequence repeats, so it would spin on to the global cap above (about 2e5 deg on
+    // a 150-step stair, 1.1 s of CPU per such climb).
+    double mark_x = ph.hub_start.x, mark_phi = ph.phi_start_rad;
     for (int guard = 0;; ++guard) {
       if (guard > guard_max || (stop_at.guard_steps >= 0 && still > kStillChangesLoop)) {
         stop("no_progress", "no progress: too many contact changes", ph.hub_start, ph.contact.step);
@@ -880,6 +887,15 @@ struct Climber {
       if (ph.phi_end_rad > phi_cap) {
         stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad)) +
                                 " deg without reaching the landing", pe.hub, ph.contact.step);
+        break;
+      }
+      if (pe.hub.x > mark_x + L / 4) {
+        mark_x = pe.hub.x;
+        mark_phi = ph.phi_end_rad;
+      } else if (ph.phi_end_rad - mark_phi > kSpinInPlaceTurnRad) {
+        stop("no_progress", "no progress: the wheel turned " + fmt(rad_to_deg(ph.phi_end_rad - mark_phi)) +
+                                " deg while its hub advanced less than a quarter tread (" + fmt(L / 4) +
+                                " mm): it spins in place", pe.hub, ph.contact.step);
         break;
       }
       res.steps_simulated = std::max(res.steps_simulated, clamped_int(std::floor(pe.hub.x / L)) + 1);
