@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include <pthread.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -219,6 +220,37 @@ TEST(SignalCleanup, TermRemovesTempFilesAndStagedFolders) {
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig << ", status " << status;
     EXPECT_EQ(d.entries(), 0u) << "signal " << sig << " left files behind";
+  }
+}
+
+TEST(SignalCleanup, FilesCommittedTogetherStayTogether) {
+  // commit_together puts both files in place and gives the caller its signal mask back; a
+  // signal raised before it (held pending by the caller) removes both temporaries, one raised
+  // after it none of the files.
+  for (bool before : {true, false}) {
+    TempDir d;
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      io::install_output_cleanup_handlers();
+      io::AtomicFile a((d.path / "t.csv").string()), b((d.path / "t.csv.meta.json").string());
+      a.stream() << "x\n";
+      b.stream() << "{}";
+      a.stream().flush();
+      b.stream().flush();
+      if (before) std::raise(SIGTERM);
+      sigset_t m0, m1;
+      ::pthread_sigmask(SIG_SETMASK, nullptr, &m0);
+      io::commit_together({&a, &b});
+      ::pthread_sigmask(SIG_SETMASK, nullptr, &m1);
+      if (sigismember(&m0, SIGTERM) != sigismember(&m1, SIGTERM)) ::_exit(3);
+      std::raise(SIGTERM);
+      ::_exit(0);  // not reached
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+    EXPECT_EQ(d.entries(), before ? 0u : 2u);
   }
 }
 

@@ -85,7 +85,9 @@ void run_export_swhegpro(const Robot& robot, const ExportMjcfOptions& o) {
   files.back()->stream() << model.xml;
   for (auto& f : files)
     if (!f->stream().flush()) throw InputError(f->path() + ": write failed");
-  for (auto& f : files) f->commit();
+  std::vector<io::AtomicFile*> all;
+  for (auto& f : files) all.push_back(f.get());
+  io::commit_together(all);
   nlohmann::json j = sim::swhegpro_mjcf_summary_json(robot, model.layout);
   j["file"] = o.output;
   j["files"] = written;

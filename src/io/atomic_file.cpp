@@ -9,6 +9,7 @@
 #include <iostream>
 #include <mutex>
 
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -254,6 +255,20 @@ void AtomicFile::commit() {
     throw InputError(path_ + ": cannot rename into place: " + ec.message());
   }
   guard_.release();
+}
+
+void commit_together(const std::vector<AtomicFile*>& files) {
+  sigset_t hold, before;
+  sigemptyset(&hold);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&hold, sig);
+  ::pthread_sigmask(SIG_BLOCK, &hold, &before);
+  try {
+    for (AtomicFile* f : files) f->commit();
+  } catch (...) {
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    throw;
+  }
+  ::pthread_sigmask(SIG_SETMASK, &before, nullptr);  // a held signal is delivered here
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {

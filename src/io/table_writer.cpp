@@ -419,8 +419,7 @@ void write_table_output(const std::string& path, TableFormat format, const Table
   }
   AtomicFile sidecar(path + ".meta.json");
   sidecar.stream() << dump_json(table_meta_json(meta, columns));
-  file.commit();
-  sidecar.commit();
+  commit_together({&file, &sidecar});
 }
 
 }  // namespace wheelleg::io

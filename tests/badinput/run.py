@@ -55,7 +55,7 @@ DEFAULT_TIMEOUT_S = 120  # per case; a hang is what this catches, not slowness
 
 class Case:
     def __init__(self, cid, args, expect="error", names=None, files=None, timeout=DEFAULT_TIMEOUT_S,
-                 kill=None, cpu=None, fifo=None, static_failure=None):
+                 kill=None, cpu=None, fifo=None, static_failure=None, complete=None):
         self.id = cid
         self.args = args            # list of str/bytes (bytes for non-UTF-8 arguments)
         self.expect = expect        # "error" (exit 2), "ok" (exit 0) or "either"
@@ -66,6 +66,7 @@ class Case:
         self.cpu = cpu              # seconds of CPU (user + sys of the child) the answer may take
         self.fifo = fifo            # name of a FIFO to create in the case folder, read to EOF
         self.static_failure = static_failure  # a failure found while generating the cases
+        self.complete = complete    # kill cases: (folder, created) -> True when created is a whole output
 
 
 def flag_pattern(flag):
@@ -754,7 +755,9 @@ def run_case(case, wheelleg, scale):
                 return "signal %d left %s" % (case.kill[0], stray)
             if rc not in (0, -case.kill[0], 128 + case.kill[0]):
                 return "exit %d after signal %d: %s" % (rc, case.kill[0], err_text[:300])
-            if rc != 0 and created:
+            # A signal that arrives once every output is in place finds nothing to undo: the run
+            # is complete though its exit says it was killed. Anything else left is a defect.
+            if rc != 0 and created and not (case.complete and case.complete(work, created)):
                 return "killed run left %s" % created
             return None
         if rc < 0:
@@ -800,11 +803,25 @@ def snapshot(root):
     return found
 
 
+def whole_table(work, created):
+    """True when `created` is exactly the CSV and its sidecar, both whole: the sidecar parses and
+    the CSV has its header, row_count rows and a final newline (a kill after the commit)."""
+    if created != ["big.csv", "big.csv.meta.json"]:
+        return False
+    try:
+        meta = json.load(open(os.path.join(work, "big.csv.meta.json")))
+        data = open(os.path.join(work, "big.csv"), "rb").read()
+    except (OSError, ValueError):
+        return False
+    return data.endswith(b"\n") and data.count(b"\n") == 1 + int(meta["row_count"])
+
+
 def kill_cases():
     cases = []
     big = ["rod-table", "--tread", "10:1009:1", "--riser", "10:999:1", "--no-climb", "-o", "big.csv"]
     for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
-        cases.append(Case("kill rod-table -o mid-write by %s" % signal.Signals(sig).name, big, "either", kill=(sig, 1.0)))
+        cases.append(Case("kill rod-table -o mid-write by %s" % signal.Signals(sig).name, big, "either", kill=(sig, 1.0),
+                          complete=whole_table))
     cases.append(Case("kill run --out mid-study by SIGTERM", ["run", "swhegpro3_wheelbase", "--out", "out"], "either",
                       kill=(signal.SIGTERM, 1.0)))
     cases.append(Case("kill reproduce mid-run by SIGINT", ["reproduce", "--out", "rep"], "either",

@@ -89,6 +89,13 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// Commits several files as one output: SIGINT, SIGTERM and SIGHUP are held (blocked in the
+/// calling thread, which must be the only one running) from the first rename to the last, so a
+/// signal finds either every file still temporary (and removes them all) or every file in place,
+/// never some of them. A commit that throws leaves the files before it in place and the rest
+/// removed, as their own commit() would.
+void commit_together(const std::vector<AtomicFile*>& files);
+
 /// Writes `content` to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& content);
 
