@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "wheelleg/io/robot_io.hpp"
@@ -43,7 +45,9 @@ BENCHMARK(BM_ClimbVerdictOnly300x160)->Unit(benchmark::kMillisecond);
 
 // Issue 21's target: a verdict-only climb (approach, then the periodic orbit of the step-to-step
 // map) with a median of at most 1 ms over the A, B and C grids, each stair at its x* (the
-// rod table's extension). Counters: median_ms, p90_ms, max_ms of one climb's CPU-bound wall time.
+// rod table's extension). Counters: median_ms, p90_ms, max_ms of one climb's CPU-bound wall time,
+// and the medians of the map's evaluations and of the phases simulated. WHEELLEG_BENCH_TRACE=1
+// prints each stair's verdict, time, evaluations, phases, double slides and steps to stderr.
 void BM_ClimbVerdictOnlyABCGridsMedian(benchmark::State& state) {
   const SpanInverse inv(*robot().pro3);
   const ClimbableStroke stroke = climbable_stroke(robot());
@@ -61,16 +65,25 @@ void BM_ClimbVerdictOnlyABCGridsMedian(benchmark::State& state) {
   grid(240, 300, 135, 165);  // A
   grid(300, 450, 135, 165);  // B
   grid(240, 300, 80, 135);   // C
-  std::vector<double> ms;
+  std::vector<double> ms, evals, phases;
   for (auto _ : state) {
-    ms.clear();
+    ms.clear(), evals.clear(), phases.clear();
     for (const Stair& s : stairs) {
       const auto t0 = std::chrono::steady_clock::now();
-      benchmark::DoNotOptimize(climb_at(robot(), s.L, s.H, s.x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).steady);
+      const ClimbResult r = climb_at(robot(), s.L, s.H, s.x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      evals.push_back(r.orbit.evaluations);
+      phases.push_back(static_cast<double>(r.phases.size()));
+      if (std::getenv("WHEELLEG_BENCH_TRACE"))
+        std::fprintf(stderr, "%g %g %g %s %.3f ms evals %d phases %zu slides %d steps %d\n", s.L, s.H, s.x, r.verdict().c_str(),
+                     ms.back(), r.orbit.evaluations, r.phases.size(), r.slide_phases, r.steps_simulated);
     }
   }
   std::sort(ms.begin(), ms.end());
+  std::sort(evals.begin(), evals.end());
+  std::sort(phases.begin(), phases.end());
+  state.counters["median_evaluations"] = evals[evals.size() / 2];
+  state.counters["median_phases"] = phases[phases.size() / 2];
   state.counters["median_ms"] = ms[ms.size() / 2];
   state.counters["p90_ms"] = ms[ms.size() * 9 / 10];
   state.counters["max_ms"] = ms.back();

@@ -41,6 +41,7 @@ namespace {
 // pivot or roll, a double slide, a drop. Roots are then bisected to the tolerances below.
 constexpr double kForceStepRad = 0.02;
 constexpr double kSlideStepRad = 0.002;
+constexpr int kSlideBlock = 5;  // samples of a double slide taken at once where clear (slide_ending)
 constexpr double kDropStepMm = 0.25;
 constexpr double kAngleTolRad = 1e-11;
 constexpr double kDropTolMm = 1e-10;
@@ -86,8 +87,8 @@ int side_at(const Scene& sc, const WheelPose& p, ContactPair q) {
 }
 
 // Every contact pair whose stair part lies within `reach` of the hub, corner pairs sided at
-// pose `sided`.
-std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, const WheelPose& sided) {
+// pose `sided` (nullptr: every side +1, for the caller to side the pairs it keeps).
+std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, const WheelPose* sided) {
   std::vector<ContactPair> out;
   for (int s = 0; s < static_cast<int>(sc.stair.segs.size()); ++s) {
     if (planar::distance(hub, sc.stair.segs[ix(s)].seg) > reach) continue;
@@ -102,7 +103,7 @@ std::vector<ContactPair> pairs_near(const Scene& sc, Vec2 hub, double reach, con
       for (PairKind kind : {PairKind::CornerCircle, PairKind::CornerLine}) {
         if (k >= (kind == PairKind::CornerCircle ? n_arcs : n_links)) continue;
         ContactPair p{kind, k, c, 1};
-        p.side = side_at(sc, sided, p);
+        if (sided) p.side = side_at(sc, *sided, p);
         out.push_back(p);
       }
   }
@@ -454,7 +455,8 @@ struct Climber {
   std::vector<SlideWatch> slide_watches(const PhasePose& p0, const ContactPair& a, const ContactPair& b) const {
     auto start_shift = [](double g) { return (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9; };
     std::vector<SlideWatch> watch;
-    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, wp(p0))) {
+    const WheelPose p0w = wp(p0);
+    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + 1.0, &p0w)) {
       if (p == a || p == b) continue;
       watch.push_back({p, start_shift(scene.watch_gap(wp(p0), p))});
     }
@@ -470,136 +472,233 @@ struct Climber {
     return watch;
   }
 
+  // The slide's own quantities at one sample: solved false where the hub has no solution.
+  struct SlideState {
+    bool solved = false;
+    double sa = 0, sb = 0, force = 0, torque = 0, speed = 0;
+    bool va = true, vb = true;
+    bool admissible = false;  // the force check's, with its needs:
+    double torque_nmm = 0, push_n = 0;
+  };
+
+  // One double slide sampled every kSlideStepRad (see slide_ending): the state between
+  // samples and the steps of the scan.
+  struct SlideScan {
+    const Climber& c;
+    ClimbPhase& ph;
+    const ContactPair a, b;
+    const double limit, sa0, sb0, reach;
+    std::vector<SlideWatch> watch;
+    double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
+    SlideState prev;
+    double dprev = 0;
+    Ending e;
+
+    SlideScan(const Climber& cl, ClimbPhase& p, double stop_d)
+        : c(cl), ph(p), a(cl.current[0]), b(cl.current[1]), limit(std::min(kPi, stop_d)), sa0(p.slip_sign[0]),
+          sb0(p.slip_sign[1]), reach(2.0 * cl.scene.wheel.reach_mm + 1.0) {}
+
+    // The slide's quantities at d (`validity`: also whether each contact is on its features).
+    SlideState eval(double d, PhasePose& p, bool validity = true) const {
+      SlideState s;
+      s.solved = slide_pose(ph, d, p);
+      if (!s.solved) return s;
+      const WheelPose w = wp(p);
+      const auto fa = c.scene.frame(w, a), fb = c.scene.frame(w, b);
+      Vec2 v;
+      if (!double_slide_velocity(p.hub, fa, fb, v)) {
+        s.solved = false;
+        return s;
+      }
+      s.sa = planar::dot(fa.tangent, point_velocity(p.hub, v, fa.point));
+      s.sb = planar::dot(fb.tangent, point_velocity(p.hub, v, fb.point));
+      s.speed = planar::norm(v);
+      const ModeCheck m = check_slide(p.hub, fa, sa0, fb, sb0, c.opt.loads);
+      s.force = m.force_margin_n;
+      s.torque = m.torque_margin_nmm;
+      s.admissible = m.admissible;
+      s.torque_nmm = m.torque_nmm;
+      s.push_n = m.push_n;
+      if (validity) {
+        s.va = c.scene.valid(w, a);
+        s.vb = c.scene.valid(w, b);
+      }
+      return s;
+    }
+    // The phase's force statistics over the samples taken.
+    void record(const SlideState& s) const {
+      if (!s.solved || !s.admissible) return;
+      ph.max_friction_ratio = std::max(ph.max_friction_ratio, 1.0);
+      ph.max_torque_nmm = std::max(ph.max_torque_nmm, s.torque_nmm);
+      ph.max_push_n = std::max(ph.max_push_n, s.push_n);
+    }
+    void schedule(SlideWatch& w, double d) const {
+      const double rate = v_bound + reach;
+      w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
+    }
+    void start() {
+      watch = c.slide_watches(pose_at(ph, 0.0), a, b);
+      PhasePose pp;
+      prev = eval(0.0, pp);
+      record(prev);
+      v_bound = 2 * prev.speed + 50;
+      for (auto& w : watch) {
+        w.gap = c.watched(w, pp);
+        schedule(w, 0.0);
+      }
+    }
+    double bisect(double hi, const std::function<double(double)>& f) const {
+      double lo = dprev;
+      while (hi - lo > kAngleTolRad) {
+        const double m = 0.5 * (lo + hi);
+        (f(m) > 0 ? lo : hi) = m;
+      }
+      return hi;
+    }
+    // Slip distance (trapezoid) from the previous sample to `cur` at d, which becomes the previous.
+    void advance(const SlideState& cur, double d) {
+      ph.slip_mm += 0.5 * (std::fabs(prev.sa) + std::fabs(cur.sa) + std::fabs(prev.sb) + std::fabs(cur.sb)) * (d - dprev);
+      prev = cur;
+      dprev = d;
+    }
+    // Which watched quantity ends the phase first in (dprev, d], from the state `cur` at d
+    // (pose pc): true when one does (into e).
+    bool sample_ends(double d, const SlideState& cur, const PhasePose& pc) {
+      auto at = [&](double m) {
+        PhasePose q;
+        return eval(m, q);
+      };
+      double best = kInf;
+      auto take = [&](Ending::Kind k, double where, int which, Event ev = {}) {
+        if (where < best) best = where, e.kind = k, e.d = where, e.which = which, e.ev = ev;
+      };
+      if (!cur.solved) {
+        take(Ending::Singular, bisect(d, [&](double m) { return at(m).solved ? 1.0 : -1.0; }), -1);
+        return true;
+      }
+      if (cur.sa * sa0 <= 0) take(Ending::SlipReverse, bisect(d, [&](double m) { return at(m).sa * sa0; }), 0);
+      if (cur.sb * sb0 <= 0) take(Ending::SlipReverse, bisect(d, [&](double m) { return at(m).sb * sb0; }), 1);
+      if (!(cur.force >= 0)) take(Ending::Lift, bisect(d, [&](double m) { return at(m).force; }), -1);
+      if (!(cur.torque >= 0)) take(Ending::Torque, bisect(d, [&](double m) { return at(m).torque; }), -1);
+      if (!cur.va) take(Ending::FeatureEnd, bisect(d, [&](double m) { return at(m).va ? 1.0 : -1.0; }), 0);
+      if (!cur.vb) take(Ending::FeatureEnd, bisect(d, [&](double m) { return at(m).vb ? 1.0 : -1.0; }), 1);
+      for (SlideWatch& w : watch) {
+        if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
+        const double g = c.watched(w, pc);
+        if (prev.solved && w.gap > 0 && g <= 0) {
+          const double where = bisect(d, [&](double m) {
+            PhasePose q;
+            slide_pose(ph, m, q);
+            return c.watched(w, q);
+          });
+          const PhasePose pr = pose_at(ph, where);
+          if (c.scene.valid(wp(pr), w.p)) take(Ending::Contact, where, -1, contact_event(w.p, where));
+        }
+        w.gap = g;
+        schedule(w, d);
+      }
+      return best < kInf;
+    }
+    static Event contact_event(const ContactPair& p, double where) {
+      Event ev;
+      ev.d = where;
+      ev.kind = kind_of(p.kind);
+      ev.a = p.wheel;
+      ev.b = p.stair;
+      ev.side = p.side;
+      return ev;
+    }
+    // One sample with everything evaluated: true when the slide ends by d.
+    bool fine_step(double d) {
+      PhasePose pc;
+      const SlideState cur = eval(d, pc);
+      record(cur);
+      if (cur.solved && cur.speed > v_bound) {  // faster than scheduled: every pair now
+        v_bound = 2 * cur.speed + 50;
+        for (auto& w : watch) w.next_d = 0;
+      }
+      if (sample_ends(d, cur, pc)) return true;
+      if (d < limit) advance(cur, d);
+      return false;
+    }
+    // The samples `ds` (after dprev) at once, where none of them ends the slide: the slide's
+    // own quantities and the contacts' features at every sample, as one by one; a distance
+    // watch due in the block only at its last sample when |g| there exceeds its speed bound
+    // times the block (it cannot have changed sign and back in between), else at each sample
+    // it is due, as one by one. False (nothing changed) where a sample would end the slide.
+    bool block(const std::vector<double>& ds) {
+      std::vector<SlideState> st(ds.size());
+      std::vector<PhasePose> pose(ds.size());
+      for (std::size_t i = 0; i < ds.size(); ++i) {
+        st[i] = eval(ds[i], pose[i]);
+        const SlideState& s = st[i];
+        if (!s.solved || s.speed > v_bound || s.sa * sa0 <= 0 || s.sb * sb0 <= 0 || !(s.force >= 0) || !(s.torque >= 0) ||
+            !s.va || !s.vb)
+          return false;
+      }
+      const double d = ds.back(), span = d - dprev, rate = v_bound + reach;
+      if (d >= limit) return false;
+      std::vector<SlideWatch> w_after = watch;
+      for (SlideWatch& w : w_after) {
+        if (w.next_d > d + 1e-12) continue;
+        if (w.corner < 0) {
+          const double g = c.watched(w, pose.back());
+          if (std::fabs(g) > rate * span && (g > 0 || w.gap <= 0)) {
+            w.gap = g;
+            schedule(w, d);
+            continue;
+          }
+        }
+        for (std::size_t i = 0; i < ds.size(); ++i) {
+          if (w.next_d > ds[i] + 1e-12) continue;
+          const double g = c.watched(w, pose[i]);
+          if (w.gap > 0 && g <= 0) return false;
+          w.gap = g;
+          schedule(w, ds[i]);
+        }
+      }
+      watch = std::move(w_after);
+      for (std::size_t i = 0; i < ds.size(); ++i) record(st[i]), advance(st[i], ds[i]);
+      return true;
+    }
+  };
+
   // A double slide: sampled every kSlideStepRad, every function that can end it is watched.
   // The candidate new contacts are many and mostly far: a pair whose gap G > 0 cannot close
   // before its material points have moved G, and they move at most |hub velocity| + reach per
   // radian, so it is evaluated again only at the last sample before that can happen (with the
   // largest hub speed seen so far, doubled, as the bound; a faster hub re-checks every pair).
   // Every sample where a pair could have closed is evaluated, so the events are those of
-  // evaluating every pair at every sample.
+  // evaluating every pair at every sample. The samples are taken kSlideBlock at a time where
+  // the contacts' features and the watches are clear over the block by a margin (SlideScan::
+  // block), else one by one: the same samples, the same sums.
   Ending slide_ending(ClimbPhase& ph, double stop_d = kInf) const {
-    Ending e;
-    const ContactPair a = current[0], b = current[1];
-    const double limit = std::min(kPi, stop_d);
-    const double sa0 = ph.slip_sign[0], sb0 = ph.slip_sign[1];
-    std::vector<SlideWatch> watch = slide_watches(pose_at(ph, 0.0), a, b);
-    const double reach = 2.0 * scene.wheel.reach_mm + 1.0;
-    double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
-    // The slide's own quantities at d: false where the hub has no solution.
-    struct State {
-      bool solved = false;
-      double sa = 0, sb = 0, force = 0, torque = 0, speed = 0;
-      bool va = true, vb = true;
-    };
-    auto eval = [&](double d, bool record, PhasePose& p) {
-      State s;
-      s.solved = slide_pose(ph, d, p);
-      if (!s.solved) return s;
-      Vec2 v;
-      if (!slide_kinematics(p, a, b, v, s.sa, s.sb)) {
-        s.solved = false;
-        return s;
+    SlideScan S(*this, ph, stop_d);
+    S.start();
+    std::vector<double> ds;
+    double d = 0;
+    for (;;) {
+      // The next kSlideBlock samples, as the one-by-one scan steps them.
+      ds.clear();
+      double dn = d;
+      for (int i = 0; i < kSlideBlock; ++i) {
+        dn = std::min(dn + kSlideStepRad, S.limit);
+        ds.push_back(dn);
+        if (dn >= S.limit) break;
       }
-      s.speed = planar::norm(v);
-      const ModeCheck m = slide_check(p, a, sa0, b, sb0);
-      s.force = m.force_margin_n;
-      s.torque = m.torque_margin_nmm;
-      if (record && m.admissible) {
-        ph.max_friction_ratio = std::max(ph.max_friction_ratio, 1.0);
-        ph.max_torque_nmm = std::max(ph.max_torque_nmm, m.torque_nmm);
-        ph.max_push_n = std::max(ph.max_push_n, m.push_n);
+      if (ds.size() == static_cast<std::size_t>(kSlideBlock) && S.block(ds)) {
+        d = ds.back();
+        continue;
       }
-      s.va = scene.valid(wp(p), a);
-      s.vb = scene.valid(wp(p), b);
-      return s;
-    };
-    auto schedule = [&](SlideWatch& w, double d) {
-      const double rate = v_bound + reach;
-      w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
-    };
-    PhasePose pp;
-    State prev = eval(0.0, true, pp);
-    v_bound = 2 * prev.speed + 50;
-    for (auto& w : watch) {
-      w.gap = watched(w, pp);
-      schedule(w, 0.0);
+      for (double di : ds) {
+        if (S.fine_step(di)) return S.e;
+        d = di;
+        if (di >= S.limit) {
+          S.e.d = S.limit;
+          return S.e;
+        }
+      }
     }
-    double dprev = 0;
-    for (double d = kSlideStepRad;; d += kSlideStepRad) {
-      d = std::min(d, limit);
-      PhasePose pc;
-      const State cur = eval(d, true, pc);
-      if (cur.solved && cur.speed > v_bound) {  // faster than scheduled: every pair now
-        v_bound = 2 * cur.speed + 50;
-        for (auto& w : watch) w.next_d = 0;
-      }
-      // Which watched quantity ends the phase first in (dprev, d]?
-      auto bisect = [&](const auto& f) {
-        double lo = dprev, hi = d;
-        while (hi - lo > kAngleTolRad) {
-          const double m = 0.5 * (lo + hi);
-          (f(m) > 0 ? lo : hi) = m;
-        }
-        return hi;
-      };
-      auto at = [&](double m) {
-        PhasePose q;
-        return eval(m, false, q);
-      };
-      double best = kInf;
-      auto take = [&](Ending::Kind k, double where, int which, Event ev = {}) {
-        if (where < best) {
-          best = where;
-          e.kind = k;
-          e.d = where;
-          e.which = which;
-          e.ev = ev;
-        }
-      };
-      if (!cur.solved) {
-        take(Ending::Singular, bisect([&](double m) { return at(m).solved ? 1.0 : -1.0; }), -1);
-      } else {
-        if (cur.sa * sa0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sa * sa0; }), 0);
-        if (cur.sb * sb0 <= 0) take(Ending::SlipReverse, bisect([&](double m) { return at(m).sb * sb0; }), 1);
-        if (!(cur.force >= 0)) take(Ending::Lift, bisect([&](double m) { return at(m).force; }), -1);
-        if (!(cur.torque >= 0)) take(Ending::Torque, bisect([&](double m) { return at(m).torque; }), -1);
-        if (!cur.va) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).va ? 1.0 : -1.0; }), 0);
-        if (!cur.vb) take(Ending::FeatureEnd, bisect([&](double m) { return at(m).vb ? 1.0 : -1.0; }), 1);
-        for (std::size_t j = 0; j < watch.size(); ++j) {
-          SlideWatch& w = watch[j];
-          if (w.next_d > d + 1e-12 && d < limit) continue;  // cannot have closed by d
-          const double g = watched(w, pc);
-          if (prev.solved && w.gap > 0 && g <= 0) {
-            const double where = bisect([&](double m) {
-              PhasePose q;
-              slide_pose(ph, m, q);
-              return watched(w, q);
-            });
-            const PhasePose pr = pose_at(ph, where);
-            if (scene.valid(wp(pr), w.p)) {
-              Event ev;
-              ev.d = where;
-              ev.kind = kind_of(w.p.kind);
-              ev.a = w.p.wheel;
-              ev.b = w.p.stair;
-              ev.side = w.p.side;
-              take(Ending::Contact, where, -1, ev);
-            }
-          }
-          w.gap = g;
-          schedule(w, d);
-        }
-      }
-      if (best < kInf) return e;
-      if (d >= limit) break;
-      // Slip distance (trapezoid) over the step.
-      ph.slip_mm += 0.5 * (std::fabs(prev.sa) + std::fabs(cur.sa) + std::fabs(prev.sb) + std::fabs(cur.sb)) *
-                    (d - dprev);
-      prev = cur;
-      dprev = d;
-    }
-    e.d = limit;
-    return e;
   }
 
   // A drop straight down along a riser face: the first other pair to touch.
@@ -613,7 +712,8 @@ struct Climber {
       double shift;
     };
     std::vector<Watch> watch;
-    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + st.riser_mm + 1.0, wp(p0))) {
+    const WheelPose p0w = wp(p0);
+    for (const ContactPair& p : pairs_near(scene, p0.hub, 2.0 * scene.wheel.r_max + st.riser_mm + 1.0, &p0w)) {
       if (p == q) continue;
       const double g = scene.watch_gap(wp(p0), p);
       watch.push_back({p, (g <= 1e-9 && g >= -1e-6) ? 2e-9 - g : 1e-9});
@@ -636,10 +736,15 @@ struct Climber {
 
   // Every pair touching the wheel at pose `pe` (|gap| <= 1e-6 mm, on both features). Corner
   // pairs take their side from `before`, a pose just before the event.
+  // (Neither |gap| nor validity depends on the side: only the pairs kept are sided.)
   std::vector<ContactPair> touching(const PhasePose& pe, const PhasePose& before) const {
     std::vector<ContactPair> out;
-    for (const ContactPair& p : pairs_near(scene, pe.hub, 2.0 * scene.wheel.r_max + 1.0, wp(before)))
-      if (std::fabs(scene.gap(wp(pe), p)) <= 1e-6 && scene.valid(wp(pe), p)) out.push_back(p);
+    const WheelPose we = wp(pe), wb = wp(before);
+    for (ContactPair p : pairs_near(scene, pe.hub, 2.0 * scene.wheel.r_max + 1.0, nullptr))
+      if (std::fabs(scene.gap(we, p)) <= 1e-6 && scene.valid(we, p)) {
+        if (p.kind == PairKind::CornerCircle || p.kind == PairKind::CornerLine) p.side = side_at(scene, wb, p);
+        out.push_back(p);
+      }
     return out;
   }
 

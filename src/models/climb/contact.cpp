@@ -55,6 +55,7 @@ WheelFeatures wheel_features(const Pro3Wheel& w) {
   }
   b.r_max = w.max_radius_mm;
   b.reach_mm = b.r_max;
+  for (const auto& a : b.arcs) b.arc_start.push_back(a.start_point()), b.arc_end.push_back(a.end_point());
   for (const auto& a : b.arcs) b.reach_mm = std::max(b.reach_mm, planar::norm(a.centre));
   b.spoke_count = static_cast<int>(w.spokes.size());
   return b;
@@ -94,8 +95,8 @@ double Scene::watch_gap(const WheelPose& p, const ContactPair& c) const {
   const auto& arc = wheel.arcs[ix(c.wheel)];
   const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);  // towards the line, body frame
   if (arc.contains_angle(std::atan2(dir.y, dir.x))) return gap(p, c);
-  return std::min(planar::dot(q.n, to_world(p, arc.start_point()) - q.seg.a),
-                  planar::dot(q.n, to_world(p, arc.end_point()) - q.seg.a));
+  return std::min(planar::dot(q.n, to_world(p, wheel.arc_start[ix(c.wheel)]) - q.seg.a),
+                  planar::dot(q.n, to_world(p, wheel.arc_end[ix(c.wheel)]) - q.seg.a));
 }
 
 bool Scene::valid(const WheelPose& p, const ContactPair& c) const {

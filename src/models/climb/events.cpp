@@ -429,6 +429,7 @@ struct EventSearch::Window {
   PhasePose pw;
   const std::vector<double>& v_vertex;
   const std::vector<double>& v_arc;
+  double cos_start = 1, sin_start = 0;  // of ph.theta_start_rad, computed once per phase
 };
 
 void EventSearch::keep_earliest(Event& best, const Event& e) {
@@ -506,7 +507,7 @@ double EventSearch::lipschitz(const ClimbPhase& ph, const Window& w, EvKind kind
 // A + B d + C cos d + D sin d (first_root_trig).
 double EventSearch::rolling_trig_root(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b) const {
   auto roll_trig = [&](Vec2 q_body, const StairSeg& q, double offset) {
-    const Vec2 q0 = planar::rotate(q_body - ph.arc_centre_body, ph.theta_start_rad);
+    const Vec2 q0 = planar::rotate_cs(q_body - ph.arc_centre_body, w.cos_start, w.sin_start);
     return Trig{planar::dot(q.n, ph.roll_centre_start - q.seg.a) - offset,
                 ph.roll_radius_mm * planar::dot(q.n, ph.roll_dir), planar::dot(q.n, q0), planar::cross(q.n, q0)};
   };
@@ -535,7 +536,7 @@ double EventSearch::rolling_poly_root(const ClimbPhase& ph, const Window& w, EvK
     const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
     // |K - c_k(d)|^2 with c_k(d) = c0 + r d u + R(-d) q0 (q0: the arc's centre from the
     // rolling centre, world, at d = 0); f <= 0  <=>  side (|K - c_k|^2 - (r_k - side shift)^2) <= 0.
-    const Vec2 q0 = planar::rotate(arc.centre - ph.arc_centre_body, ph.theta_start_rad);
+    const Vec2 q0 = planar::rotate_cs(arc.centre - ph.arc_centre_body, w.cos_start, w.sin_start);
     const double re = arc.radius_mm - side * shift;
     h = {side * (planar::dot(U, U) + planar::dot(q0, q0) - re * re), side * (-2 * r * planar::dot(U, u)), side * r * r,
          side * (-2 * planar::dot(U, q0)), side * (2 * r * planar::dot(u, q0)), side * (-2 * planar::cross(U, q0)),
@@ -548,7 +549,7 @@ double EventSearch::rolling_poly_root(const ClimbPhase& ph, const Window& w, EvK
   const double ga = side * gap_corner_link(pw0, b, a);
   const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
   // |e| (gap + shift): cross(e, c_b - a) + cross(R(-d) e0, U - r d u), e0 = R(theta0) e.
-  const Vec2 e0 = planar::rotate(e, ph.theta_start_rad);
+  const Vec2 e0 = planar::rotate_cs(e, w.cos_start, w.sin_start);
   h = {side * planar::cross(e, ph.arc_centre_body - link.a) + shift * el, 0, 0, side * planar::cross(e0, U),
        side * (-r * planar::cross(e0, u)), side * planar::dot(e0, U), side * (-r * planar::dot(e0, u))};
   return first_root_poly(h, [&](double x) { return corner_link_valid(pose_at(ph, x), b, a); }, w.w0, w.w1);
@@ -659,9 +660,10 @@ Event EventSearch::next_event(const ClimbPhase& ph, double d_limit) const {
     for (const auto& arc : body.arcs) v_arc.push_back((planar::norm(arc.centre - cr) + rr) * (1 + 1e-9) + 1e-9);
   }
   const double V = 3.0 * body.reach_mm + 2.0;
+  const double c0 = std::cos(ph.theta_start_rad), s0 = std::sin(ph.theta_start_rad);
   for (double w0 = 0; w0 < limit; w0 += kWindowRad) {
     const double w1 = std::min(limit, w0 + kWindowRad);
-    window_events(ph, Window{w0, w1, V, pose_at(ph, w0), v_vertex, v_arc}, best);
+    window_events(ph, Window{w0, w1, V, pose_at(ph, w0), v_vertex, v_arc, c0, s0}, best);
     if (best.d <= w1) break;
   }
   return best;

@@ -79,6 +79,9 @@ struct WheelFeatures {
   std::vector<WheelVertex> vertices;
   std::vector<planar::Arc> arcs;
   std::vector<FeatureOwner> arc_owner;   ///< one per arc
+  /// Start and end point of each arc (planar::Arc::start_point / end_point, computed once:
+  /// the distance watches of a double slide read them at every sample).
+  std::vector<planar::Vec2> arc_start, arc_end;
   std::vector<planar::Segment> links;
   std::vector<double> link_len;          ///< |b - a| of each link
   std::vector<FeatureOwner> link_owner;  ///< one per link
