@@ -44,7 +44,7 @@ void run_plan(const PlanOptions& o) {
   ExtensionClimbMemo memo;  // the clearance and pitch multistarts share their climbs
   for (RodObjective ob : {RodObjective::TAim, RodObjective::Clearance, RodObjective::Pitch}) {
     const ExtensionChoice ch =
-        choose_extension(robot, o.tread_mm, o.riser_mm, ob, model, o.friction, 0, ClimbDetail::Full, &memo);
+        choose_extension(robot, o.tread_mm, o.riser_mm, ob, model, o.friction, 0, ClimbDetail::Full, &memo, 0);
     if (ob == RodObjective::TAim) t_aim_x = ch.extension_mm;
     j["extensions"].push_back(extension_choice_json(ch));
   }

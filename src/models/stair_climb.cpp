@@ -1326,7 +1326,7 @@ RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const st
   ww.link_owner = scene.wheel.link_owner;
   for (const auto& s : samples) {
     while (pi_c + 1 < phases.size() && phases[pi_c + 1].phi_start_rad <= s.phi_rad) ++pi_c;
-    place_features(scene.wheel, s.hub, s.theta_rad, ww);
+    bool placed = false;  // the features in the world at this sample, placed when first needed
     // Risers within reach: riser k (segment 2k - 1) stands at x = (k - 1) L.
     const int k_lo = std::max(1, clamped_int(std::floor((s.hub.x - rmax - 1) / L)) + 1);
     const int k_hi = std::min(st.steps, clamped_int(std::ceil((s.hub.x + rmax + 1) / L)) + 1);
@@ -1335,6 +1335,10 @@ RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const st
       const double xr = q.seg.a.x;
       if (std::fabs(xr - s.hub.x) > rmax + 1) continue;
       const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
+      // No point of the wheel (all within rmax of the hub) reaches the band closer than the
+      // best gap so far: nothing on this riser can be taken.
+      if (xr - (s.hub.x + rmax) >= c.best_mm + 1e-6 || s.hub.y + rmax < y0 - 1e-6 || s.hub.y - rmax > y1 + 1e-6) continue;
+      if (!placed) place_features(scene.wheel, s.hub, s.theta_rad, ww), placed = true;
       // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
       auto resting = [&](const FeatureOwner& owner) {
         for (std::size_t pj = pi_c; pj <= pi_c + 1 && pj < phases.size(); ++pj)

@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include <nlopt.hpp>
 
 #include "wheelleg/errors.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
+#include "wheelleg/parallel.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/units.hpp"
@@ -108,10 +110,14 @@ struct Objective {
   ContactModel model;
   std::optional<double> mu;
   ExtensionClimbMemo* memo;
+  std::mutex* memo_mutex;  // guards `memo` where starts run in parallel (nullptr: one thread)
   int evaluations = 0;
   ExtensionClimbMemo::Values climb_values(double x) const {
-    if (memo)
+    if (memo) {
+      std::unique_lock<std::mutex> lock;
+      if (memo_mutex) lock = std::unique_lock<std::mutex>(*memo_mutex);
       if (const auto it = memo->by_extension_mm.find(x); it != memo->by_extension_mm.end()) return it->second;
+    }
     const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::Steady);
     ExtensionClimbMemo::Values v;
     v.ok = c.verdict() == "ok";
@@ -122,7 +128,11 @@ struct Objective {
       v.pitch_available = p.available;
       v.pitch_rmse_deg = p.pitch_rmse_deg;
     }
-    if (memo) memo->by_extension_mm.emplace(x, v);
+    if (memo) {
+      std::unique_lock<std::mutex> lock;
+      if (memo_mutex) lock = std::unique_lock<std::mutex>(*memo_mutex);
+      memo->by_extension_mm.emplace(x, v);  // a value computed twice at once is the same value
+    }
     return v;
   }
   // Minimised: -clearance or pitch RMSE; a stair that does not climb scores kPenalty.
@@ -147,13 +157,38 @@ void bind_memo(ExtensionClimbMemo& m, const Robot& robot, double tread, double r
 double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
   return static_cast<Objective*>(data)->value(x[0]);
 }
+
+struct PlanStart {
+  double f = 0, x = 0;
+  int code = 0, evaluations = 0;
+};
+// One start of the multistart: BOBYQA from x0 over [lo, hi] (its own copy of the objective).
+PlanStart run_plan_start(Objective obj, double x0, double lo, double hi, double width) {
+  nlopt::opt opt(nlopt::LN_BOBYQA, 1);
+  opt.set_lower_bounds(std::vector<double>{lo});
+  opt.set_upper_bounds(std::vector<double>{hi});
+  opt.set_min_objective(nlopt_objective, &obj);
+  opt.set_xtol_abs(1e-3);
+  opt.set_maxeval(40);
+  opt.set_initial_step(std::vector<double>{0.5 * width / kPlanStarts});
+  std::vector<double> x{x0};
+  double f = 0;
+  int code = 0;
+  try {
+    code = static_cast<int>(opt.optimize(x, f));
+  } catch (const nlopt::roundoff_limited&) {
+    code = -4;
+    f = obj.value(x[0]);
+  }
+  return {f, x[0], code, obj.evaluations};
+}
 }  // namespace
 
 // Section "Wheel Module Control": x with T(x) = T_Aim is the paper's optimal length; the
 // clearance and pitch objectives go beyond the paper (docs/paper-notes.md §15).
 ExtensionChoice choose_extension(const Robot& robot, double tread, double riser, RodObjective objective,
                                  ContactModel model, std::optional<double> mu, double wheelbase_mm, ClimbDetail detail,
-                                 ExtensionClimbMemo* memo) {
+                                 ExtensionClimbMemo* memo, unsigned threads) {
   if (!(tread > 0) || !(riser > 0) || !std::isfinite(tread) || !std::isfinite(riser))
     throw std::invalid_argument("choose_extension: stair sizes must be finite and positive");
   const double W = wheelbase_mm > 0 ? wheelbase_mm : robot.specs.hip_to_hip_mm;
@@ -169,35 +204,26 @@ ExtensionChoice choose_extension(const Robot& robot, double tread, double riser,
     ch.solver = {r.solver.algorithm, r.solver.iterations, r.solver.termination, r.solver.converged};
   } else {
     if (memo) bind_memo(*memo, robot, tread, riser, W, model, mu);
-    Objective obj{&robot, tread, riser, W, objective, model, mu, memo};
     const double lo = stroke.lo_mm, hi = stroke.hi_mm, width = hi - lo;
+    // Each start is its own BOBYQA run (the memo only saves climbs): the starts run on
+    // `threads` and are compared in seed order, so the choice does not depend on the threads.
+    std::mutex memo_mutex;
+    const Objective obj{&robot, tread, riser, W, objective, model, mu, memo, threads == 1 ? nullptr : &memo_mutex};
+    const std::vector<PlanStart> starts = parallel_map<PlanStart>(
+        kPlanStarts,
+        [&](std::size_t i) { return run_plan_start(obj, lo + width * (static_cast<double>(i) + 0.5) / kPlanStarts, lo, hi, width); },
+        threads);
     double best_f = std::numeric_limits<double>::infinity(), best_x = hi;
-    int best_code = 0;
-    for (int i = 0; i < kPlanStarts; ++i) {
-      const double x0 = lo + width * (static_cast<double>(i) + 0.5) / kPlanStarts;
-      nlopt::opt opt(nlopt::LN_BOBYQA, 1);
-      opt.set_lower_bounds(std::vector<double>{lo});
-      opt.set_upper_bounds(std::vector<double>{hi});
-      opt.set_min_objective(nlopt_objective, &obj);
-      opt.set_xtol_abs(1e-3);
-      opt.set_maxeval(40);
-      opt.set_initial_step(std::vector<double>{0.5 * width / kPlanStarts});
-      std::vector<double> x{x0};
-      double f = 0;
-      int code = 0;
-      try {
-        code = static_cast<int>(opt.optimize(x, f));
-      } catch (const nlopt::roundoff_limited&) {
-        code = -4;
-        f = obj.value(x[0]);
-      }
-      if (f < best_f - 1e-12) best_f = f, best_x = x[0], best_code = code;
+    int best_code = 0, evaluations = 0;
+    for (const PlanStart& st : starts) {
+      evaluations += st.evaluations;
+      if (st.f < best_f - 1e-12) best_f = st.f, best_x = st.x, best_code = st.code;
     }
     ch.solver.algorithm = "NLopt LN_BOBYQA multistart from " + std::to_string(kPlanStarts) +
                           " evenly spaced seeds over the climbable stroke [" + std::to_string(lo) + ", " +
                           std::to_string(hi) + "] mm; an extension that does not climb scores " +
                           std::to_string(static_cast<int>(kPenalty));
-    ch.solver.evaluations = obj.evaluations;
+    ch.solver.evaluations = evaluations;
     ch.solver.status = nlopt_result_name(best_code);
     ch.solver.converged = best_code >= 1 && best_code <= 4;
     ch.extension_mm = best_x;

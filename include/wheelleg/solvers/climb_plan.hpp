@@ -114,10 +114,12 @@ struct ExtensionClimbMemo {
 /// Chooses the extension for `objective` and climbs there. `wheelbase_mm` <= 0 uses the
 /// robot's hip_to_hip_mm.
 /// The clearance and pitch objectives climb at ClimbDetail::Steady (through `memo` when given);
-/// the climb reported at the chosen extension at `detail`.
+/// the climb reported at the chosen extension at `detail`. The multistart's starts run on
+/// `threads` (1: one at a time; 0: up to two, parallel.hpp); the choice, the solver's
+/// report and every value are the same at any thread count.
 ExtensionChoice choose_extension(const Robot& robot, double tread_mm, double riser_mm, RodObjective objective,
                                  ContactModel model = ContactModel::Friction, std::optional<double> mu = std::nullopt,
                                  double wheelbase_mm = 0, ClimbDetail detail = ClimbDetail::Full,
-                                 ExtensionClimbMemo* memo = nullptr);
+                                 ExtensionClimbMemo* memo = nullptr, unsigned threads = 1);
 
 }  // namespace wheelleg
