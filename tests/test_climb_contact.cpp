@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <Eigen/Dense>
 
@@ -18,6 +19,7 @@
 #include "wheelleg/models/stair_climb.hpp"
 #include "wheelleg/solvers/climb_plan.hpp"
 #include "wheelleg/solvers/climb_table.hpp"
+#include "wheelleg/solvers/pro3_setup.hpp"
 #include "wheelleg/solvers/rod_length.hpp"
 #include "wheelleg/studies/pro3_climb_studies.hpp"
 #include "wheelleg/units.hpp"
@@ -623,4 +625,39 @@ TEST(ClimbBounds, AWheelSpinningInPlaceStopsAfterThreeRevolutions) {
   // no_steady_state), fully opened it settles.
   EXPECT_EQ(climb_at(pro3_robot(), 340, 165, 28.125).status, "ok");
   EXPECT_EQ(climb_at(pro3_robot(), 340, 165, 50).verdict(), "ok");
+}
+
+// WheelFeatures::arc_covers (cross products, atan2 only near an end) against the offset test it
+// replaces, contains_angle(atan2(d)), on every arc of the pivoted wheel at three extensions plus
+// a full circle and a half circle: random directions, directions within 1e-6 rad of each end and
+// of each end's opposite, at both tolerances the climb uses, and the zero vector.
+TEST(ClimbContact, ArcCoversEqualsTheOffsetTestOfTheAngle) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-4 * kPi, 4 * kPi), near(-1e-6, 1e-6), len(1e-3, 500);
+  int checked = 0;
+  for (double x : {0.0, 25.0, 50.0}) {
+    climb::WheelFeatures f = climb::wheel_features(pro3_wheel_for(test_support::pro3_robot(), x));
+    for (const planar::Arc extra : {planar::Arc{{0, 0}, 50, 1.0, 2 * kPi}, planar::Arc{{3, -2}, 80, -2.5, kPi}}) {
+      f.arcs.push_back(extra);
+      f.arc_start_dir.push_back(planar::unit(extra.start_rad));
+      f.arc_end_dir.push_back(planar::unit(extra.start_rad + extra.sweep_rad));
+    }
+    for (int k = 0; k < static_cast<int>(f.arcs.size()); ++k) {
+      const planar::Arc& a = f.arcs[static_cast<std::size_t>(k)];
+      std::vector<double> probes;
+      for (int i = 0; i < 400; ++i) probes.push_back(angle(rng));
+      for (double end : {a.start_rad, a.start_rad + a.sweep_rad})
+        for (double base : {end, end + kPi})
+          for (int i = 0; i < 50; ++i) probes.push_back(base + near(rng));
+      for (double th : probes)
+        for (double tol : {0.0, 1e-9}) {
+          const planar::Vec2 d = len(rng) * planar::unit(th);
+          ASSERT_EQ(f.arc_covers(k, d, tol), a.contains_angle(std::atan2(d.y, d.x), tol))
+              << "arc " << k << " at x = " << x << ", angle " << th << ", tol " << tol;
+          ++checked;
+        }
+      for (double tol : {0.0, 1e-9}) EXPECT_EQ(f.arc_covers(k, {0, 0}, tol), a.contains_angle(std::atan2(0.0, 0.0), tol));
+    }
+  }
+  EXPECT_GT(checked, 10000);
 }

@@ -736,11 +736,13 @@ struct Climber {
 
   // Every pair touching the wheel at pose `pe` (|gap| <= 1e-6 mm, on both features). Corner
   // pairs take their side from `before`, a pose just before the event.
-  // (Neither |gap| nor validity depends on the side: only the pairs kept are sided.)
+  // (Neither |gap| nor validity depends on the side: only the pairs kept are sided. A pair
+  // touching on both features touches at a wheel point, within r_max of the hub: stair parts
+  // farther than r_max + 1 mm are left out.)
   std::vector<ContactPair> touching(const PhasePose& pe, const PhasePose& before) const {
     std::vector<ContactPair> out;
     const WheelPose we = wp(pe), wb = wp(before);
-    for (ContactPair p : pairs_near(scene, pe.hub, 2.0 * scene.wheel.r_max + 1.0, nullptr))
+    for (ContactPair p : pairs_near(scene, pe.hub, scene.wheel.r_max + 1.0, nullptr))
       if (std::fabs(scene.gap(we, p)) <= 1e-6 && scene.valid(we, p)) {
         if (p.kind == PairKind::CornerCircle || p.kind == PairKind::CornerLine) p.side = side_at(scene, wb, p);
         out.push_back(p);

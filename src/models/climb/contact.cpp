@@ -55,13 +55,34 @@ WheelFeatures wheel_features(const Pro3Wheel& w) {
   }
   b.r_max = w.max_radius_mm;
   b.reach_mm = b.r_max;
-  for (const auto& a : b.arcs) b.arc_start.push_back(a.start_point()), b.arc_end.push_back(a.end_point());
+  for (const auto& a : b.arcs) {
+    b.arc_start.push_back(a.start_point()), b.arc_end.push_back(a.end_point());
+    b.arc_start_dir.push_back(planar::unit(a.start_rad)), b.arc_end_dir.push_back(planar::unit(a.start_rad + a.sweep_rad));
+  }
   for (const auto& a : b.arcs) b.reach_mm = std::max(b.reach_mm, planar::norm(a.centre));
   b.spoke_count = static_cast<int>(w.spokes.size());
   return b;
 }
 
 bool WheelFeatures::closed_arc(int k) const { return arcs[ix(k)].sweep_rad >= 2 * kPi - 1e-12; }
+
+// With cs = sin(angle from the start to d) and ce = sin(angle from d to the end), both times
+// |d|: an arc of sweep <= pi is {cs >= 0} and {ce >= 0}, a longer one {cs >= 0} or {ce >= 0}.
+// Clear of both by |d| sin(1e-7) (the margin >> tol_rad and round-off), the answer is that of
+// the offset test; else the offset test itself.
+bool WheelFeatures::arc_covers(int k, planar::Vec2 d, double tol_rad) const {
+  const planar::Arc& a = arcs[ix(k)];
+  const double m = 1e-7 * planar::norm(d);
+  const double cs = planar::cross(arc_start_dir[ix(k)], d), ce = planar::cross(d, arc_end_dir[ix(k)]);
+  if (a.sweep_rad <= kPi) {
+    if (cs > m && ce > m) return true;
+    if (cs < -m || ce < -m) return false;
+  } else {
+    if (cs > m || ce > m) return true;
+    if (cs < -m && ce < -m) return false;
+  }
+  return a.contains_angle(std::atan2(d.y, d.x), tol_rad);
+}
 
 
 double Scene::gap(const WheelPose& p, const ContactPair& c) const {
@@ -92,9 +113,8 @@ double Scene::gap(const WheelPose& p, const ContactPair& c) const {
 double Scene::watch_gap(const WheelPose& p, const ContactPair& c) const {
   if (c.kind != PairKind::CircleLine) return gap(p, c);
   const auto& q = stair.segs[ix(c.stair)];
-  const auto& arc = wheel.arcs[ix(c.wheel)];
   const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);  // towards the line, body frame
-  if (arc.contains_angle(std::atan2(dir.y, dir.x))) return gap(p, c);
+  if (wheel.arc_covers(c.wheel, dir)) return gap(p, c);
   return std::min(planar::dot(q.n, to_world(p, wheel.arc_start[ix(c.wheel)]) - q.seg.a),
                   planar::dot(q.n, to_world(p, wheel.arc_end[ix(c.wheel)]) - q.seg.a));
 }
@@ -112,11 +132,11 @@ bool Scene::valid(const WheelPose& p, const ContactPair& c) const {
       const auto& arc = wheel.arcs[ix(c.wheel)];
       if (!in_seg(q, to_world(p, arc.centre) - arc.radius_mm * q.n)) return false;
       const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
-      return arc.contains_angle(std::atan2(dir.y, dir.x), kArcTol_rad);
+      return wheel.arc_covers(c.wheel, dir, kArcTol_rad);
     }
     case PairKind::CornerCircle: {
       const Vec2 d = to_body(p, stair.corners[ix(c.stair)].p) - wheel.arcs[ix(c.wheel)].centre;
-      return wheel.arcs[ix(c.wheel)].contains_angle(std::atan2(d.y, d.x), kArcTol_rad);
+      return wheel.arc_covers(c.wheel, d, kArcTol_rad);
     }
     case PairKind::CornerLine: {
       const Vec2 kb = to_body(p, stair.corners[ix(c.stair)].p);

@@ -103,10 +103,18 @@ double first_root_trig(const Trig& g, const Valid& valid, double w0, double w1) 
   const double ga = g(w0);
   const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
   const Trig F{g.A + shift, g.B, g.C, g.D};
+  const double R = std::hypot(g.C, g.D);
+  // No root where F stays positive over the whole window: |F''| = |C cos d + D sin d| <= R, so
+  // F >= F(w0) + F'(w0) t - R t^2 / 2 (t = d - w0), a concave bound whose least value on the
+  // window is at an end. Clear of zero by 1e-6 mm (far above round-off), the search below would
+  // find no sign change: the same answer without it.
+  {
+    const double W = w1 - w0, f0 = ga + shift, df0 = g.B - g.C * std::sin(w0) + g.D * std::cos(w0);
+    if (std::min(f0, f0 + df0 * W - 0.5 * R * W * W) > 1e-6) return kInf;
+  }
   // Critical points inside (w0, w1), in order.
   double cuts[8];
   int nc = 0;
-  const double R = std::hypot(g.C, g.D);
   if (R > 0 && std::fabs(g.B) < R) {
     const double phi = std::atan2(g.C, g.D), a = std::acos(-g.B / R);
     for (const double base : {-phi + a, -phi - a}) {
@@ -268,7 +276,7 @@ bool EventSearch::arc_seg_valid(const PhasePose& p, int k, int s) const {
   const Vec2 c = to_world(p, arc.centre);
   if (!in_seg(q, c - arc.radius_mm * q.n)) return false;
   const Vec2 dir = planar::rotate_cs(-1.0 * q.n, p.cos_theta, -p.sin_theta);
-  return arc.contains_angle(std::atan2(dir.y, dir.x), 1e-9);
+  return body.arc_covers(k, dir, 1e-9);
 }
 double EventSearch::gap_corner_arc(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
@@ -278,8 +286,7 @@ double EventSearch::gap_corner_arc(const PhasePose& p, int c, int k) const {
 bool EventSearch::corner_arc_valid(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);
   const auto& arc = body.arcs[static_cast<std::size_t>(k)];
-  const Vec2 d = kb - arc.centre;
-  return arc.contains_angle(std::atan2(d.y, d.x), 1e-9);
+  return body.arc_covers(k, kb - arc.centre, 1e-9);
 }
 double EventSearch::gap_corner_link(const PhasePose& p, int c, int k) const {
   const Vec2 kb = to_body(p, geom.corners[static_cast<std::size_t>(c)].p);

@@ -82,6 +82,8 @@ struct WheelFeatures {
   /// Start and end point of each arc (planar::Arc::start_point / end_point, computed once:
   /// the distance watches of a double slide read them at every sample).
   std::vector<planar::Vec2> arc_start, arc_end;
+  /// Unit directions from each arc's centre to its start and its end (computed once).
+  std::vector<planar::Vec2> arc_start_dir, arc_end_dir;
   std::vector<planar::Segment> links;
   std::vector<double> link_len;          ///< |b - a| of each link
   std::vector<FeatureOwner> link_owner;  ///< one per link
@@ -90,6 +92,11 @@ struct WheelFeatures {
   int spoke_count = 3;
   /// True when arc k is a whole circle (no ends: it cannot roll off its end).
   bool closed_arc(int k) const;
+  /// Whether direction `d` (body frame, any length) from arc k's centre lies on the arc:
+  /// planar::Arc::contains_angle(atan2(d.y, d.x), tol_rad), which it equals for tol_rad <=
+  /// 1e-8. Decided by cross products with the arc's end directions where d is more than 1e-7
+  /// rad from an end (and from an end's opposite); atan2 decides only the rest.
+  bool arc_covers(int k, planar::Vec2 d, double tol_rad = 0) const;
 };
 WheelFeatures wheel_features(const Pro3Wheel& wheel);
 
