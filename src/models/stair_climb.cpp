@@ -422,7 +422,7 @@ struct Climber {
     p.theta_rad = ph.theta_start_rad - d;
     p.cos_theta = std::cos(p.theta_rad);
     p.sin_theta = std::sin(p.theta_rad);
-    const bool solved = solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, p.hub);
+    const bool solved = solve_slide_hub(ph.constraints, p.cos_theta, p.sin_theta, ph.branch, p.hub);
     if (!solved) p.hub = ph.hub_start;
     p.ic = p.hub;
     return solved;

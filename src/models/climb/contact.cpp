@@ -72,14 +72,17 @@ bool WheelFeatures::closed_arc(int k) const { return arcs[ix(k)].sweep_rad >= 2 
 // the offset test; else the offset test itself.
 bool WheelFeatures::arc_covers(int k, planar::Vec2 d, double tol_rad) const {
   const planar::Arc& a = arcs[ix(k)];
-  const double m = 1e-7 * planar::norm(d);
+  // |x| > m = 1e-7 |d| as x^2 > 1e-14 |d|^2 (no square root).
+  const double m2 = 1e-14 * planar::dot(d, d);
   const double cs = planar::cross(arc_start_dir[ix(k)], d), ce = planar::cross(d, arc_end_dir[ix(k)]);
+  const bool cs_in = cs > 0 && cs * cs > m2, cs_out = cs < 0 && cs * cs > m2;
+  const bool ce_in = ce > 0 && ce * ce > m2, ce_out = ce < 0 && ce * ce > m2;
   if (a.sweep_rad <= kPi) {
-    if (cs > m && ce > m) return true;
-    if (cs < -m || ce < -m) return false;
+    if (cs_in && ce_in) return true;
+    if (cs_out || ce_out) return false;
   } else {
-    if (cs > m || ce > m) return true;
-    if (cs < -m && ce < -m) return false;
+    if (cs_in || ce_in) return true;
+    if (cs_out && ce_out) return false;
   }
   return a.contains_angle(std::atan2(d.y, d.x), tol_rad);
 }

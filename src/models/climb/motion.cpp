@@ -65,27 +65,29 @@ struct Form {
   Vec2 m;
   double r = 0;
 };
-Form form_at(const SlideConstraint& c, double theta) {
+// The constraint at the wheel angle whose cosine and sine are cs, sn.
+Form form_at(const SlideConstraint& c, double cs, double sn) {
   Form f;
   switch (c.kind) {
     case SlideConstraint::Kind::Line:
       f.a = c.n;
-      f.rhs = c.offset - planar::dot(c.n, planar::rotate(c.b, theta));
+      f.rhs = c.offset - planar::dot(c.n, planar::rotate_cs(c.b, cs, sn));
       break;
     case SlideConstraint::Kind::Circle:
       f.circle = true;
-      f.m = c.K - planar::rotate(c.b, theta);
+      f.m = c.K - planar::rotate_cs(c.b, cs, sn);
       f.r = c.radius;
       break;
     case SlideConstraint::Kind::Link: {
-      const Vec2 e = planar::rotate(c.e, theta);
+      const Vec2 e = planar::rotate_cs(c.e, cs, sn);
       f.a = planar::perp(e);
-      f.rhs = planar::dot(f.a, c.K - planar::rotate(c.b, theta));
+      f.rhs = planar::dot(f.a, c.K - planar::rotate_cs(c.b, cs, sn));
       break;
     }
   }
   return f;
 }
+Form form_at(const SlideConstraint& c, double theta) { return form_at(c, std::cos(theta), std::sin(theta)); }
 
 // Both intersections of a line and a circle, or two circles; false when none.
 bool intersections(const Form& p, const Form& q, Vec2& x0, Vec2& x1, Vec2& axis_from, Vec2& axis_dir) {
@@ -117,7 +119,11 @@ bool intersections(const Form& p, const Form& q, Vec2& x0, Vec2& x1, Vec2& axis_
 }  // namespace
 
 bool solve_slide_hub(const std::array<SlideConstraint, 2>& c, double theta, int branch, Vec2& hub) {
-  const Form p = form_at(c[0], theta), q = form_at(c[1], theta);
+  return solve_slide_hub(c, std::cos(theta), std::sin(theta), branch, hub);
+}
+
+bool solve_slide_hub(const std::array<SlideConstraint, 2>& c, double cos_theta, double sin_theta, int branch, Vec2& hub) {
+  const Form p = form_at(c[0], cos_theta, sin_theta), q = form_at(c[1], cos_theta, sin_theta);
   if (!p.circle && !q.circle) {
     const double det = planar::cross(p.a, q.a);
     if (std::fabs(det) < 1e-12) return false;
@@ -155,7 +161,7 @@ PhasePose pose_at(const ClimbPhase& ph, double d) {
       break;
     }
     case MotionKind::DoubleSlide:
-      if (!solve_slide_hub(ph.constraints, p.theta_rad, ph.branch, p.hub)) p.hub = ph.hub_start;
+      if (!solve_slide_hub(ph.constraints, p.cos_theta, p.sin_theta, ph.branch, p.hub)) p.hub = ph.hub_start;
       p.ic = p.hub;
       break;
     case MotionKind::Drop:

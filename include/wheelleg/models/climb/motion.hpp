@@ -55,6 +55,9 @@ SlideConstraint slide_constraint(const climb::Scene& scene, const climb::Contact
 /// the two intersections where a Circle is involved; branch_of() gives it for a known hub.
 /// False when the constraints have no common solution there (the wheel cannot keep both).
 bool solve_slide_hub(const std::array<SlideConstraint, 2>& c, double theta_rad, int branch, planar::Vec2& hub);
+/// The same with the cosine and sine of theta_rad already known (they must be those of it).
+bool solve_slide_hub(const std::array<SlideConstraint, 2>& c, double cos_theta, double sin_theta, int branch,
+                     planar::Vec2& hub);
 int branch_of(const std::array<SlideConstraint, 2>& c, double theta_rad, planar::Vec2 hub);
 
 /// One motion phase between two contact events: the wheel angle advances (clockwise) from
