@@ -487,7 +487,13 @@ struct Climber {
     const Climber& c;
     ClimbPhase& ph;
     const ContactPair a, b;
-    const double limit, sa0, sb0, reach;
+    // How fast a watched gap can close per radian beyond the hub's speed: a body point b moves
+    // at most |b| <= reach_mm faster than the hub, which bounds the gaps of vertices, arcs and
+    // arc centres; a corner's distance to a link's line also turns with the line, about the
+    // corner's distance from the hub (the corners are gathered within 2 r_max + 1 mm): the
+    // bound the scan had for every pair, 2 reach_mm + 1, is kept for those.
+    const double limit, sa0, sb0, reach, corner_reach;
+    double rate(const SlideWatch& w) const { return v_bound + (w.p.kind == PairKind::CornerLine ? corner_reach : reach); }
     std::vector<SlideWatch> watch;
     double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
     SlideState prev;
@@ -496,7 +502,7 @@ struct Climber {
 
     SlideScan(const Climber& cl, ClimbPhase& p, double stop_d)
         : c(cl), ph(p), a(cl.current[0]), b(cl.current[1]), limit(std::min(kPi, stop_d)), sa0(p.slip_sign[0]),
-          sb0(p.slip_sign[1]), reach(2.0 * cl.scene.wheel.reach_mm + 1.0) {}
+          sb0(p.slip_sign[1]), reach(cl.scene.wheel.reach_mm + 1.0), corner_reach(2.0 * cl.scene.wheel.reach_mm + 1.0) {}
 
     // The slide's quantities at d (`validity`: also whether each contact is on its features).
     SlideState eval(double d, PhasePose& p, bool validity = true) const {
@@ -533,8 +539,7 @@ struct Climber {
       ph.max_push_n = std::max(ph.max_push_n, s.push_n);
     }
     void schedule(SlideWatch& w, double d) const {
-      const double rate = v_bound + reach;
-      w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate / kSlideStepRad) * kSlideStepRad : d;
+      w.next_d = w.corner < 0 && w.gap > 0 ? d + std::floor(w.gap / rate(w) / kSlideStepRad) * kSlideStepRad : d;
     }
     void start() {
       watch = c.slide_watches(pose_at(ph, 0.0), a, b);
@@ -636,14 +641,14 @@ struct Climber {
             !s.va || !s.vb)
           return false;
       }
-      const double d = ds.back(), span = d - dprev, rate = v_bound + reach;
+      const double d = ds.back(), span = d - dprev;
       if (d >= limit) return false;
       std::vector<SlideWatch> w_after = watch;
       for (SlideWatch& w : w_after) {
         if (w.next_d > d + 1e-12) continue;
         if (w.corner < 0) {
           const double g = c.watched(w, pose.back());
-          if (std::fabs(g) > rate * span && (g > 0 || w.gap <= 0)) {
+          if (std::fabs(g) > rate(w) * span && (g > 0 || w.gap <= 0)) {
             w.gap = g;
             schedule(w, d);
             continue;

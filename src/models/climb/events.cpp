@@ -589,6 +589,20 @@ double EventSearch::bounded_root(const ClimbPhase& ph, const Window& w, EvKind k
 // left out).
 void EventSearch::pair_event(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side, Event& best) const {
   if (is_current(kind, a, b)) return;
+  if (ph.motion == MotionKind::Roll) {
+    // A gap that cannot close within the window at the pair's speed bound (`lipschitz`, from
+    // the window's start pose, 1e-6 mm clear) has no root there: the closed forms below would
+    // find none.
+    double g0 = 0;
+    switch (kind) {
+      case EvKind::VertexSeg: g0 = gap_vertex_seg(w.pw, a, b); break;
+      case EvKind::ArcSeg: g0 = gap_arc_seg(w.pw, a, b); break;
+      case EvKind::CornerArc: g0 = side * gap_corner_arc(w.pw, b, a); break;
+      case EvKind::CornerLink: g0 = side * gap_corner_link(w.pw, b, a); break;
+      default: g0 = -kInf;
+    }
+    if (g0 - lipschitz(ph, w, kind, a, b) * (w.w1 - w.w0) > 1e-6) return;
+  }
   double d = kInf;
   if (ph.motion == MotionKind::Roll && (kind == EvKind::VertexSeg || kind == EvKind::ArcSeg)) d = rolling_trig_root(ph, w, kind, a, b);
   else if (ph.motion == MotionKind::Roll && (kind == EvKind::CornerArc || kind == EvKind::CornerLink))
