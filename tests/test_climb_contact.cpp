@@ -592,6 +592,20 @@ TEST(ClimbPlan, ObjectivesAgreeWithADenseScan) {
   EXPECT_THROW(choose_extension(robot, 300, 121, RodObjective::Pitch, ContactModel::Friction, std::nullopt, 0,
                                 ClimbDetail::Full, &memo),
                std::invalid_argument);
+  // The multistart on two threads (as plan runs it), with and without a memo: the same choice,
+  // value, solver report and climb as on one.
+  ExtensionClimbMemo memo2;
+  for (const ExtensionChoice* alone : {&clear, &pitch})
+    for (ExtensionClimbMemo* m : {static_cast<ExtensionClimbMemo*>(nullptr), &memo2}) {
+      const ExtensionChoice two = choose_extension(robot, 300, 120, alone->objective, ContactModel::Friction, std::nullopt,
+                                                   0, ClimbDetail::Full, m, 2);
+      EXPECT_EQ(two.extension_mm, alone->extension_mm);
+      EXPECT_EQ(two.objective_value, alone->objective_value);
+      EXPECT_EQ(two.solver.evaluations, alone->solver.evaluations);
+      EXPECT_EQ(two.solver.status, alone->solver.status);
+      EXPECT_EQ(two.climb.status, alone->climb.status);
+      EXPECT_EQ(two.climb.least_clearance_mm, alone->climb.least_clearance_mm);
+    }
 }
 
 // Regression (sanitizer build, badinput `climb --tread=1e-320`): a tread so small that every

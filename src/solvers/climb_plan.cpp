@@ -9,6 +9,8 @@
 
 #include <nlopt.hpp>
 
+#include "nlopt_start.hpp"
+
 #include "wheelleg/errors.hpp"
 #include "wheelleg/models/pro3_linkage.hpp"
 #include "wheelleg/parallel.hpp"
@@ -164,23 +166,9 @@ struct PlanStart {
 };
 // One start of the multistart: BOBYQA from x0 over [lo, hi] (its own copy of the objective).
 PlanStart run_plan_start(Objective obj, double x0, double lo, double hi, double width) {
-  nlopt::opt opt(nlopt::LN_BOBYQA, 1);
-  opt.set_lower_bounds(std::vector<double>{lo});
-  opt.set_upper_bounds(std::vector<double>{hi});
-  opt.set_min_objective(nlopt_objective, &obj);
-  opt.set_xtol_abs(1e-3);
-  opt.set_maxeval(40);
-  opt.set_initial_step(std::vector<double>{0.5 * width / kPlanStarts});
-  std::vector<double> x{x0};
-  double f = 0;
-  int code = 0;
-  try {
-    code = static_cast<int>(opt.optimize(x, f));
-  } catch (const nlopt::roundoff_limited&) {
-    code = -4;
-    f = obj.value(x[0]);
-  }
-  return {f, x[0], code, obj.evaluations};
+  const detail::Start1d r =
+      detail::bounded_start_1d(nlopt::LN_BOBYQA, nlopt_objective, &obj, lo, hi, x0, 0.5 * width / kPlanStarts, 1e-3, 40);
+  return {r.f, r.x, r.code, obj.evaluations};
 }
 }  // namespace
 

@@ -8,6 +8,8 @@
 
 #include <nlopt.hpp>
 
+#include "nlopt_start.hpp"
+
 #include "wheelleg/models/smoothness.hpp"
 #include "wheelleg/units.hpp"
 
@@ -201,28 +203,14 @@ WheelbaseStudy solve_wheelbase(const PeriodicTrajectory& t, const Pro3Wheel& whe
   int best_code = 0;
   for (int i = 0; i < starts; ++i) {
     const double x0 = s.lo_mm + width * (static_cast<double>(i) + 0.5) / static_cast<double>(starts);
-    nlopt::opt opt(nlopt::LN_COBYLA, 1);
-    opt.set_lower_bounds(std::vector<double>{s.lo_mm});
-    opt.set_upper_bounds(std::vector<double>{s.hi_mm});
-    opt.set_min_objective(objective, &data);
-    opt.set_xtol_abs(1e-4);
-    opt.set_maxeval(500);
-    opt.set_initial_step(std::vector<double>{0.5 * width / static_cast<double>(starts)});
-    std::vector<double> x{x0};
-    double f = 0;
-    int code = 0;
-    try {
-      code = static_cast<int>(opt.optimize(x, f));
-    } catch (const nlopt::roundoff_limited&) {
-      code = -4;
-      f = objective(x, x, &data);
-    }
-    s.solver.evaluations += opt.get_numevals();
+    const detail::Start1d r = detail::bounded_start_1d(nlopt::LN_COBYLA, objective, &data, s.lo_mm, s.hi_mm, x0,
+                                                       0.5 * width / static_cast<double>(starts), 1e-4, 500);
+    s.solver.evaluations += r.evaluations;
     report_progress(o.progress, n + static_cast<std::size_t>(i) + 1, units, "NLopt starts");
-    if (f < best_f - 1e-15) {
-      best_f = f;
-      best_x = x[0];
-      best_code = code;
+    if (r.f < best_f - 1e-15) {
+      best_f = r.f;
+      best_x = r.x;
+      best_code = r.code;
     }
   }
   s.solver.status = nlopt_result_name(best_code);
