@@ -632,11 +632,11 @@ struct Climber {
     // times the block (it cannot have changed sign and back in between), else at each sample
     // it is due, as one by one. False (nothing changed) where a sample would end the slide.
     bool block(const std::vector<double>& ds) {
-      std::vector<SlideState> st(ds.size());
+      std::vector<SlideState> states(ds.size());
       std::vector<PhasePose> pose(ds.size());
       for (std::size_t i = 0; i < ds.size(); ++i) {
-        st[i] = eval(ds[i], pose[i]);
-        const SlideState& s = st[i];
+        states[i] = eval(ds[i], pose[i]);
+        const SlideState& s = states[i];
         if (!s.solved || s.speed > v_bound || s.sa * sa0 <= 0 || s.sb * sb0 <= 0 || !(s.force >= 0) || !(s.torque >= 0) ||
             !s.va || !s.vb)
           return false;
@@ -663,7 +663,7 @@ struct Climber {
         }
       }
       watch = std::move(w_after);
-      for (std::size_t i = 0; i < ds.size(); ++i) record(st[i]), advance(st[i], ds[i]);
+      for (std::size_t i = 0; i < ds.size(); ++i) record(states[i]), advance(states[i], ds[i]);
       return true;
     }
   };
