@@ -675,3 +675,31 @@ TEST(ClimbContact, ArcCoversEqualsTheOffsetTestOfTheAngle) {
   }
   EXPECT_GT(checked, 10000);
 }
+
+// ClimbDetail::SteadyWhereOk and VerdictOk stop a climb once it cannot be "ok" (a fast drift):
+// over the stroke on 300 x 160 (cannot_climb, fast drifts, a climb the simulation decides,
+// ok climbs) and on B-range stairs, ok-ness is the same as at Steady and Verdict, and an ok
+// climb's clearance and pitch are Steady's to the bit.
+TEST(ClimbPlan, StoppingWhereNotOkKeepsEveryOkClimb) {
+  const Robot& robot = pro3_robot();
+  int fast_drifts = 0, oks = 0;
+  for (const auto& [L, H] : std::vector<std::pair<double, double>>{{300, 160}, {400, 150}, {450, 165}})
+    for (double x = 0; x <= 50; x += 2.5) {
+      const ClimbResult full = climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Steady);
+      const ClimbResult part = climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::SteadyWhereOk);
+      const ClimbResult ok_only = climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::VerdictOk);
+      const bool ok = full.verdict() == "ok";
+      EXPECT_EQ(part.verdict() == "ok", ok) << L << " x " << H << " at " << x;
+      EXPECT_EQ(ok_only.verdict() == "ok", ok) << L << " x " << H << " at " << x;
+      fast_drifts += full.orbit.fast_drift;
+      if (full.orbit.fast_drift) {
+        EXPECT_LT(part.phases.size(), full.phases.size()) << L << " x " << H << " at " << x;
+      }
+      if (!ok) continue;
+      ++oks;
+      EXPECT_EQ(part.riser_clearance_mm, full.riser_clearance_mm);
+      EXPECT_EQ(pitch_metrics(part, 510).pitch_rmse_deg, pitch_metrics(full, 510).pitch_rmse_deg);
+    }
+  EXPECT_GT(fast_drifts, 0);  // the stop was exercised
+  EXPECT_GT(oks, 0);
+}

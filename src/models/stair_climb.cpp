@@ -1752,7 +1752,7 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
       // No orbit the approach reaches: whether the drifting climb jams on the way up
       // (cannot_climb) or reaches the landing drifting (no_steady_state) the climb itself says,
       // simulated on to the landing (fast drifts; a slow one was followed over the map's scan).
-      if (o.fast_drift && !opt.simulate_transient && res.status == "ok") {
+      if (o.fast_drift && !opt.simulate_transient && !opt.stop_when_not_ok && res.status == "ok") {
         Climber::RunStop more;
         climber.resume(more);
       }

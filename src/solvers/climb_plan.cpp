@@ -58,8 +58,9 @@ ClimbResult climb_at(const Robot& robot, double tread_mm, double riser_mm, doubl
   st.riser_mm = riser_mm;
   st.steps = kClimbStepCap;
   ClimbOptions o = pro3_climb_options(robot, tread_mm, riser_mm, model, mu, true);
-  o.verdict_only = detail == ClimbDetail::Verdict;
+  o.verdict_only = detail == ClimbDetail::Verdict || detail == ClimbDetail::VerdictOk;
   o.simulate_transient = detail == ClimbDetail::Full;
+  o.stop_when_not_ok = detail == ClimbDetail::SteadyWhereOk || detail == ClimbDetail::VerdictOk;
   return simulate_climb(wheel, st, o);
 }
 
@@ -120,7 +121,9 @@ struct Objective {
       if (memo_mutex) lock = std::unique_lock<std::mutex>(*memo_mutex);
       if (const auto it = memo->by_extension_mm.find(x); it != memo->by_extension_mm.end()) return it->second;
     }
-    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::Steady);
+    // Only an "ok" climb's clearance and pitch are used (any other scores kPenalty): a climb
+    // known not to be ok stops early, with the same objective value.
+    const ClimbResult c = climb_at(*robot, tread, riser, x, model, mu, ClimbDetail::SteadyWhereOk);
     ExtensionClimbMemo::Values v;
     v.ok = c.verdict() == "ok";
     v.clearance_mm = c.riser_clearance_mm;

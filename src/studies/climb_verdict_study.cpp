@@ -89,7 +89,7 @@ struct Setup {
     return std::clamp(inv.extension_for_stair(L, H, st), stroke.lo_mm, stroke.hi_mm);
   }
   bool climbs(double L, double H, double x) const {
-    return climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::Verdict).verdict() == "ok";
+    return climb_at(robot, L, H, x, ContactModel::Friction, std::nullopt, ClimbDetail::VerdictOk).verdict() == "ok";
   }
 };
 

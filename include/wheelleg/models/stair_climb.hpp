@@ -70,6 +70,12 @@ struct ClimbOptions {
   /// alone, run until it repeats over two whole cycles or the stair's steps end (the rule before
   /// the return map; the cross-check test compares both).
   bool decide_by_orbit = true;
+  /// With until_steady and not simulate_transient: a climb whose orbit analysis already rules
+  /// out "ok" (a fast drift the map decides: no_steady_state or cannot_climb, whichever the
+  /// simulation on to the landing would find) stops there. Its verdict is then "not ok" but
+  /// not which of the two, and its statistics and clearance cover the approach only. For
+  /// callers that use a climb only where it is "ok" (the rod-length objectives).
+  bool stop_when_not_ok = false;
   ContactModel contact = ContactModel::Rigid;
   climb::WheelLoads loads;            ///< Friction: mu, torque limit, load cases (see pro3_wheel_loads)
   /// Only the verdict is wanted: the spoke-riser clearance is not computed (left 0) and the

@@ -53,6 +53,11 @@ enum class ClimbDetail {
             ///< steady cycle) and the steady cycle for the pitch metrics (tables, designs, objectives)
   Full,     ///< also the simulated transient until the climb repeats (at most kClimbStepCap steps):
             ///< the whole trajectory and its statistics (climb, plan's reported climbs, studies)
+  SteadyWhereOk,  ///< Steady where the verdict is "ok"; a climb already known not to be ok (a fast
+                  ///< drift) stops there, its verdict only "not ok" (ClimbOptions::stop_when_not_ok:
+                  ///< the rod-length objectives, which score every such climb alike)
+  VerdictOk,      ///< Verdict, stopping as SteadyWhereOk does: only whether the verdict is "ok"
+                  ///< (the verdict maps of the studies)
 };
 
 /// The climb of the robot's wheel at extension `x` on a stair of kClimbStepCap steps, its
