@@ -703,3 +703,41 @@ TEST(ClimbPlan, StoppingWhereNotOkKeepsEveryOkClimb) {
   EXPECT_GT(fast_drifts, 0);  // the stop was exercised
   EXPECT_GT(oks, 0);
 }
+
+// ClimbOptions::proven_skips (docs/paper-notes.md §19.2) against doing all the work: on random
+// A/B/C stairs at x*, fully opened and nearly closed, full climbs (every phase, statistic and
+// the clearance) and the orbit are the same to the bit.
+TEST(ClimbContact, ProvenSkipsChangeNoResult) {
+  const Robot& robot = pro3_robot();
+  std::mt19937_64 rng(1921);
+  std::uniform_real_distribution<double> ac_tread(240, 300), b_tread(300.5, 450), ab_riser(135, 165), c_riser(80, 134.5);
+  int slides = 0;
+  for (int i = 0; i < 24; ++i) {
+    const int box = i % 3;
+    const double L = box == 1 ? b_tread(rng) : ac_tread(rng), H = box == 2 ? c_riser(rng) : ab_riser(rng);
+    for (double x : {50.0, 41.0, 30.0}) {
+      const Pro3Wheel wheel = pro3_wheel_for(robot, x);
+      StairProfile st;
+      st.tread_mm = L, st.riser_mm = H, st.steps = 20;
+      ClimbOptions o = pro3_climb_options(robot, L, H, ContactModel::Friction, std::nullopt, true);
+      const ClimbResult fast = simulate_climb(wheel, st, o);
+      o.proven_skips = false;
+      const ClimbResult all = simulate_climb(wheel, st, o);
+      const std::string where = std::to_string(L) + " x " + std::to_string(H) + " at " + std::to_string(x);
+      ASSERT_EQ(fast.phases.size(), all.phases.size()) << where;
+      for (std::size_t k = 0; k < fast.phases.size(); ++k) {
+        EXPECT_EQ(fast.phases[k].phi_end_rad, all.phases[k].phi_end_rad) << where << ", phase " << k;
+        EXPECT_EQ(fast.phases[k].slip_mm, all.phases[k].slip_mm) << where << ", phase " << k;
+        EXPECT_EQ(fast.phases[k].max_torque_nmm, all.phases[k].max_torque_nmm) << where << ", phase " << k;
+      }
+      EXPECT_EQ(fast.verdict(), all.verdict()) << where;
+      EXPECT_EQ(fast.orbit.fixed_point_mm, all.orbit.fixed_point_mm) << where;
+      EXPECT_EQ(fast.orbit.evaluations, all.orbit.evaluations) << where;
+      EXPECT_EQ(fast.riser_clearance_mm, all.riser_clearance_mm) << where;
+      EXPECT_EQ(fast.riser_clearance_step, all.riser_clearance_step) << where;
+      EXPECT_EQ(fast.slip_mm, all.slip_mm) << where;
+      slides += fast.slide_phases;
+    }
+  }
+  EXPECT_GT(slides, 0);  // the double-slide blocks were exercised
+}

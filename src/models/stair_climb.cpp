@@ -212,7 +212,7 @@ struct Climber {
   std::vector<ContactPair> current;  // pairs in force: 1 (pivot, roll, drop) or 2 (double slide)
 
   Climber(const Pro3Wheel& w, const ClimbOptions& o, const StairProfile& s, const Scene& sc, ClimbResult& r)
-      : wheel(w), opt(o), st(s), scene(sc), search(scene, o.closed_form_pivots),
+      : wheel(w), opt(o), st(s), scene(sc), search(scene, o.closed_form_pivots, o.proven_skips),
         pitch(w.spoke_pitch_rad()), friction(o.contact == ContactModel::Friction), res(r) {}
 
   void stop(const std::string& jam, const std::string& why, Vec2 hub, int step) {
@@ -270,10 +270,13 @@ struct Climber {
   // Hub velocity and slip speeds of a double slide at a pose; false when degenerate.
   bool slide_kinematics(const PhasePose& p, const ContactPair& a, const ContactPair& b, Vec2& v, double& sa,
                         double& sb) const {
-    const auto fa = scene.frame(wp(p), a), fb = scene.frame(wp(p), b);
-    if (!double_slide_velocity(p.hub, fa, fb, v)) return false;
-    sa = planar::dot(fa.tangent, point_velocity(p.hub, v, fa.point));
-    sb = planar::dot(fb.tangent, point_velocity(p.hub, v, fb.point));
+    return slide_velocities(p.hub, scene.frame(wp(p), a), scene.frame(wp(p), b), v, sa, sb);
+  }
+  // The same from the two contacts' frames.
+  static bool slide_velocities(Vec2 hub, const Scene::Frame& fa, const Scene::Frame& fb, Vec2& v, double& sa, double& sb) {
+    if (!double_slide_velocity(hub, fa, fb, v)) return false;
+    sa = planar::dot(fa.tangent, point_velocity(hub, v, fa.point));
+    sb = planar::dot(fb.tangent, point_velocity(hub, v, fb.point));
     return true;
   }
 
@@ -495,6 +498,7 @@ struct Climber {
     const double limit, sa0, sb0, reach, corner_reach;
     double rate(const SlideWatch& w) const { return v_bound + (w.p.kind == PairKind::CornerLine ? corner_reach : reach); }
     std::vector<SlideWatch> watch;
+    std::vector<SlideWatch> watch_scratch;  // block(): the watches as they would be after it
     double v_bound = 0;  // hub speed assumed by the schedule, mm/rad
     SlideState prev;
     double dprev = 0;
@@ -512,12 +516,10 @@ struct Climber {
       const WheelPose w = wp(p);
       const auto fa = c.scene.frame(w, a), fb = c.scene.frame(w, b);
       Vec2 v;
-      if (!double_slide_velocity(p.hub, fa, fb, v)) {
+      if (!slide_velocities(p.hub, fa, fb, v, s.sa, s.sb)) {
         s.solved = false;
         return s;
       }
-      s.sa = planar::dot(fa.tangent, point_velocity(p.hub, v, fa.point));
-      s.sb = planar::dot(fb.tangent, point_velocity(p.hub, v, fb.point));
       s.speed = planar::norm(v);
       const ModeCheck m = check_slide(p.hub, fa, sa0, fb, sb0, c.opt.loads);
       s.force = m.force_margin_n;
@@ -643,8 +645,8 @@ struct Climber {
       }
       const double d = ds.back(), span = d - dprev;
       if (d >= limit) return false;
-      std::vector<SlideWatch> w_after = watch;
-      for (SlideWatch& w : w_after) {
+      watch_scratch = watch;
+      for (SlideWatch& w : watch_scratch) {
         if (w.next_d > d + 1e-12) continue;
         if (w.corner < 0) {
           const double g = c.watched(w, pose.back());
@@ -662,7 +664,7 @@ struct Climber {
           schedule(w, ds[i]);
         }
       }
-      watch = std::move(w_after);
+      std::swap(watch, watch_scratch);
       for (std::size_t i = 0; i < ds.size(); ++i) record(states[i]), advance(states[i], ds[i]);
       return true;
     }
@@ -691,7 +693,7 @@ struct Climber {
         ds.push_back(dn);
         if (dn >= S.limit) break;
       }
-      if (ds.size() == static_cast<std::size_t>(kSlideBlock) && S.block(ds)) {
+      if (opt.proven_skips && ds.size() == static_cast<std::size_t>(kSlideBlock) && S.block(ds)) {
         d = ds.back();
         continue;
       }
@@ -747,7 +749,8 @@ struct Climber {
   std::vector<ContactPair> touching(const PhasePose& pe, const PhasePose& before) const {
     std::vector<ContactPair> out;
     const WheelPose we = wp(pe), wb = wp(before);
-    for (ContactPair p : pairs_near(scene, pe.hub, scene.wheel.r_max + 1.0, nullptr))
+    const double reach = opt.proven_skips ? scene.wheel.r_max + 1.0 : 2.0 * scene.wheel.r_max + 1.0;
+    for (ContactPair p : pairs_near(scene, pe.hub, reach, nullptr))
       if (std::fabs(scene.gap(we, p)) <= 1e-6 && scene.valid(we, p)) {
         if (p.kind == PairKind::CornerCircle || p.kind == PairKind::CornerLine) p.side = side_at(scene, wb, p);
         out.push_back(p);
@@ -1324,7 +1327,7 @@ struct RiserClearance {
   int step = 0;
 };
 RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const std::vector<ClimbPhase>& phases,
-                               const Scene& scene, const StairProfile& st, double rmax) {
+                               const Scene& scene, const StairProfile& st, double rmax, bool skips) {
   RiserClearance c;
   const double L = st.tread_mm;
   std::size_t pi_c = 0;
@@ -1344,7 +1347,8 @@ RiserClearance riser_clearance(const std::vector<ClimbSample>& samples, const st
       const double y0 = q.seg.a.y, y1 = q.seg.b.y - 1e-9;
       // No point of the wheel (all within rmax of the hub) reaches the band closer than the
       // best gap so far: nothing on this riser can be taken.
-      if (xr - (s.hub.x + rmax) >= c.best_mm + 1e-6 || s.hub.y + rmax < y0 - 1e-6 || s.hub.y - rmax > y1 + 1e-6) continue;
+      if (skips && (xr - (s.hub.x + rmax) >= c.best_mm + 1e-6 || s.hub.y + rmax < y0 - 1e-6 || s.hub.y - rmax > y1 + 1e-6))
+        continue;
       if (!placed) place_features(scene.wheel, s.hub, s.theta_rad, ww), placed = true;
       // Is a part (of `owner`) resting on this riser's nosing now or from the next contact event on?
       auto resting = [&](const FeatureOwner& owner) {
@@ -1805,9 +1809,9 @@ ClimbResult simulate_climb(const Pro3Wheel& wheel, const StairProfile& stair_in,
   }
 
   if (!opt.verdict_only) {
-    RiserClearance c = riser_clearance(res.samples, res.phases, scene, st, rmax);
+    RiserClearance c = riser_clearance(res.samples, res.phases, scene, st, rmax, opt.proven_skips);
     if (!res.orbit.cycle.empty()) {  // the steady state's own clearance: the orbit's cycle
-      const RiserClearance oc = riser_clearance(sample_phases(res.orbit.cycle, scene, out_step), res.orbit.cycle, scene, st, rmax);
+      const RiserClearance oc = riser_clearance(sample_phases(res.orbit.cycle, scene, out_step), res.orbit.cycle, scene, st, rmax, opt.proven_skips);
       if (oc.best_mm < c.best_mm) c = oc;
       for (const auto& p : res.orbit.cycle)
         if ((p.contact.stair_part == StairPart::Riser) ||

@@ -76,6 +76,11 @@ struct ClimbOptions {
   /// not which of the two, and its statistics and clearance cover the approach only. For
   /// callers that use a climb only where it is "ok" (the rod-length objectives).
   bool stop_when_not_ok = false;
+  /// The work skipped where it is proven not to change a result (docs/paper-notes.md §19.2):
+  /// double-slide samples taken five at a time, rolling pairs and trig-root windows that cannot
+  /// close, contacts looked for within r_max + 1 mm, riser clearances that cannot lower the
+  /// least gap. false does all of it (a cross-check: both must give the same bytes).
+  bool proven_skips = true;
   ContactModel contact = ContactModel::Rigid;
   climb::WheelLoads loads;            ///< Friction: mu, torque limit, load cases (see pro3_wheel_loads)
   /// Only the verdict is wanted: the spoke-riser clearance is not computed (left 0) and the

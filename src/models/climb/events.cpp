@@ -99,7 +99,7 @@ struct Trig {
   double operator()(double d) const { return A + B * d + C * std::cos(d) + D * std::sin(d); }
 };
 template <typename Valid>
-double first_root_trig(const Trig& g, const Valid& valid, double w0, double w1) {
+double first_root_trig(const Trig& g, const Valid& valid, double w0, double w1, bool skip_open = true) {
   const double ga = g(w0);
   const double shift = (ga <= kGapEps && ga >= -1e-6) ? kGapEps - ga + kGapEps : kGapEps;
   const Trig F{g.A + shift, g.B, g.C, g.D};
@@ -108,7 +108,7 @@ double first_root_trig(const Trig& g, const Valid& valid, double w0, double w1) 
   // F >= F(w0) + F'(w0) t - R t^2 / 2 (t = d - w0), a concave bound whose least value on the
   // window is at an end. Clear of zero by 1e-6 mm (far above round-off), the search below would
   // find no sign change: the same answer without it.
-  {
+  if (skip_open) {
     const double W = w1 - w0, f0 = ga + shift, df0 = g.B - g.C * std::sin(w0) + g.D * std::cos(w0);
     if (std::min(f0, f0 + df0 * W - 0.5 * R * W * W) > 1e-6) return kInf;
   }
@@ -521,11 +521,12 @@ double EventSearch::rolling_trig_root(const ClimbPhase& ph, const Window& w, EvK
   const auto& q = geom.segs[static_cast<std::size_t>(b)];
   if (kind == EvKind::VertexSeg) {
     const Vec2 vb = body.vertices[static_cast<std::size_t>(a)].b;
-    return first_root_trig(roll_trig(vb, q, 0.0), [&](double x) { return in_seg(q, to_world(pose_at(ph, x), vb)); }, w.w0, w.w1);
+    return first_root_trig(roll_trig(vb, q, 0.0), [&](double x) { return in_seg(q, to_world(pose_at(ph, x), vb)); }, w.w0, w.w1,
+                           proven_skips);
   }
   const auto& arc = body.arcs[static_cast<std::size_t>(a)];
   return first_root_trig(roll_trig(arc.centre, q, arc.radius_mm), [&](double x) { return arc_seg_valid(pose_at(ph, x), a, b); },
-                         w.w0, w.w1);
+                         w.w0, w.w1, proven_skips);
 }
 
 // Rolling, a corner against an arc or a link: the gap is a polynomial in d, cos d and sin d
@@ -589,7 +590,7 @@ double EventSearch::bounded_root(const ClimbPhase& ph, const Window& w, EvKind k
 // left out).
 void EventSearch::pair_event(const ClimbPhase& ph, const Window& w, EvKind kind, int a, int b, int side, Event& best) const {
   if (is_current(kind, a, b)) return;
-  if (ph.motion == MotionKind::Roll) {
+  if (proven_skips && ph.motion == MotionKind::Roll) {
     // A gap that cannot close within the window at the pair's speed bound (`lipschitz`, from
     // the window's start pose, 1e-6 mm clear) has no root there: the closed forms below would
     // find none.

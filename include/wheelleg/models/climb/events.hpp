@@ -55,11 +55,15 @@ struct EventSearch {
   EvKind cur_kind = EvKind::VertexSeg;
   int cur_a = -1, cur_b = -1, cur_side = 1;
   bool closed_form_pivots = true;
+  /// Skip rolling pairs and trig-root windows whose gap provably stays open (false: search
+  /// them all; the same events).
+  bool proven_skips = true;
 
   const std::vector<double>& link_len;  ///< |b - a| of each link (WheelFeatures::link_len)
 
-  EventSearch(const Scene& scene, bool closed_form)
-      : body(scene.wheel), geom(scene.stair), closed_form_pivots(closed_form), link_len(scene.wheel.link_len) {}
+  EventSearch(const Scene& scene, bool closed_form, bool skips = true)
+      : body(scene.wheel), geom(scene.stair), closed_form_pivots(closed_form), proven_skips(skips),
+        link_len(scene.wheel.link_len) {}
   void set_current(EvKind kind, int a, int b, int side) { cur_kind = kind, cur_a = a, cur_b = b, cur_side = side; }
 
   /// Earliest event of a Pivot or Roll phase in (0, d_limit]; d = inf if none.
